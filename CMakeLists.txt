@@ -1,0 +1,76 @@
+# GRANULAR_WET: a LAMMPS plugin for wet granular materials in shear flow.
+# Build against one LAMMPS version: its source tree (LAMMPS_SOURCE_DIR, for the internal headers a
+# plugin needs) and its installed package (CMAKE_PREFIX_PATH, for liblammps and its compile flags).
+# tools/setup.sh does all of this; see doc/Build.rst.
+cmake_minimum_required(VERSION 3.16)
+project(GRANULAR_WET VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (the folder holding src/ and cmake/)")
+set(GRANULAR_WET_LAMMPS_VERSION "" CACHE STRING "Expected LAMMPS version (YYYYMMDD); empty: any")
+option(GRANULAR_WET_TESTS "Build the tests" ON)
+
+# ---------------------------------------------------------------- LAMMPS, same version twice
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/version.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS source tree (no src/version.h)")
+endif()
+find_package(LAMMPS REQUIRED CONFIG)
+file(STRINGS "${LAMMPS_SOURCE_DIR}/src/version.h" _ver REGEX "^#define LAMMPS_VERSION ")
+string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\3;\\2;\\1" _ver "${_ver}")
+list(GET _ver 0 _y)
+list(GET _ver 1 _m)
+list(GET _ver 2 _d)
+set(_months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+list(FIND _months ${_m} _mi)
+math(EXPR _mi "${_mi} + 1")
+if(_mi LESS 10)
+  set(_mi "0${_mi}")
+endif()
+if(_d LESS 10)
+  set(_d "0${_d}")
+endif()
+set(LAMMPS_SOURCE_VERSION "${_y}${_mi}${_d}")
+if(NOT LAMMPS_SOURCE_VERSION STREQUAL LAMMPS_VERSION)
+  message(FATAL_ERROR "LAMMPS source tree is version ${LAMMPS_SOURCE_VERSION} but the installed LAMMPS "
+    "(${LAMMPS_DIR}) is ${LAMMPS_VERSION}: build the plugin against one version")
+endif()
+if(GRANULAR_WET_LAMMPS_VERSION AND NOT GRANULAR_WET_LAMMPS_VERSION STREQUAL LAMMPS_VERSION)
+  message(FATAL_ERROR "LAMMPS ${LAMMPS_VERSION} found, but GRANULAR_WET_LAMMPS_VERSION=${GRANULAR_WET_LAMMPS_VERSION} "
+    "was asked for")
+endif()
+set(GRANULAR_WET_SUPPORTED_LAMMPS 20250204 20260704)
+if(NOT LAMMPS_VERSION IN_LIST GRANULAR_WET_SUPPORTED_LAMMPS)
+  message(FATAL_ERROR "LAMMPS ${LAMMPS_VERSION} is not supported (supported: ${GRANULAR_WET_SUPPORTED_LAMMPS})")
+endif()
+message(STATUS "GRANULAR_WET: LAMMPS ${LAMMPS_VERSION} from ${LAMMPS_SOURCE_DIR}")
+
+set(MPI_CXX_SKIP_MPICXX TRUE)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+
+# ---------------------------------------------------------------- the plugin
+file(GLOB GW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET/*.cpp)
+add_library(granularwetplugin MODULE ${GW_SOURCES})
+set_target_properties(granularwetplugin PROPERTIES PREFIX "" SUFFIX ".so")
+target_include_directories(granularwetplugin PRIVATE
+  ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET ${LAMMPS_SOURCE_DIR}/src ${LAMMPS_SOURCE_DIR}/src/GRANULAR
+  ${LAMMPS_SOURCE_DIR}/src/EXTRA-FIX)
+# LAMMPS's own compile definitions (integer sizes, ...) without linking liblammps: lmp resolves the symbols
+target_compile_definitions(granularwetplugin PRIVATE
+  $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>
+  GRANULAR_WET_LAMMPS_VERSION=${LAMMPS_VERSION})
+target_link_libraries(granularwetplugin PRIVATE MPI::MPI_CXX PkgConfig::FFTW3)
+target_compile_options(granularwetplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# ---------------------------------------------------------------- tests
+if(GRANULAR_WET_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,191 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
+
+   Pure contact and capillary laws. No LAMMPS includes: unit-tested alone
+   (tests/unit) and inlined into the pair kernel.
+
+   Notation: R* = RiRj/(Ri+Rj), R_h = 2RiRj/(Ri+Rj), m* = mimj/(mi+mj),
+   gap d = |rij| - (Ri+Rj), overlap h = -d, contact radius a_c = sqrt(R* h).
+------------------------------------------------------------------------- */
+
+#ifndef GRANULAR_WET_CONTACT_LAW_H
+#define GRANULAR_WET_CONTACT_LAW_H
+
+#include <cmath>
+
+namespace GranularWet {
+
+constexpr double PI = 3.14159265358979323846;
+
+/* ---------------- material mixing (Hertz and Mindlin) ---------------- */
+
+// 1/E* = (1-nu_i^2)/E_i + (1-nu_j^2)/E_j
+inline double effective_youngs(double Ei, double nui, double Ej, double nuj)
+{
+  return 1.0 / ((1.0 - nui * nui) / Ei + (1.0 - nuj * nuj) / Ej);
+}
+
+// 1/G* = (2-nu_i)/G_i + (2-nu_j)/G_j with G = E/(2(1+nu))
+inline double effective_shear(double Ei, double nui, double Ej, double nuj)
+{
+  return 1.0 / (2.0 * (2.0 - nui) * (1.0 + nui) / Ei + 2.0 * (2.0 - nuj) * (1.0 + nuj) / Ej);
+}
+
+/* ---------------- Hertz normal contact ---------------- */
+
+// F_N = (4/3) E* a_c h, written with kn = (4/3) E*
+inline double hertz_force(double kn, double a_c, double h) { return kn * a_c * h; }
+
+// tangent stiffness K_N = dF_N/dh = 2 E* a_c = (3/2) kn a_c
+inline double hertz_stiffness(double kn, double a_c) { return 1.5 * kn * a_c; }
+
+// elastic energy stored at overlap h: (2/5) F_N h
+inline double hertz_energy(double kn, double a_c, double h) { return 0.4 * kn * a_c * h * h; }
+
+// overlap that carries a normal force F: F = kn sqrt(R*) h^(3/2)
+inline double hertz_overlap(double kn, double rstar, double F)
+{
+  return std::cbrt(F * F / (kn * kn * rstar));
+}
+
+// characteristic contact time sqrt(m*/K_N) at the overlap carrying F (the duration
+// scale 0.6 kappa^-1/2 tau0 of REFERENCE.md for F = sigma22 a^2)
+inline double hertz_contact_time(double kn, double rstar, double meff, double F)
+{
+  const double h = hertz_overlap(kn, rstar, F);
+  return std::sqrt(meff / hertz_stiffness(kn, std::sqrt(rstar * h)));
+}
+
+/* ---------------- normal viscous damping ---------------- */
+
+// damping coefficient 2 zeta sqrt(m* K_N): zeta is the fraction of critical damping
+// of the linearised oscillator at the current tangent stiffness
+inline double damping_coefficient(double zeta, double meff, double kN)
+{
+  return 2.0 * zeta * std::sqrt(meff * kN);
+}
+
+// total normal contact force (positive = repulsive): elastic + viscous, never tensile
+inline double normal_contact_force(double fel, double cdamp, double vn)
+{
+  const double f = fel - cdamp * vn;
+  return f > 0.0 ? f : 0.0;
+}
+
+/* ---------------- Mindlin tangential spring with Coulomb limit ---------------- */
+
+struct TangentialResult {
+  double f[3];    // tangential force on i
+  bool sliding;
+};
+
+// One step of the incremental tangential spring, stiffness kt_eff = 8 G* a_c, acting on
+// the displacement u (in history). Steps: rescale u on unloading (a_c < a_prev, so no
+// energy is created when the stiffness drops), rotate u into the current tangent plane
+// (keeping its length), add vt dt, then cap |F| at mu Fn, with u moved back onto the
+// cone. vt is the relative tangential velocity of the contact points, nx the unit normal.
+// This is the displacement form of LAMMPS's mindlin_rescale, so the dry limit matches.
+inline void mindlin_rescale_displacement(double *u, double a_c, double a_prev)
+{
+  if (a_c < a_prev) {
+    const double s = a_c / a_prev;
+    u[0] *= s;
+    u[1] *= s;
+    u[2] *= s;
+  }
+}
+
+inline void rotate_into_plane(double *u, const double *nx, double kt_eff, double fcrit)
+{
+  const double un = u[0] * nx[0] + u[1] * nx[1] + u[2] * nx[2];
+  // skip negligible normal components, as LAMMPS does (keeps the dry limit bitwise close)
+  if (std::fabs(un) * kt_eff <= 1e-10 * fcrit) return;
+  const double mag = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  u[0] -= un * nx[0];
+  u[1] -= un * nx[1];
+  u[2] -= un * nx[2];
+  const double pmag = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const double s = pmag > 0.0 ? mag / pmag : 0.0;
+  u[0] *= s;
+  u[1] *= s;
+  u[2] *= s;
+}
+
+// force from the (already updated) displacement plus optional tangential damping,
+// with the Coulomb cap |F| <= fcrit; u is set back to the cone when sliding
+inline TangentialResult coulomb_tangential(double *u, const double *vt, double kt_eff,
+                                           double cdamp_t, double fcrit)
+{
+  TangentialResult r;
+  r.f[0] = -kt_eff * u[0] - cdamp_t * vt[0];
+  r.f[1] = -kt_eff * u[1] - cdamp_t * vt[1];
+  r.f[2] = -kt_eff * u[2] - cdamp_t * vt[2];
+  r.sliding = false;
+  const double fsq = r.f[0] * r.f[0] + r.f[1] * r.f[1] + r.f[2] * r.f[2];
+  if (fsq > fcrit * fcrit) {
+    r.sliding = true;
+    const double umag2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    if (umag2 != 0.0) {
+      const double s = fcrit / std::sqrt(fsq);
+      for (int k = 0; k < 3; k++) {
+        r.f[k] *= s;
+        u[k] = -(r.f[k] + cdamp_t * vt[k]) / kt_eff;
+      }
+    } else {
+      r.f[0] = r.f[1] = r.f[2] = 0.0;
+    }
+  }
+  return r;
+}
+
+// elastic energy of the tangential spring at frozen displacement
+inline double mindlin_energy(double kt_eff, const double *u)
+{
+  return 0.5 * kt_eff * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+}
+
+/* ---------------- capillary bridge (Maugis, pendular, perfectly wetting) ---------------- */
+
+// F0 = 2 pi Gamma R_h cos(theta): force at contact and inside overlap
+inline double capillary_f0(double gamma, double rh, double costheta = 1.0)
+{
+  return 2.0 * PI * gamma * rh * costheta;
+}
+
+// c = 2V/(pi R_h), the length^2 in F(d) = F0 (1 - d/sqrt(d^2 + c))
+inline double capillary_c(double volume, double rh) { return 2.0 * volume / (PI * rh); }
+
+// rupture distance D = (1 + theta/2) V^(1/3), theta in radians
+inline double rupture_distance(double volume, double theta = 0.0)
+{
+  return (1.0 + 0.5 * theta) * std::cbrt(volume);
+}
+
+// attractive bridge force magnitude at gap d (d <= 0: overlap, F0); the caller decides
+// whether the bridge is alive (formed at contact, d < D_rupt)
+inline double capillary_force(double f0, double c, double d)
+{
+  if (d <= 0.0) return f0;
+  return f0 * (1.0 - d / std::sqrt(d * d + c));
+}
+
+// potential of the bridge force, zero at rupture: U(d) = -int_d^D F ds (negative),
+// U = U(0) + F0 d inside overlap
+inline double capillary_energy(double f0, double c, double d, double drupt)
+{
+  const double prim_d = (d > 0.0) ? d - std::sqrt(d * d + c) : -std::sqrt(c);
+  const double prim_D = drupt - std::sqrt(drupt * drupt + c);
+  double u = -f0 * (prim_D - prim_d);
+  if (d < 0.0) u += f0 * d;
+  return u;
+}
+
+// work needed to pull a bridge from contact to rupture: -U(0)
+inline double capillary_work(double f0, double c, double drupt)
+{
+  return -capillary_energy(f0, c, 0.0, drupt);
+}
+
+}    // namespace GranularWet
+
+#endif

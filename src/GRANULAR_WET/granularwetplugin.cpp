@@ -1,0 +1,60 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_WET plugin registration (GPL-2.0, as LAMMPS): every style of the
+   package, nothing else. Pair styles use factory v1, fixes and computes v2.
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "pair_wet_hertz_mindlin.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+template <class T> void *pair_creator(void *lmp) { return new T(static_cast<LAMMPS *>(lmp)); }
+
+template <class T> void *style_creator(void *lmp, int narg, char **arg)
+{
+  return new T(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+
+void register_pair(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *name,
+                   const char *info, lammpsplugin_factory1 *creator)
+{
+  lammpsplugin_t p{};
+  p.version = LAMMPS_VERSION;
+  p.style = "pair";
+  p.name = name;
+  p.info = info;
+  p.author = "GRANULAR_WET developers";
+  p.creator.v1 = creator;
+  p.handle = handle;
+  (*reg)(&p, lmp);
+}
+
+[[maybe_unused]] void register_style(lammpsplugin_regfunc reg, void *lmp, void *handle,
+                                     const char *style, const char *name, const char *info,
+                                     lammpsplugin_factory2 *creator)
+{
+  lammpsplugin_t p{};
+  p.version = LAMMPS_VERSION;
+  p.style = style;
+  p.name = name;
+  p.info = info;
+  p.author = "GRANULAR_WET developers";
+  p.creator.v2 = creator;
+  p.handle = handle;
+  (*reg)(&p, lmp);
+}
+
+}    // namespace
+
+extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
+{
+  auto reg = (lammpsplugin_regfunc) regfunc;
+  register_pair(reg, lmp, handle, "wet/hertz/mindlin",
+                "Hertz-Mindlin-Coulomb contact with Maugis capillary bridges (GRANULAR_WET)",
+                &pair_creator<PairWetHertzMindlin>);
+  // fixes and computes: register_style(reg, lmp, handle, "fix", "name", "info", &style_creator<FixX>);
+}

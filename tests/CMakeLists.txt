@@ -1,0 +1,57 @@
+# Tests: unit (pure headers, no LAMMPS), lammps (GoogleTest with a LAMMPS instance and the plugin loaded),
+# mpi (the same, launched on 4 ranks), python (pytest). One `ctest` runs them all.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(GW_TEST_ENV
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1"
+  "PYTHONPATH=${CMAKE_SOURCE_DIR}/python" "GRANULAR_WET_PLUGIN=$<TARGET_FILE:granularwetplugin>"
+  "GRANULAR_WET_BUILD=${CMAKE_BINARY_DIR}" "PATH=${LAMMPS_DIR}/../../../bin:$ENV{PATH}")
+
+# ---------------- unit tests of the pure headers
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+if(UNIT_SOURCES)
+  add_executable(unit_tests ${UNIT_SOURCES})
+  target_include_directories(unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET)
+  target_link_libraries(unit_tests PRIVATE GTest::gtest GTest::gtest_main PkgConfig::FFTW3)
+  gtest_discover_tests(unit_tests TEST_PREFIX "unit." PROPERTIES ENVIRONMENT "${GW_TEST_ENV}")
+endif()
+
+# ---------------- tests with LAMMPS and the plugin: one executable per file
+function(gw_lammps_test src)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/lammps/lmp_session.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/lammps
+    ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET ${LAMMPS_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE LAMMPS::lammps MPI::MPI_CXX GTest::gtest GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    GRANULAR_WET_PLUGIN="$<TARGET_FILE:granularwetplugin>"
+    GRANULAR_WET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(${name} granularwetplugin)
+  set(${name}_TARGET ${name} PARENT_SCOPE)
+endfunction()
+
+file(GLOB LMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_*.cpp)
+foreach(src ${LMP_SOURCES})
+  gw_lammps_test(${src})
+  get_filename_component(name ${src} NAME_WE)
+  gtest_discover_tests(${name} TEST_PREFIX "lammps." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "${GW_TEST_ENV}" TIMEOUT 900)
+endforeach()
+
+# ---------------- MPI tests: whole executables on 4 ranks (they compare 1, 2, 4 ranks inside)
+file(GLOB MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
+foreach(src ${MPI_SOURCES})
+  gw_lammps_test(${src})
+  get_filename_component(name ${src} NAME_WE)
+  add_test(NAME mpi.${name}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 $<TARGET_FILE:${name}>)
+  set_tests_properties(mpi.${name} PROPERTIES ENVIRONMENT "${GW_TEST_ENV}" TIMEOUT 1200)
+endforeach()
+
+# ---------------- python (Debian's pytest through /usr/bin/python3)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python.pytest
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${GW_TEST_ENV}" TIMEOUT 1800)
+endif()

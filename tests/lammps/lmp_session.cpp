@@ -1,0 +1,91 @@
+#include "lmp_session.h"
+
+#include "exceptions.h"
+#include "input.h"
+#include "variable.h"
+
+#include <cstdlib>
+#include <gmock/gmock.h>
+
+namespace gwtest {
+
+std::string plugin_path()
+{
+  const char *env = std::getenv("GRANULAR_WET_PLUGIN");
+  return env ? env : GRANULAR_WET_PLUGIN;
+}
+
+std::string source_dir() { return GRANULAR_WET_SOURCE_DIR; }
+
+Session::Session(MPI_Comm comm, bool load_plugin)
+{
+  if (comm == MPI_COMM_NULL) return;
+  const bool verbose = std::getenv("GW_TEST_VERBOSE") != nullptr;
+  std::vector<const char *> args = {"gwtest", "-nocite"};
+  if (!verbose) {
+    args.push_back("-screen");
+    args.push_back("none");
+    args.push_back("-log");
+    args.push_back("none");
+  }
+  lmp = new LAMMPS_NS::LAMMPS((int) args.size(), (char **) args.data(), comm);
+  if (load_plugin) cmd("plugin load " + plugin_path());
+}
+
+Session::~Session() { delete lmp; }
+
+void Session::cmd(const std::string &line)
+{
+  if (lmp) lmp->input->one(line);
+}
+
+// line by line through Input::one, so that errors reach the caller as exceptions
+void Session::cmds(const std::string &block)
+{
+  size_t start = 0;
+  while (start < block.size()) {
+    size_t end = block.find('\n', start);
+    if (end == std::string::npos) end = block.size();
+    const std::string line = block.substr(start, end - start);
+    if (line.find_first_not_of(" \t") != std::string::npos) cmd(line);
+    start = end + 1;
+  }
+}
+
+double Session::eval(const std::string &expr)
+{
+  if (!lmp) return 0.0;
+  cmd("variable gwtest_eval equal " + expr);
+  return lmp->input->variable->compute_equal("v_gwtest_eval");
+}
+
+std::string error_of(Session &s, const std::string &block)
+{
+  try {
+    s.cmds(block);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+}    // namespace gwtest
+
+// MPI-aware test main: every LAMMPS test executable shares it
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleMock(&argc, argv);
+  int rank;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  // only rank 0 reports, the others still run every test
+  if (rank != 0) {
+    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int rc = RUN_ALL_TESTS();
+  int allrc = 0;
+  MPI_Allreduce(&rc, &allrc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return allrc;
+}

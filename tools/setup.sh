@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# Idempotent set-up of GRANULAR_WET on a Debian 12 machine:
+#   Debian packages -> LAMMPS from Debian's source package (cached outside the clone) -> the plugin -> build/env.sh
+# Usage: tools/setup.sh            (LAMMPS 4 Feb 2025, build dir ./build)
+#        LAMMPS_VERSION=20260704 tools/setup.sh   (LAMMPS 4 Jul 2026, build dir ./build-20260704)
+# Environment: GRANULAR_WET_CACHE (default ~/.cache/granular_wet), GRANULAR_WET_BUILD (plugin build dir),
+#              GRANULAR_WET_JOBS (parallel build jobs, default nproc).
+# Exit codes: 0 ok, 2 bad usage, 3 something the machine cannot provide (message says what).
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+export LAMMPS_VERSION=${LAMMPS_VERSION:-20250204}
+. "$ROOT/tools/lammps_versions.sh"
+
+CACHE=${GRANULAR_WET_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/granular_wet}
+LMP_HOME=$CACHE/lammps-$LAMMPS_VERSION
+if [ "$LAMMPS_VERSION" = 20250204 ]; then DEFAULT_BUILD=$ROOT/build; else DEFAULT_BUILD=$ROOT/build-$LAMMPS_VERSION; fi
+BUILD=${GRANULAR_WET_BUILD:-$DEFAULT_BUILD}
+JOBS=${GRANULAR_WET_JOBS:-$(nproc)}
+
+say() { printf '[setup] %s\n' "$*"; }
+die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit "${2:-3}"; }
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
+  die "need root (or sudo) to run: $*"; fi; }
+
+# ---------------------------------------------------------------- 1. Debian packages
+PKGS=(build-essential cmake pkg-config xz-utils ca-certificates
+      libopenmpi-dev openmpi-bin libfftw3-dev libgtest-dev libgmock-dev
+      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  say "installing Debian packages: ${missing[*]}"
+  as_root apt-get update -qq || die "apt-get update failed"
+  DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "${missing[@]}" \
+    || die "cannot install Debian packages: ${missing[*]}"
+fi
+
+# ---------------------------------------------------------------- 2. LAMMPS source tarball
+# deb-src entries for the suite that carries the wanted LAMMPS, derived from this machine's own Debian mirror.
+SRC_LIST=/etc/apt/sources.list.d/granular-wet-src.sources
+ensure_deb_src() {
+  [ -f "$SRC_LIST" ] && grep -qw "$LMP_SUITE" "$SRC_LIST" && return 0
+  local uri
+  uri=$(grep -hs -E '^\s*URIs:' /etc/apt/sources.list.d/*.sources | awk '{print $2}' | grep -v -- '-security' | grep -m1 debian || true)
+  [ -n "$uri" ] || uri=$(grep -hs -E '^\s*deb\s' /etc/apt/sources.list | awk '{print $2}' | grep -v -- '-security' | grep -m1 debian || true)
+  [ -n "$uri" ] || die "no Debian mirror found in /etc/apt/sources.list{,.d}: cannot add deb-src entries"
+  say "adding deb-src entries (trixie, sid) for $uri"
+  as_root tee "$SRC_LIST" >/dev/null <<EOF
+# Added by GRANULAR_WET tools/setup.sh: source packages only (for LAMMPS)
+Types: deb-src
+URIs: $uri
+Suites: trixie sid
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+EOF
+  as_root apt-get update -qq || die "apt-get update failed after adding $SRC_LIST"
+}
+
+fetch_tarball() {
+  local dl=$CACHE/downloads tb=$CACHE/downloads/$LMP_TARBALL
+  mkdir -p "$dl"
+  if [ -f "$tb" ] && { [ -z "$LMP_SHA256" ] || echo "$LMP_SHA256  $tb" | sha256sum -c --status; }; then
+    return 0
+  fi
+  ensure_deb_src
+  say "fetching $LMP_TARBALL (Debian $LMP_SUITE source package of lammps)"
+  # apt-get checks the hash from the Sources index; the small .dsc/.debian files may 404: only the tarball matters.
+  local ver
+  ver=$(apt-cache showsrc lammps 2>/dev/null | awk -v tb="$LMP_TARBALL" '/^Version:/{v=$2} $3==tb{print v; exit}')
+  [ -n "$ver" ] || die "no Debian source package of lammps lists $LMP_TARBALL (is $LMP_SUITE in the deb-src entries of $SRC_LIST?)"
+  (cd "$dl" && apt-get source --download-only -qq "lammps=$ver" >"$dl/apt-source.log" 2>&1) || true
+  [ -f "$tb" ] || { rm -f "$tb"; die "could not download $LMP_TARBALL from Debian $LMP_SUITE (see $dl/apt-source.log)"; }
+  if [ -n "$LMP_SHA256" ] && ! echo "$LMP_SHA256  $tb" | sha256sum -c --status; then
+    mv "$tb" "$tb.bad"; die "$LMP_TARBALL has the wrong sha256 (expected $LMP_SHA256); moved to $tb.bad"
+  fi
+}
+
+# ---------------------------------------------------------------- 3. LAMMPS build (cached)
+LMP_OPTS=(-D CMAKE_BUILD_TYPE=Release -D BUILD_MPI=on -D BUILD_OMP=off -D BUILD_SHARED_LIBS=on
+          -D LAMMPS_EXCEPTIONS=on -D PKG_PLUGIN=on -D PKG_GRANULAR=on -D PKG_EXTRA-FIX=on
+          -D WITH_JPEG=off -D WITH_PNG=off -D WITH_FFMPEG=off -D WITH_CURL=off -D FFT=FFTW3)
+stamp_of() { printf '%s\n' "$LMP_TARBALL" "${LMP_OPTS[@]}" | sha256sum | cut -c1-16; }
+
+build_lammps() {
+  local stamp; stamp=$(stamp_of)
+  if [ -f "$LMP_HOME/stamp" ] && [ "$(cat "$LMP_HOME/stamp")" = "$stamp" ] && [ -x "$LMP_HOME/install/bin/lmp" ]; then
+    say "LAMMPS $LMP_DATE cached in $LMP_HOME"
+    return 0
+  fi
+  fetch_tarball
+  say "building LAMMPS $LMP_DATE into $LMP_HOME (takes several minutes)"
+  rm -rf "$LMP_HOME"; mkdir -p "$LMP_HOME/src"
+  tar -xf "$CACHE/downloads/$LMP_TARBALL" -C "$LMP_HOME/src" --strip-components=1
+  [ -f "$LMP_HOME/src/cmake/CMakeLists.txt" ] || die "unexpected layout of $LMP_TARBALL (no cmake/CMakeLists.txt)"
+  cmake -S "$LMP_HOME/src/cmake" -B "$LMP_HOME/build" -D CMAKE_INSTALL_PREFIX="$LMP_HOME/install" "${LMP_OPTS[@]}" \
+    >"$LMP_HOME/configure.log" 2>&1 || die "LAMMPS configure failed: see $LMP_HOME/configure.log"
+  cmake --build "$LMP_HOME/build" -j "$JOBS" >"$LMP_HOME/build.log" 2>&1 || die "LAMMPS build failed: see $LMP_HOME/build.log"
+  cmake --install "$LMP_HOME/build" >"$LMP_HOME/install.log" 2>&1 || die "LAMMPS install failed: see $LMP_HOME/install.log"
+  echo "$stamp" >"$LMP_HOME/stamp"
+}
+
+# ---------------------------------------------------------------- 4. the plugin and build/env.sh
+build_plugin() {
+  say "building the plugin in $BUILD"
+  cmake -S "$ROOT" -B "$BUILD" -D CMAKE_BUILD_TYPE=Release \
+    -D LAMMPS_SOURCE_DIR="$LMP_HOME/src" -D CMAKE_PREFIX_PATH="$LMP_HOME/install" \
+    -D GRANULAR_WET_LAMMPS_DATE="$LMP_DATE" >"$BUILD.configure.log" 2>&1 \
+    || { cat "$BUILD.configure.log" >&2; die "plugin configure failed"; }
+  cmake --build "$BUILD" -j "$JOBS" 2>&1 | tail -n 200 >"$BUILD.build.log" ; [ "${PIPESTATUS[0]}" = 0 ] \
+    || { cat "$BUILD.build.log" >&2; die "plugin build failed"; }
+  cat >"$BUILD/env.sh" <<EOF
+# Source this file to use GRANULAR_WET (LAMMPS $LMP_DATE) from any folder.
+export PATH="$LMP_HOME/install/bin:\$PATH"
+export LD_LIBRARY_PATH="$LMP_HOME/install/lib:$LMP_HOME/install/lib64\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}"
+export LAMMPS_PLUGIN_PATH="$BUILD\${LAMMPS_PLUGIN_PATH:+:\$LAMMPS_PLUGIN_PATH}"
+export PYTHONPATH="$ROOT/python\${PYTHONPATH:+:\$PYTHONPATH}"
+export GRANULAR_WET_ROOT="$ROOT"
+export GRANULAR_WET_PYTHON=/usr/bin/python3
+# Open MPI refuses root without these; more ranks than cores needs oversubscription.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+EOF
+  say "ready: source $BUILD/env.sh"
+}
+
+build_lammps
+[ "${1:-}" = "--lammps-only" ] || build_plugin
