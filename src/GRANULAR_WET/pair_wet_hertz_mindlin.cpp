@@ -1,0 +1,835 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
+
+   Hertz normal contact, Mindlin tangential spring with Coulomb friction,
+   normal viscous damping, and Maugis capillary bridges that form at contact
+   and break at D_rupt. The force laws live in contact_law.h; this file is
+   the LAMMPS glue and one kernel templated on what a scene uses.
+------------------------------------------------------------------------- */
+
+#include "pair_wet_hertz_mindlin.h"
+
+#include "contact_law.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace GranularWet;
+
+static const char *const STYLE = "wet/hertz/mindlin";
+static constexpr double BIG = 1.0e300;
+
+/* ---------------------------------------------------------------------- */
+
+PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;    // granular pair forces are not pairwise central
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+  restartinfo = 1;
+  writedata = 1;
+  nondefault_history_transfer = 1;
+  beyond_contact = 0;
+
+  single_extra = NSV;
+  svector = new double[NSV];
+
+  E = nu = mu = zeta = xt = gamma = volume = theta = nullptr;
+  vratio = nullptr;
+  param = nullptr;
+  onerad = maxrad = nullptr;
+  wet = friction = damping = 0;
+  dt = 0.0;
+  dt_fraction = 0.05;
+  dt_warned = 0;
+  freeze_group_bit = 0;
+  neighprev = 0;
+  kernel = nullptr;
+
+  // placeholder so that the history fix keeps its place in the fix list; replaced in init_style()
+  history_id = "NEIGH_HISTORY_WHM" + std::to_string(instance_me);
+  fix_history = nullptr;
+  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(history_id + "_DUMMY all DUMMY"));
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairWetHertzMindlin::~PairWetHertzMindlin()
+{
+  if (copymode) return;
+  delete[] svector;
+  if (!fix_history && modify->get_fix_by_id(history_id + "_DUMMY"))
+    modify->delete_fix(history_id + "_DUMMY");
+  else if (fix_history && modify->get_fix_by_id(history_id))
+    modify->delete_fix(history_id);
+
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(E);
+    memory->destroy(nu);
+    memory->destroy(mu);
+    memory->destroy(zeta);
+    memory->destroy(xt);
+    memory->destroy(gamma);
+    memory->destroy(volume);
+    memory->destroy(theta);
+    memory->destroy(vratio);
+    memory->destroy(param);
+    delete[] onerad;
+    delete[] maxrad;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(E, n, n, "pair:E");
+  memory->create(nu, n, n, "pair:nu");
+  memory->create(mu, n, n, "pair:mu");
+  memory->create(zeta, n, n, "pair:zeta");
+  memory->create(xt, n, n, "pair:xt");
+  memory->create(gamma, n, n, "pair:gamma");
+  memory->create(volume, n, n, "pair:volume");
+  memory->create(theta, n, n, "pair:theta");
+  memory->create(vratio, n, n, "pair:vratio");
+  memory->create(param, n, n, "pair:param");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      E[i][j] = nu[i][j] = mu[i][j] = zeta[i][j] = xt[i][j] = 0.0;
+      gamma[i][j] = volume[i][j] = theta[i][j] = 0.0;
+      vratio[i][j] = 0;
+      param[i][j] = Param{};
+    }
+  onerad = new double[n];
+  maxrad = new double[n];
+}
+
+/* ----------------------------------------------------------------------
+   pair_style wet/hertz/mindlin [dt_fraction f]
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "dt_fraction") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dt_fraction", error);
+      dt_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
+        error->all(FLERR, "Pair_style {} dt_fraction must be a positive number, got {}", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown pair_style {} keyword: {} (allowed: dt_fraction)", STYLE, arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J E nu mu zeta [damp_t x] [gamma G] [volume V | vratio r] [theta deg]
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::coeff(int narg, char **arg)
+{
+  if (narg < 6)
+    error->all(FLERR, "Incorrect args for pair_coeff {}: expected I J E nu mu zeta [keywords], got {} args",
+               STYLE, narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  auto number = [&](int iarg, const char *name) {
+    const double val = utils::numeric(FLERR, arg[iarg], false, lmp);
+    if (!std::isfinite(val)) error->all(FLERR, "Pair_coeff {}: {} must be finite, got {}", STYLE, name, arg[iarg]);
+    return val;
+  };
+
+  const double E_one = number(2, "E");
+  const double nu_one = number(3, "nu");
+  const double mu_one = number(4, "mu");
+  const double zeta_one = number(5, "zeta");
+  if (E_one <= 0.0) error->all(FLERR, "Pair_coeff {}: Young's modulus E must be > 0, got {}", STYLE, E_one);
+  if (nu_one <= -1.0 || nu_one >= 0.5)
+    error->all(FLERR, "Pair_coeff {}: Poisson ratio nu must be in (-1, 0.5), got {}", STYLE, nu_one);
+  if (mu_one < 0.0) error->all(FLERR, "Pair_coeff {}: friction mu must be >= 0, got {}", STYLE, mu_one);
+  if (zeta_one < 0.0)
+    error->all(FLERR, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}", STYLE, zeta_one);
+
+  double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0;
+  int ratio_one = 0, have_vol = 0;
+  int iarg = 6;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
+    if (key == "damp_t") {
+      xt_one = number(iarg + 1, "damp_t");
+      if (xt_one < 0.0) error->all(FLERR, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
+    } else if (key == "gamma") {
+      gamma_one = number(iarg + 1, "gamma");
+      if (gamma_one < 0.0)
+        error->all(FLERR, "Pair_coeff {}: surface tension gamma must be >= 0, got {}", STYLE, gamma_one);
+    } else if (key == "volume" || key == "vratio") {
+      if (have_vol) error->all(FLERR, "Pair_coeff {}: give one of volume or vratio, not both", STYLE);
+      have_vol = 1;
+      ratio_one = (key == "vratio");
+      vol_one = number(iarg + 1, key.c_str());
+      if (vol_one <= 0.0) error->all(FLERR, "Pair_coeff {}: {} must be > 0, got {}", STYLE, key, vol_one);
+    } else if (key == "theta") {
+      theta_one = number(iarg + 1, "theta");
+      if (theta_one < 0.0 || theta_one >= 90.0)
+        error->all(FLERR, "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE, theta_one);
+    } else
+      error->all(FLERR, "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta)",
+                 STYLE, key);
+    iarg += 2;
+  }
+  if (gamma_one > 0.0 && !have_vol)
+    error->all(FLERR, "Pair_coeff {}: gamma > 0 needs the bridge volume: add volume V or vratio V/a^3", STYLE);
+  if (have_vol && gamma_one == 0.0)
+    error->all(FLERR, "Pair_coeff {}: a bridge volume was given without surface tension: add gamma G > 0", STYLE);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      E[i][j] = E_one;
+      nu[i][j] = nu_one;
+      mu[i][j] = mu_one;
+      zeta[i][j] = zeta_one;
+      xt[i][j] = xt_one;
+      gamma[i][j] = gamma_one;
+      volume[i][j] = vol_one;
+      theta[i][j] = theta_one;
+      vratio[i][j] = ratio_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair_coeff {}: no type pair selected", STYLE);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
+    error->all(FLERR, "Pair {} requires atom attributes radius, rmass, omega (use atom_style sphere)", STYLE);
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair {} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
+  for (const auto &ifix : modify->get_fix_list())
+    if (ifix->rigid_flag) error->all(FLERR, "Pair {} does not support rigid bodies (fix {})", STYLE, ifix->style);
+
+  // scene flags from the per-type and explicit coefficients (mixed values vanish when one side does)
+  wet = friction = damping = 0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j]) continue;
+      if (gamma[i][j] > 0.0) wet = 1;
+      if (mu[i][j] > 0.0) friction = 1;
+      if (zeta[i][j] > 0.0) damping = 1;
+    }
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (!setflag[i][i]) error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
+
+  // bridges live beyond contact: keep their history for any gap, and do not let a size-based
+  // list drop pairs farther apart than the skin at a rebuild (the type cutoff covers D_rupt)
+  beyond_contact = wet;
+  if (wet)
+    neighbor->add_request(this, NeighConst::REQ_HISTORY);
+  else
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+
+  dt = update->dt;
+  dt_warned = 0;
+
+  if (!fix_history) {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY {}", history_id, NHIST), 1));
+    fix_history->pair = this;
+  } else {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->get_fix_by_id(history_id));
+    if (!fix_history) error->all(FLERR, "Pair {} could not find its history fix {}", STYLE, history_id);
+  }
+
+  auto fixlist = modify->get_fix_by_style("^freeze");
+  if (fixlist.size() > 1) error->all(FLERR, "Pair {}: only one fix freeze at a time is allowed", STYLE);
+  freeze_group_bit = fixlist.empty() ? 0 : fixlist.front()->groupbit;
+
+  // largest radius per type sets the cutoffs
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++) onerad[i] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+  double rmax = 0.0;
+  for (int i = 1; i <= ntypes; i++) rmax = MAX(rmax, maxrad[i]);
+  if (rmax <= 0.0) error->all(FLERR, "Pair {} needs atoms with a positive radius before a run", STYLE);
+  for (int i = 1; i <= ntypes; i++)
+    if (maxrad[i] <= 0.0) maxrad[i] = rmax;    // types with no atoms yet: do not shrink the bins
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::set_param(int i, int j)
+{
+  double kn, kt;
+  if (setflag[i][j]) {
+    kn = 4.0 / 3.0 * effective_youngs(E[i][j], nu[i][j], E[i][j], nu[i][j]);
+    kt = 8.0 * effective_shear(E[i][j], nu[i][j], E[i][j], nu[i][j]);
+  } else {
+    // two materials: exact Hertz and Mindlin mixing; the rest geometric (arithmetic for theta)
+    kn = 4.0 / 3.0 * effective_youngs(E[i][i], nu[i][i], E[j][j], nu[j][j]);
+    kt = 8.0 * effective_shear(E[i][i], nu[i][i], E[j][j], nu[j][j]);
+    if ((gamma[i][i] > 0.0 && gamma[j][j] > 0.0) && vratio[i][i] != vratio[j][j])
+      error->all(FLERR,
+                 "Pair {}: types {} and {} give the bridge volume in different ways (volume vs vratio): "
+                 "set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+    E[i][j] = nu[i][j] = 0.0;    // not used for a mixed pair
+    mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
+    zeta[i][j] = sqrt(zeta[i][i] * zeta[j][j]);
+    xt[i][j] = sqrt(xt[i][i] * xt[j][j]);
+    gamma[i][j] = sqrt(gamma[i][i] * gamma[j][j]);
+    volume[i][j] = sqrt(volume[i][i] * volume[j][j]);
+    theta[i][j] = 0.5 * (theta[i][i] + theta[j][j]);
+    vratio[i][j] = vratio[i][i] | vratio[j][j];
+  }
+
+  Param p{};
+  p.kn = kn;
+  p.kt = kt;
+  p.mu = mu[i][j];
+  p.zeta = zeta[i][j];
+  p.xt = xt[i][j];
+  p.ratio = vratio[i][j];
+  if (gamma[i][j] > 0.0 && volume[i][j] > 0.0) {
+    const double th = theta[i][j] * PI / 180.0;
+    p.fcap = 2.0 * PI * gamma[i][j] * cos(th);
+    if (p.ratio) {
+      // V = r a_h^3 with a_h = 2 R_h: c = (16 r / pi) R_h^2, D = (1 + th/2) 2 r^(1/3) R_h
+      p.cvol = 16.0 * volume[i][j] / PI;
+      p.dvol = (1.0 + 0.5 * th) * 2.0 * cbrt(volume[i][j]);
+    } else {
+      p.cvol = 2.0 * volume[i][j] / PI;
+      p.dvol = rupture_distance(volume[i][j], th);
+    }
+  } else {
+    p.fcap = 0.0;
+    p.cvol = 1.0;
+    p.dvol = 0.0;    // no liquid: any bridge flag breaks at once
+  }
+  if (p.fcap > 0.0 && !wet && allocated && fix_history)
+    error->all(FLERR, "Pair {}: type pair {} {} became wet during a dry run (fix adapt?): give gamma > 0 "
+               "before the run so that bridges are tracked", STYLE, i, j);
+  param[i][j] = param[j][i] = p;
+}
+
+// largest rupture distance of a type pair (largest grains: R_h grows with both radii)
+double PairWetHertzMindlin::max_rupture(int i, int j) const
+{
+  const Param &p = param[i][j];
+  if (!p.ratio) return p.dvol;
+  const double rh = 2.0 * maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
+  return p.dvol * rh;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairWetHertzMindlin::init_one(int i, int j)
+{
+  set_param(i, j);
+  if (i != j) {
+    E[j][i] = E[i][j];
+    nu[j][i] = nu[i][j];
+    mu[j][i] = mu[i][j];
+    zeta[j][i] = zeta[i][j];
+    xt[j][i] = xt[i][j];
+    gamma[j][i] = gamma[i][j];
+    volume[j][i] = volume[i][j];
+    theta[j][i] = theta[i][j];
+    vratio[j][i] = vratio[i][j];
+  }
+  double cut = maxrad[i] + maxrad[j];
+  if (wet) cut += max_rupture(i, j);
+  return cut;
+}
+
+/* ---------------------------------------------------------------------- */
+
+static inline void bridge_geometry(const PairWetHertzMindlin::Param &p, double rh, double &c, double &drupt)
+{
+  if (p.ratio) {
+    c = p.cvol * rh * rh;
+    drupt = p.dvol * rh;
+  } else {
+    c = p.cvol / rh;
+    drupt = p.dvol;
+  }
+}
+
+void PairWetHertzMindlin::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // one kernel per scene: no per-contact branch or call for what the scene does not use
+  static constexpr Kernel table[32] = {
+#define GW_K(w, f, d, e, n) &PairWetHertzMindlin::eval<w, f, d, e, n>
+#define GW_K4(w, f, d) GW_K(w, f, d, 0, 0), GW_K(w, f, d, 0, 1), GW_K(w, f, d, 1, 0), GW_K(w, f, d, 1, 1)
+      GW_K4(0, 0, 0), GW_K4(0, 0, 1), GW_K4(0, 1, 0), GW_K4(0, 1, 1),
+      GW_K4(1, 0, 0), GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1)
+#undef GW_K4
+#undef GW_K
+  };
+  const int index = (wet << 4) | (friction << 3) | (damping << 2) | ((evflag ? 1 : 0) << 1) |
+      (force->newton_pair ? 1 : 0);
+  (this->*table[index])();
+
+  if (update->setupflag && !dt_warned) check_timestep();
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetHertzMindlin::eval()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const bool history_update = update->setupflag == 0;
+  const int fbit = freeze_group_bit;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthist = fix_history->firstvalue;
+
+  double evdwl = 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double radi = radius[i];
+    const Param *prow = param[type[i]];
+    int *touch = firsttouch[i];
+    double *allhist = firsthist[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      const Param &p = prow[type[j]];
+
+      if (rsq >= radsum * radsum) {
+        if (!touch[jj]) continue;
+        double *hist = &allhist[NHIST * jj];
+        // the tangential spring is gone once the grains separate
+        hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+        if (WET) {
+          const double r = sqrt(rsq);
+          const double d = r - radsum;
+          const double rh = 2.0 * radi * radj / radsum;
+          double c, drupt;
+          bridge_geometry(p, rh, c, drupt);
+          if (d < drupt) {
+            const double f0 = p.fcap * rh;
+            const double fpair = -capillary_force(f0, c, d) / r;
+            f[i][0] += delx * fpair;
+            f[i][1] += dely * fpair;
+            f[i][2] += delz * fpair;
+            if (NEWTON || j < nlocal) {
+              f[j][0] -= delx * fpair;
+              f[j][1] -= dely * fpair;
+              f[j][2] -= delz * fpair;
+            }
+            if (EVFLAG) {
+              if (eflag_either) evdwl = capillary_energy(f0, c, d, drupt);
+              ev_tally(i, j, nlocal, NEWTON, evdwl, 0.0, fpair, delx, dely, delz);
+            }
+            continue;
+          }
+        }
+        touch[jj] = 0;    // bridge ruptured (or dry pair separated)
+        continue;
+      }
+
+      // in contact (a bridge forms, or stays, at contact)
+      touch[jj] = 1;
+      double *hist = &allhist[NHIST * jj];
+      const double r = sqrt(rsq);
+      const double rinv = 1.0 / r;
+      const double h = radsum - r;
+      const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
+      const double rstar = radi * radj / radsum;
+      const double a_c = sqrt(rstar * h);
+      const double fel = hertz_force(p.kn, a_c, h);
+
+      const double vr0 = v[i][0] - v[j][0];
+      const double vr1 = v[i][1] - v[j][1];
+      const double vr2 = v[i][2] - v[j][2];
+      const double vnnr = vr0 * nx + vr1 * ny + vr2 * nz;
+
+      double fn = fel, cdamp = 0.0;
+      if (DAMP) {
+        double mi = rmass[i], mj = rmass[j];
+        double meff = mi * mj / (mi + mj);
+        if (fbit) {
+          if (mask[i] & fbit) meff = mj;
+          if (mask[j] & fbit) meff = mi;
+        }
+        cdamp = damping_coefficient(p.zeta, meff, hertz_stiffness(p.kn, a_c));
+        fn = normal_contact_force(fel, cdamp, vnnr);
+      }
+      double fntot = fn;
+      double f0 = 0.0;
+      if (WET) {
+        f0 = p.fcap * 2.0 * rstar;
+        fntot -= f0;
+      }
+
+      double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
+      double ktu = 0.0;
+      if (FRICTION) {
+        const double vt[3] = {vr0 - vnnr * nx, vr1 - vnnr * ny, vr2 - vnnr * nz};
+        const double wr0 = radi * omega[i][0] + radj * omega[j][0];
+        const double wr1 = radi * omega[i][1] + radj * omega[j][1];
+        const double wr2 = radi * omega[i][2] + radj * omega[j][2];
+        const double vtr[3] = {vt[0] - (wr1 * nz - wr2 * ny), vt[1] - (wr2 * nx - wr0 * nz),
+                               vt[2] - (wr0 * ny - wr1 * nx)};
+        const double n3[3] = {nx, ny, nz};
+        const double kt_eff = p.kt * a_c;
+        const double fcrit = p.mu * fn;
+        mindlin_rescale_displacement(hist, a_c, hist[3]);
+        if (history_update) {
+          rotate_into_plane(hist, n3, kt_eff, fcrit);
+          hist[0] += vtr[0] * dt;
+          hist[1] += vtr[1] * dt;
+          hist[2] += vtr[2] * dt;
+          hist[3] = a_c;
+        }
+        const TangentialResult t = coulomb_tangential(hist, vtr, kt_eff, p.xt * cdamp, fcrit);
+        fx += t.f[0];
+        fy += t.f[1];
+        fz += t.f[2];
+        // torque -(n x Ft) about each centre, lever arm to the contact plane
+        const double tx = -(ny * t.f[2] - nz * t.f[1]);
+        const double ty = -(nz * t.f[0] - nx * t.f[2]);
+        const double tz = -(nx * t.f[1] - ny * t.f[0]);
+        const double li = radi - 0.5 * h, lj = radj - 0.5 * h;
+        torque[i][0] += tx * li;
+        torque[i][1] += ty * li;
+        torque[i][2] += tz * li;
+        if (NEWTON || j < nlocal) {
+          torque[j][0] += tx * lj;
+          torque[j][1] += ty * lj;
+          torque[j][2] += tz * lj;
+        }
+        if (EVFLAG) ktu = kt_eff;
+      }
+
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      if (NEWTON || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+      }
+
+      if (EVFLAG) {
+        if (eflag_either) {
+          evdwl = hertz_energy(p.kn, a_c, h);
+          if (FRICTION) evdwl += mindlin_energy(ktu, hist);
+          if (WET) {
+            double c, drupt;
+            bridge_geometry(p, 2.0 * rstar, c, drupt);
+            evdwl += capillary_energy(f0, c, -h, drupt);
+          }
+        }
+        ev_tally_xyz(i, j, nlocal, NEWTON, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   once per run, in setup: compare dt with the shortest contact time sqrt(m_eff / K_N)
+   of the contacts present (their overlaps reflect the current load)
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_timestep()
+{
+  double tmin = BIG;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double r = sqrt(dx * dx + dy * dy + dz * dz);
+      const double radsum = radius[i] + radius[j];
+      if (r >= radsum) continue;
+      const double rstar = radius[i] * radius[j] / radsum;
+      const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - r)));
+      const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      tmin = MIN(tmin, sqrt(meff / kN));
+    }
+  }
+  double tall;
+  MPI_Allreduce(&tmin, &tall, 1, MPI_DOUBLE, MPI_MIN, world);
+  dt_warned = 1;
+  if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
+                   "of the current contacts: use dt <= {:.6g}",
+                   STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
+                                   double /*factor_lj*/, double &fforce)
+{
+  for (int m = 0; m < NSV; m++) svector[m] = 0.0;
+  fforce = 0.0;
+  const Param &p = param[itype][jtype];
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double radsum = radi + radj;
+  const double r = sqrt(rsq);
+  const double rstar = radi * radj / radsum;
+  const double rh = 2.0 * rstar;
+  double c, drupt;
+  bridge_geometry(p, rh, c, drupt);
+  svector[SV_GAP] = r - radsum;
+  svector[SV_F0] = p.fcap * rh;
+
+  // this pair's history: in i's list, or in j's list with the tangential sign flipped
+  double hist[NHIST] = {0.0, 0.0, 0.0, 0.0};
+  int flag = 0;
+  if (fix_history && list) {
+    auto lookup = [&](int a, int b, double sign) {
+      const int jnum = list->numneigh[a];
+      const int *jlist = list->firstneigh[a];
+      for (int jj = 0; jj < jnum; jj++) {
+        neighprev = (neighprev + 1 < jnum) ? neighprev + 1 : 0;
+        if ((jlist[neighprev] & NEIGHMASK) == b) {
+          const double *hv = &fix_history->firstvalue[a][NHIST * neighprev];
+          for (int k = 0; k < 3; k++) hist[k] = sign * hv[k];
+          hist[3] = hv[3];
+          flag = fix_history->firstflag[a][neighprev];
+          return true;
+        }
+      }
+      return false;
+    };
+    if (!lookup(i, j, 1.0) && j < atom->nlocal) lookup(j, i, -1.0);
+  }
+
+  const double dx = atom->x[i][0] - atom->x[j][0];
+  const double dy = atom->x[i][1] - atom->x[j][1];
+  const double dz = atom->x[i][2] - atom->x[j][2];
+  const double nx = dx / r, ny = dy / r, nz = dz / r;
+
+  if (r >= radsum) {
+    if (wet && flag && r - radsum < drupt && p.fcap > 0.0) {
+      svector[SV_BRIDGE] = 1.0;
+      svector[SV_FCAP] = capillary_force(p.fcap * rh, c, r - radsum);
+      fforce = -svector[SV_FCAP] / r;
+      return capillary_energy(p.fcap * rh, c, r - radsum, drupt);
+    }
+    return 0.0;
+  }
+
+  const double h = radsum - r;
+  const double a_c = sqrt(rstar * h);
+  const double fel = hertz_force(p.kn, a_c, h);
+  double **v = atom->v;
+  double **omega = atom->omega;
+  const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+  const double vnnr = vr[0] * nx + vr[1] * ny + vr[2] * nz;
+  double meff = atom->rmass[i] * atom->rmass[j] / (atom->rmass[i] + atom->rmass[j]);
+  if (freeze_group_bit) {
+    if (atom->mask[i] & freeze_group_bit) meff = atom->rmass[j];
+    if (atom->mask[j] & freeze_group_bit) meff = atom->rmass[i];
+  }
+  const double cdamp = damping_coefficient(p.zeta, meff, hertz_stiffness(p.kn, a_c));
+  const double fn = normal_contact_force(fel, cdamp, vnnr);
+  svector[SV_CONTACT] = 1.0;
+  svector[SV_FN] = fn;
+  if (p.fcap > 0.0) {
+    svector[SV_BRIDGE] = 1.0;
+    svector[SV_FCAP] = p.fcap * rh;
+  }
+
+  const double wr[3] = {radi * omega[i][0] + radj * omega[j][0], radi * omega[i][1] + radj * omega[j][1],
+                        radi * omega[i][2] + radj * omega[j][2]};
+  const double vtr[3] = {vr[0] - vnnr * nx - (wr[1] * nz - wr[2] * ny),
+                         vr[1] - vnnr * ny - (wr[2] * nx - wr[0] * nz),
+                         vr[2] - vnnr * nz - (wr[0] * ny - wr[1] * nx)};
+  mindlin_rescale_displacement(hist, a_c, hist[3]);
+  const double kt_eff = p.kt * a_c;
+  TangentialResult t{{0.0, 0.0, 0.0}, false};
+  if (p.mu > 0.0) t = coulomb_tangential(hist, vtr, kt_eff, p.xt * cdamp, p.mu * fn);
+  svector[SV_FTX] = t.f[0];
+  svector[SV_FTY] = t.f[1];
+  svector[SV_FTZ] = t.f[2];
+  svector[SV_FT] = sqrt(t.f[0] * t.f[0] + t.f[1] * t.f[1] + t.f[2] * t.f[2]);
+  fforce = (fn - svector[SV_FCAP]) / r;
+
+  double eng = hertz_energy(p.kn, a_c, h) + mindlin_energy(kt_eff, hist);
+  if (p.fcap > 0.0) eng += capillary_energy(p.fcap * rh, c, -h, drupt);
+  return eng;
+}
+
+/* ----------------------------------------------------------------------
+   history seen from j: tangential displacement flips, contact radius does not
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::transfer_history(double *source, double *target, int, int)
+{
+  target[0] = -source[0];
+  target[1] = -source[1];
+  target[2] = -source[2];
+  target[3] = source[3];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairWetHertzMindlin::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "mu") == 0) return (void *) mu;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma;
+  if (strcmp(str, "volume") == 0) return (void *) volume;
+  if (strcmp(str, "theta") == 0) return (void *) theta;
+  if (strcmp(str, "zeta") == 0) return (void *) zeta;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        const double vals[8] = {E[i][j],     nu[i][j],     mu[i][j],     zeta[i][j],
+                                xt[i][j],    gamma[i][j],  volume[i][j], theta[i][j]};
+        fwrite(vals, sizeof(double), 8, fp);
+        fwrite(&vratio[i][j], sizeof(int), 1, fp);
+      }
+    }
+}
+
+void PairWetHertzMindlin::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      double vals[8];
+      if (me == 0) {
+        utils::sfread(FLERR, vals, sizeof(double), 8, fp, nullptr, error);
+        utils::sfread(FLERR, &vratio[i][j], sizeof(int), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(vals, 8, MPI_DOUBLE, 0, world);
+      MPI_Bcast(&vratio[i][j], 1, MPI_INT, 0, world);
+      E[i][j] = vals[0];
+      nu[i][j] = vals[1];
+      mu[i][j] = vals[2];
+      zeta[i][j] = vals[3];
+      xt[i][j] = vals[4];
+      gamma[i][j] = vals[5];
+      volume[i][j] = vals[6];
+      theta[i][j] = vals[7];
+    }
+}
+
+void PairWetHertzMindlin::write_restart_settings(FILE *fp) { fwrite(&dt_fraction, sizeof(double), 1, fp); }
+
+void PairWetHertzMindlin::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double xt, double gamma,
+                             double volume, double theta, int ratio)
+{
+  fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g} damp_t {:.17g}", E, nu, mu, zeta, xt);
+  if (gamma > 0.0)
+    fmt::print(fp, " gamma {:.17g} {} {:.17g} theta {:.17g}", gamma, ratio ? "vratio" : "volume", volume, theta);
+  fputc('\n', fp);
+}
+
+void PairWetHertzMindlin::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fmt::print(fp, "{}", i);
+    write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], xt[i][i], gamma[i][i], volume[i][i],
+                     theta[i][i], vratio[i][i]);
+  }
+}
+
+void PairWetHertzMindlin::write_data_all(FILE *fp)
+{
+  // only explicit pairs can be written faithfully; mixed pairs are left to mixing on read
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (i != j && E[i][j] == 0.0) continue;
+      fmt::print(fp, "{} {}", i, j);
+      write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j], volume[i][j],
+                       theta[i][j], vratio[i][j]);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairWetHertzMindlin::memory_usage()
+{
+  const double n = atom->ntypes + 1;
+  return n * n * (9.0 * sizeof(double) + 2.0 * sizeof(int) + sizeof(Param));
+}

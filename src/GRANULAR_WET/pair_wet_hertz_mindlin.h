@@ -1,0 +1,88 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_WET_HERTZ_MINDLIN_H
+#define LMP_PAIR_WET_HERTZ_MINDLIN_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class FixDummy;
+class FixNeighHistory;
+
+class PairWetHertzMindlin : public Pair {
+ public:
+  PairWetHertzMindlin(class LAMMPS *);
+  ~PairWetHertzMindlin() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void transfer_history(double *, double *, int, int) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // per-contact history: tangential displacement (3), contact radius of the last step
+  static constexpr int NHIST = 4;
+
+  // single() extras (svector), see doc/pair_wet_hertz_mindlin.rst
+  enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0, NSV };
+
+  // derived per type-pair parameters used in the kernel
+  struct Param {
+    double kn;       // (4/3) E*
+    double kt;       // 8 G*
+    double mu;       // Coulomb friction coefficient
+    double zeta;     // normal damping, fraction of critical
+    double xt;       // tangential damping, ratio to the normal one
+    double fcap;     // 2 pi Gamma cos(theta): F0 = fcap R_h
+    double cvol;     // c = 2V/(pi R_h): cvol/R_h (absolute V) or cvol R_h^2 (V/a_h^3 ratio)
+    double dvol;     // D_rupt: dvol (absolute V) or dvol R_h (ratio)
+    int ratio;       // 1: V given as V/a_h^3 with a_h = 2 R_h
+  };
+
+ protected:
+  // input coefficients per type pair (as given or mixed)
+  double **E, **nu, **mu, **zeta, **xt, **gamma, **volume, **theta;
+  int **vratio;
+  Param **param;
+
+  int wet;             // any type pair with a bridge
+  int friction;        // any type pair with mu > 0
+  int damping;         // any type pair with zeta > 0
+  double dt;
+  double dt_fraction;  // warn when dt exceeds this fraction of the contact time
+  int dt_warned;
+  int freeze_group_bit;
+  double *onerad, *maxrad;    // per type: largest radius, local and global
+
+  FixDummy *fix_dummy;
+  FixNeighHistory *fix_history;
+  std::string history_id;
+  int neighprev;
+
+  using Kernel = void (PairWetHertzMindlin::*)();
+  Kernel kernel;
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
+  void select_kernel();
+  void check_timestep();
+
+  void allocate();
+  void set_param(int, int);
+  double max_rupture(int, int) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

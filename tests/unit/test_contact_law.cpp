@@ -1,0 +1,179 @@
+// Unit tests of contact_law.h against analytic results (no LAMMPS).
+#include "contact_law.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace GranularWet;
+
+namespace {
+
+// equal grains of diameter a = 1: R_h = 0.5, V = 1e-3 a^3
+constexpr double A = 1.0, RH = 0.5, V = 1e-3, GAMMA = 1.0;
+
+double f_over_f0(double d)
+{
+  const double f0 = capillary_f0(GAMMA, RH);
+  return capillary_force(f0, capillary_c(V, RH), d) / f0;
+}
+
+}    // namespace
+
+TEST(Capillary, F0IsPiGammaA) { EXPECT_NEAR(capillary_f0(GAMMA, RH), PI * GAMMA * A, 1e-14); }
+
+TEST(Capillary, MatchesReferenceTable)
+{
+  // REFERENCE.md section 1 (from the paper's eq. 5)
+  EXPECT_NEAR(f_over_f0(1e-4), 0.9972, 5e-5);
+  EXPECT_NEAR(f_over_f0(1e-3), 0.9720, 5e-5);
+  EXPECT_NEAR(f_over_f0(1e-2), 0.7301, 5e-5);
+  EXPECT_NEAR(f_over_f0(0.05), 0.1860, 5e-5);
+  EXPECT_NEAR(f_over_f0(0.1), 0.0582, 5e-5);
+}
+
+TEST(Capillary, PaperFormEquivalent)
+{
+  // eq. 5 as printed: pi Gamma a [1 - 1/sqrt(1 + 4V/(pi a d^2))]
+  for (double d : {1e-6, 1e-3, 0.02, 0.07}) {
+    const double paper = PI * GAMMA * A * (1.0 - 1.0 / std::sqrt(1.0 + 4.0 * V / (PI * A * d * d)));
+    EXPECT_NEAR(capillary_force(capillary_f0(GAMMA, RH), capillary_c(V, RH), d), paper, 1e-12);
+  }
+}
+
+TEST(Capillary, ConstantInsideOverlapAndFiniteAtContact)
+{
+  const double f0 = capillary_f0(GAMMA, RH), c = capillary_c(V, RH);
+  EXPECT_DOUBLE_EQ(capillary_force(f0, c, 0.0), f0);
+  EXPECT_DOUBLE_EQ(capillary_force(f0, c, -0.01), f0);
+  EXPECT_TRUE(std::isfinite(capillary_force(f0, c, 1e-300)));
+  EXPECT_NEAR(capillary_force(f0, c, 1e-300), f0, 1e-12);
+}
+
+TEST(Capillary, SlopeAtContact)
+{
+  const double f0 = capillary_f0(GAMMA, RH), c = capillary_c(V, RH);
+  const double eps = 1e-7;
+  const double slope = (capillary_force(f0, c, eps) - f0) / eps / f0;    // per F0 per a
+  EXPECT_NEAR(slope, -28.0, 0.1);
+}
+
+TEST(Capillary, RuptureDistance)
+{
+  EXPECT_NEAR(rupture_distance(V), 0.1, 1e-14);
+  // with a contact angle: (1 + theta/2) V^(1/3)
+  EXPECT_NEAR(rupture_distance(V, 0.2), 0.11, 1e-14);
+}
+
+TEST(Capillary, WorkToRupture)
+{
+  const double f0 = capillary_f0(GAMMA, RH), c = capillary_c(V, RH), D = rupture_distance(V);
+  EXPECT_NEAR(capillary_work(f0, c, D) / (f0 * A), 0.0295, 5e-5);
+  // against a direct quadrature of the force
+  const int n = 200000;
+  double sum = 0.0;
+  for (int k = 0; k < n; k++) sum += capillary_force(f0, c, (k + 0.5) * D / n) * D / n;
+  EXPECT_NEAR(capillary_work(f0, c, D), sum, 1e-9);
+}
+
+TEST(Capillary, EnergyIsPotentialOfForce)
+{
+  const double f0 = capillary_f0(GAMMA, RH), c = capillary_c(V, RH), D = rupture_distance(V);
+  EXPECT_NEAR(capillary_energy(f0, c, D, D), 0.0, 1e-15);
+  for (double d : {-0.01, -1e-4, 1e-4, 0.01, 0.05, 0.09}) {
+    const double e = 1e-7;
+    // attractive force: F = +dU/dd
+    const double dUdd = (capillary_energy(f0, c, d + e, D) - capillary_energy(f0, c, d - e, D)) / (2 * e);
+    EXPECT_NEAR(dUdd, capillary_force(f0, c, d), 1e-6) << "d = " << d;
+  }
+}
+
+TEST(Hertz, EqualGrainsRouxForm)
+{
+  // F_N = (E~ sqrt(a)/3) h^(3/2) with E~ = E/(1-nu^2), equal grains of diameter a
+  const double E = 1e6, nu = 0.3, a = 1.0, R = 0.5;
+  const double kn = 4.0 / 3.0 * effective_youngs(E, nu, E, nu);
+  const double rstar = R * R / (2 * R);
+  for (double h : {1e-5, 1e-3, 1e-2}) {
+    const double expect = E / (1 - nu * nu) * std::sqrt(a) / 3.0 * std::pow(h, 1.5);
+    EXPECT_NEAR(hertz_force(kn, std::sqrt(rstar * h), h), expect, 1e-12 * expect);
+  }
+}
+
+TEST(Hertz, StiffnessAndEnergyAreDerivatives)
+{
+  const double kn = 1e5, rstar = 0.25, h = 2e-3, e = 1e-8;
+  auto F = [&](double hh) { return hertz_force(kn, std::sqrt(rstar * hh), hh); };
+  auto U = [&](double hh) { return hertz_energy(kn, std::sqrt(rstar * hh), hh); };
+  EXPECT_NEAR((F(h + e) - F(h - e)) / (2 * e), hertz_stiffness(kn, std::sqrt(rstar * h)), 1e-5);
+  EXPECT_NEAR((U(h + e) - U(h - e)) / (2 * e), F(h), 1e-9);
+  EXPECT_NEAR(hertz_overlap(kn, rstar, F(h)), h, 1e-15);
+}
+
+TEST(Hertz, ContactTimeScale)
+{
+  // REFERENCE.md: sqrt(m*/K_N) under F = sigma22 a^2 is 0.6 kappa^(-1/2) tau0, kappa = (E~/sigma22)^(2/3)
+  const double a = 1.0, rho = 1.0, sigma = 1.0, Et = 1e6;    // kappa = 1e4
+  const double nu = 0.0, E = Et * (1 - nu * nu);
+  const double kn = 4.0 / 3.0 * effective_youngs(E, nu, E, nu);
+  const double m = rho * PI * a * a * a / 6.0;
+  const double t = hertz_contact_time(kn, a / 4.0, m / 2.0, sigma * a * a);
+  const double kappa = std::pow(Et / sigma, 2.0 / 3.0);
+  EXPECT_NEAR(t / (std::pow(kappa, -0.5) * a * std::sqrt(rho / sigma)), 0.6026, 1e-3);
+}
+
+TEST(Mindlin, StiffnessRatio)
+{
+  // K_T / K_N = 2(1-nu)/(2-nu) for equal grains
+  const double E = 7e10, nu = 0.22;
+  const double ratio = 8.0 * effective_shear(E, nu, E, nu) / (2.0 * effective_youngs(E, nu, E, nu));
+  EXPECT_NEAR(ratio, 2 * (1 - nu) / (2 - nu), 1e-14);
+}
+
+TEST(Damping, NeverTensile)
+{
+  EXPECT_DOUBLE_EQ(normal_contact_force(1.0, 10.0, 1.0), 0.0);    // fast separation
+  EXPECT_DOUBLE_EQ(normal_contact_force(1.0, 10.0, -0.1), 2.0);   // approach adds
+  EXPECT_NEAR(damping_coefficient(1.0, 2.0, 8.0), 8.0, 1e-15);    // critical: 2 sqrt(mk)
+}
+
+TEST(Mindlin, LoadingThenSliding)
+{
+  // constant tangential velocity: elastic F = -kt u until |F| = mu Fn, then capped
+  const double kt = 100.0, fcrit = 0.505, vt[3] = {1.0, 0.0, 0.0}, n[3] = {0, 0, 1}, dt = 1e-4;
+  double u[3] = {0, 0, 0};
+  for (int step = 1; step <= 100; step++) {
+    rotate_into_plane(u, n, kt, fcrit);
+    for (int k = 0; k < 3; k++) u[k] += vt[k] * dt;
+    const TangentialResult r = coulomb_tangential(u, vt, kt, 0.0, fcrit);
+    const double elastic = kt * step * dt;
+    EXPECT_NEAR(r.f[0], -std::min(elastic, fcrit), 1e-12) << step;
+    EXPECT_EQ(r.sliding, elastic > fcrit + 1e-12) << step;
+  }
+  // reversal: unloading is elastic from the cone, slope kt, until -fcrit
+  const double vback[3] = {-1.0, 0.0, 0.0};
+  for (int step = 1; step <= 100; step++) {
+    for (int k = 0; k < 3; k++) u[k] += vback[k] * dt;
+    const TangentialResult r = coulomb_tangential(u, vback, kt, 0.0, fcrit);
+    EXPECT_NEAR(r.f[0], std::min(-fcrit + kt * step * dt, fcrit), 1e-12) << step;
+  }
+}
+
+TEST(Mindlin, RescaleOnUnloadingOnly)
+{
+  double u[3] = {1.0, 2.0, 0.0};
+  mindlin_rescale_displacement(u, 0.5, 0.25);    // loading: unchanged
+  EXPECT_DOUBLE_EQ(u[0], 1.0);
+  mindlin_rescale_displacement(u, 0.25, 0.5);    // unloading: halved
+  EXPECT_DOUBLE_EQ(u[0], 0.5);
+  EXPECT_DOUBLE_EQ(u[1], 1.0);
+}
+
+TEST(Mindlin, RotationKeepsLength)
+{
+  double u[3] = {1.0, 0.0, 1.0};
+  const double n[3] = {0.0, 0.0, 1.0};
+  rotate_into_plane(u, n, 1.0, 1.0);
+  EXPECT_NEAR(u[2], 0.0, 1e-15);
+  EXPECT_NEAR(std::sqrt(u[0] * u[0] + u[1] * u[1]), std::sqrt(2.0), 1e-15);
+}
