@@ -1,0 +1,210 @@
+// Unit tests of flow_stats.h: block transform, tau_int, plateau and transient detection.
+#include "flow_stats.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace GranularWet::FlowStats;
+
+namespace {
+
+// AR(1) with unit variance: x_t = phi x_{t-1} + sqrt(1 - phi^2) e_t, started in its stationary law,
+// so tau_int = (1 + phi)/(1 - phi) and var(mean) -> tau_int / n
+std::vector<double> ar1(std::size_t n, double phi, unsigned seed, double mu = 0.0)
+{
+  std::mt19937_64 gen(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> x(n);
+  double v = g(gen);
+  const double s = std::sqrt(1.0 - phi * phi);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = mu + v;
+    v = phi * v + s * g(gen);
+  }
+  return x;
+}
+
+double tau_ar1(double phi) { return (1.0 + phi) / (1.0 - phi); }
+
+}    // namespace
+
+TEST(FlowStats, BlockLevelsByHand)
+{
+  const double x[] = {1.0, 2.0, 3.0, 4.0, 10.0};    // the odd last sample is dropped at level 1
+  const auto L = block_levels(x, 5);
+  ASSERT_EQ(L.size(), 2u);    // 5 -> 2 -> 1 block: only levels with two or more blocks
+  // level 0: mean 4, c0 = (9+4+1+0+36)/5 = 10, var_mean = 10/4
+  EXPECT_EQ(L[0].nblocks, 5u);
+  EXPECT_NEAR(L[0].var_mean, 2.5, 1e-14);
+  EXPECT_NEAR(L[0].error_error, std::sqrt(2.5) / std::sqrt(8.0), 1e-14);
+  // level 1: {1.5, 3.5}, c0 = 1, var_mean = 1/1
+  EXPECT_EQ(L[1].block_size, 2u);
+  EXPECT_EQ(L[1].nblocks, 2u);
+  EXPECT_NEAR(L[1].var_mean, 1.0, 1e-14);
+  EXPECT_NEAR(L[1].var_mean_error, std::sqrt(2.0), 1e-14);
+}
+
+TEST(FlowStats, AutocorrelationMatchesDirectSum)
+{
+  const auto x = ar1(300, 0.7, 11);
+  const auto rho = autocorrelation(x.data(), x.size());
+  const double m = mean(x.data(), x.size());
+  double c0 = 0.0;
+  for (double v : x) c0 += (v - m) * (v - m);
+  for (std::size_t t : {0u, 1u, 2u, 5u, 17u, 150u, 299u}) {
+    double ct = 0.0;
+    for (std::size_t i = 0; i + t < x.size(); ++i) ct += (x[i] - m) * (x[i + t] - m);
+    EXPECT_NEAR(rho[t], ct / c0, 1e-12) << "lag " << t;
+  }
+}
+
+TEST(FlowStats, WhiteNoise)
+{
+  const std::size_t n = 1 << 16;
+  const auto x = ar1(n, 0.0, 3);
+  const Estimate e = estimate(x.data(), n);
+  EXPECT_TRUE(e.plateau);
+  EXPECT_TRUE(e.tau_converged);
+  EXPECT_NEAR(e.tau, 1.0, 3.0 * e.tau_error + 1e-3);
+  EXPECT_NEAR(e.error, 1.0 / std::sqrt(double(n)), 0.1 / std::sqrt(double(n)));
+  EXPECT_NEAR(e.mean, 0.0, 4.0 * e.error);
+}
+
+class AR1 : public ::testing::TestWithParam<double> {};
+
+TEST_P(AR1, TauAndBlockErrorMatchTheory)
+{
+  const double phi = GetParam();
+  const std::size_t n = 1 << 18;
+  const double tau = tau_ar1(phi);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const auto x = ar1(n, phi, seed, 2.0);
+    const Estimate e = estimate(x.data(), n);
+    EXPECT_TRUE(e.tau_converged);
+    EXPECT_NEAR(e.tau, tau, 3.0 * e.tau_error) << "phi " << phi << " seed " << seed;
+    EXPECT_LT(e.tau_error, 0.15 * tau);
+    // the plateau of the block transform is the same error bar as sqrt(tau / n)
+    const double exact = std::sqrt(tau / double(n));
+    EXPECT_TRUE(e.plateau) << "phi " << phi;
+    EXPECT_NEAR(e.error, exact, 3.0 * e.error_error + 0.05 * exact) << "phi " << phi;
+    EXPECT_NEAR(e.error_tau, exact, 0.1 * exact);
+    EXPECT_NEAR(e.mean, 2.0, 4.0 * exact);
+    EXPECT_NEAR(e.rel_error, e.error / 2.0, 0.1 * e.rel_error);
+    // block size chosen well beyond the correlation time
+    EXPECT_GT(double(e.block_size), tau);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FlowStats, AR1, ::testing::Values(0.5, 0.9, 0.98));
+
+TEST(FlowStats, BlockVarianceRisesToPlateau)
+{
+  const std::size_t n = 1 << 17;
+  const double phi = 0.95;
+  const auto x = ar1(n, phi, 5);
+  const BlockResult b = block_transform(x.data(), n);
+  ASSERT_TRUE(b.plateau);
+  // level 0 underestimates by tau_int; the estimate then rises to the plateau
+  EXPECT_NEAR(b.levels[0].var_mean * tau_ar1(phi), b.error * b.error, 0.2 * b.error * b.error);
+  EXPECT_LT(b.levels[0].error, b.levels[3].error);
+  EXPECT_LT(b.levels[3].error, b.levels[6].error);
+}
+
+TEST(FlowStats, NoPlateauWhenTooShortOrNotStationary)
+{
+  // random walk: the variance of block means grows with the block size, never levels off
+  std::mt19937_64 gen(7);
+  std::normal_distribution<double> g;
+  std::vector<double> walk(1 << 14);
+  double s = 0.0;
+  for (auto &v : walk) v = (s += g(gen));
+  EXPECT_FALSE(block_transform(walk.data(), walk.size()).plateau);
+
+  // linear drift plus noise
+  std::vector<double> drift(1 << 14);
+  for (std::size_t i = 0; i < drift.size(); ++i) drift[i] = 1e-3 * double(i) + g(gen);
+  EXPECT_FALSE(block_transform(drift.data(), drift.size()).plateau);
+
+  // stationary, but far too short for its correlation time (tau_int = 1999)
+  const auto slow = ar1(1 << 12, 0.999, 9);
+  const Estimate e = estimate(slow.data(), slow.size());
+  EXPECT_FALSE(e.plateau);
+  EXPECT_GT(e.error, 0.0);    // a lower bound is still reported
+  EXPECT_FALSE(e.tau_converged && e.tau > 1500.0 && e.tau < 2500.0);
+
+  // the same process, long enough, has its plateau
+  const auto fast = ar1(1 << 16, 0.9, 9);
+  EXPECT_TRUE(block_transform(fast.data(), fast.size()).plateau);
+}
+
+TEST(FlowStats, ConstantAndTinySeries)
+{
+  const std::vector<double> c(100, 3.5);
+  const Estimate e = estimate(c.data(), c.size());
+  EXPECT_EQ(e.mean, 3.5);
+  EXPECT_EQ(e.error, 0.0);
+  EXPECT_EQ(e.rel_error, 0.0);
+  EXPECT_TRUE(e.plateau);
+  EXPECT_EQ(e.tau, 1.0);
+  EXPECT_FALSE(std::isnan(e.error_tau));
+
+  const double one = 2.0;
+  const Estimate e1 = estimate(&one, 1);
+  EXPECT_EQ(e1.mean, 2.0);
+  EXPECT_FALSE(e1.plateau);
+  EXPECT_EQ(estimate(nullptr, 0).n, 0u);
+
+  EXPECT_EQ(relative_error(0.0, 0.0), 0.0);
+  EXPECT_EQ(relative_error(1.0, 0.0), HUGE_REL);
+  EXPECT_DOUBLE_EQ(relative_error(0.1, -2.0), 0.05);
+}
+
+TEST(FlowStats, TransientDetected)
+{
+  const std::size_t n = 40000;
+  const double T = 800.0;    // relaxation time of the transient, samples
+  auto x = ar1(n, 0.8, 21, 1.0);
+  for (std::size_t i = 0; i < n; ++i) x[i] += 5.0 * std::exp(-double(i) / T);
+
+  const TransientResult tr = detect_transient(x.data(), n);
+  EXPECT_GT(tr.t0, std::size_t(2 * T));
+  EXPECT_LT(tr.t0, n / 2);
+  const Estimate steady = estimate(x.data() + tr.t0, n - tr.t0);
+  EXPECT_NEAR(steady.mean, 1.0, 3.0 * steady.error);
+  EXPECT_NEAR(steady.tau, tau_ar1(0.8), 3.0 * steady.tau_error);
+  // without the cut the mean is biased well beyond that error bar
+  EXPECT_GT(std::fabs(mean(x.data(), n) - 1.0), 5.0 * steady.error);
+
+  // a stationary series keeps most of its samples
+  const auto y = ar1(n, 0.8, 22);
+  EXPECT_LT(detect_transient(y.data(), n).t0, n / 4);
+}
+
+TEST(FlowStats, AccumulatorMatchesOffline)
+{
+  const std::size_t n = 5000;
+  const auto a = ar1(n, 0.6, 31, 1.0);
+  const auto b = ar1(n, 0.3, 32, -4.0);
+  Accumulator acc(2);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v[2] = {a[i], b[i]};
+    acc.add(v);
+  }
+  EXPECT_EQ(acc.size(), n);
+  acc.set_cut(1000);
+  const Estimate e = acc.estimate(1);
+  const Estimate ref = estimate(b.data() + 1000, n - 1000);
+  EXPECT_EQ(e.n, n - 1000);
+  EXPECT_DOUBLE_EQ(e.mean, ref.mean);
+  EXPECT_DOUBLE_EQ(e.error, ref.error);
+  EXPECT_DOUBLE_EQ(e.tau, ref.tau);
+  // detect picks the later of the two quantities' cuts
+  const std::size_t t0 = acc.detect();
+  EXPECT_EQ(t0, std::max(detect_transient(a.data(), n).t0, detect_transient(b.data(), n).t0));
+  acc.set_cut(10 * n);
+  EXPECT_EQ(acc.cut(), n);
+  EXPECT_EQ(acc.estimate(0).n, 0u);
+}
