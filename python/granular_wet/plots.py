@@ -1,0 +1,140 @@
+# GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
+"""PNG plots (matplotlib, Agg backend): flow curves, time series, velocity profile, error vs cost."""
+import os
+
+import numpy as np
+
+from . import paperdata
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")  # no display on compute nodes / CI
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _save(fig, path):
+    # Write next to the target then rename, as for the tables: a killed run leaves no half PNG.
+    path = os.fspath(path)
+    root, ext = os.path.splitext(path)
+    tmp = "%s.tmp%d%s" % (root, os.getpid(), ext or ".png")
+    fig.savefig(tmp, dpi=120)
+    os.replace(tmp, path)
+    fig.clf()
+    _plt().close(fig)
+    return path
+
+
+def _groups(rows):
+    by = {}
+    for r in rows:
+        if r.get("I") is None or r.get("Pstar") is None:
+            continue
+        by.setdefault(float(r["Pstar"]), []).append(r)
+    return {p: sorted(v, key=lambda r: float(r["I"])) for p, v in sorted(by.items())}
+
+
+def _col(rows, name):
+    return np.array([np.nan if r.get(name) is None else float(r[name]) for r in rows])
+
+
+def plot_flow_curves(rows, path, paper=True, title=None):
+    """mu*(I) and Phi(I), one series per P*, error bars from the table, the paper's points."""
+    plt = _plt()
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    groups = _groups(rows)
+    colors = {}
+    for k, (p, rs) in enumerate(groups.items()):
+        I = _col(rs, "I")
+        line = ax1.errorbar(I, _col(rs, "mu"), yerr=_col(rs, "mu_err"), marker="o", capsize=3,
+                            label="P* = %g" % p)
+        colors[p] = line[0].get_color()
+        ax2.errorbar(I, _col(rs, "phi"), yerr=_col(rs, "phi_err"), marker="o", capsize=3,
+                     color=colors[p], label="P* = %g" % p)
+    if paper:
+        ax1.axhline(paperdata.DRY_MU_QUASISTATIC, color="gray", ls=":", label="dry, quasistatic (paper)")
+        for pt in paperdata.WET_POINTS:
+            c = colors.get(pt["Pstar"], "k")
+            m = "s" if pt["kind"] == "simulation" else "^"
+            lab = "paper %s P* = %g" % (pt["kind"][:3], pt["Pstar"])
+            ax1.plot(pt["I"], pt["mu"], m, mfc="none", color=c, ms=9, label=lab)
+            ax2.plot(pt["I"], pt["phi"], m, mfc="none", color=c, ms=9, label=lab)
+    for ax, lab in ((ax1, r"$\mu^*$"), (ax2, r"$\Phi$")):
+        ax.set_xscale("log")
+        ax.set_xlabel("I")
+        ax.set_ylabel(lab)
+        ax.grid(True, which="both", alpha=0.3)
+    ax1.legend(fontsize=7)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_time_series(strain, series, path, title=None):
+    """Paper fig. 5: stresses (top) and solid fraction (bottom) against strain.
+
+    series: dict label -> array, e.g. {"sigma11": ..., "sigma22": ..., "sigma12": ..., "Phi": ...};
+    entries whose label starts with "phi" (any case) go to the lower panel."""
+    plt = _plt()
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for lab, y in series.items():
+        ax = ax2 if lab.lower().startswith("phi") else ax1
+        ax.plot(strain, y, lw=0.8, label=lab)
+    ax1.set_ylabel("stress")
+    ax2.set_ylabel(r"$\Phi$")
+    ax2.set_xlabel(r"strain $\gamma$")
+    for ax in (ax1, ax2):
+        if ax.lines:
+            ax.legend(fontsize=8)
+        ax.grid(True, alpha=0.3)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_velocity_profile(y, vx, path, err=None, fit=True, title=None):
+    """Paper fig. 4: v_x against y, with the linear fit expected for homogeneous shear."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.errorbar(vx, y, xerr=err, fmt="o", capsize=2, label="chunk average")
+    if fit and len(y) >= 2:
+        k, b = np.polyfit(y, vx, 1)
+        ys = np.linspace(np.min(y), np.max(y), 50)
+        ax.plot(k * ys + b, ys, "-", label="linear fit, slope %.3g" % k)
+    ax.set_xlabel(r"$v_x$")
+    ax.set_ylabel("y")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_error_vs_cost(cost, error, path, plateau=None, xlabel="CPU time (s)", title=None):
+    """Error bar of mu* against the cost of the run; the cost^(-1/2) line through the last point
+    shows whether the error already decreases as for independent samples."""
+    plt = _plt()
+    cost = np.asarray(cost, dtype=float)
+    error = np.asarray(error, dtype=float)
+    fig, ax = plt.subplots(figsize=(5, 4))
+    if plateau is None:
+        ax.loglog(cost, error, "o-", label="block-transform error")
+    else:
+        plateau = np.asarray(plateau, dtype=bool)
+        ax.loglog(cost, error, "-", color="gray")
+        ax.loglog(cost[plateau], error[plateau], "o", label="plateau found")
+        ax.loglog(cost[~plateau], error[~plateau], "x", label="no plateau (lower bound)")
+    if cost.size:
+        ax.loglog(cost, error[-1] * np.sqrt(cost[-1] / cost), ":", label=r"$\propto$ cost$^{-1/2}$")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(r"error of $\mu^*$")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, path)

@@ -1,0 +1,190 @@
+# GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
+"""Error bars of time averages of correlated series.
+
+- block_transform: Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989), with a plateau test.
+- tau_int: integrated autocorrelation time (FFT autocorrelation, Sokal's automatic window).
+- detect_steady_state: start of the stationary part (maximises the number of effective samples,
+  the criterion of Chodera, J. Chem. Theory Comput. 12, 1799 (2016), re-implemented in numpy).
+- summarize: all of the above for one series.
+
+Convention: tau_int = 1 + 2 sum_{t>=1} rho(t), so that var(mean) = var(x) tau_int / n and
+n_eff = n / tau_int (an AR(1) series x_t = phi x_{t-1} + noise has tau_int = (1+phi)/(1-phi)).
+"""
+from dataclasses import dataclass, field, asdict
+
+import numpy as np
+
+
+@dataclass
+class BlockLevel:
+    block_size: int      # samples per block (2**level)
+    n_blocks: int        # n' at this level
+    var_mean: float      # c0/(n'-1): estimate of the variance of the mean
+    var_mean_err: float  # its error: c0/(n'-1) sqrt(2/(n'-1))
+
+    @property
+    def error(self):
+        """Standard error of the mean from this level."""
+        return float(np.sqrt(self.var_mean))
+
+    @property
+    def error_err(self):
+        """Error of that standard error: sqrt(var) / sqrt(2(n'-1))."""
+        return float(np.sqrt(self.var_mean) / np.sqrt(2.0 * (self.n_blocks - 1)))
+
+
+@dataclass
+class BlockResult:
+    mean: float
+    error: float             # standard error of the mean (at the plateau, see plateau)
+    error_err: float
+    plateau: bool            # False: no plateau, run too short or not stationary
+    plateau_level: int       # index in levels, -1 without plateau
+    levels: list = field(default_factory=list)
+
+
+def block_levels(x, min_blocks=2):
+    """All levels of pairwise averaging down to min_blocks blocks (an odd last sample is dropped)."""
+    x = np.asarray(x, dtype=float)
+    levels = []
+    size = 1
+    while x.size >= max(min_blocks, 2):
+        n = x.size
+        c0 = np.mean((x - x.mean()) ** 2)
+        v = c0 / (n - 1)
+        levels.append(BlockLevel(size, n, float(v), float(v * np.sqrt(2.0 / (n - 1)))))
+        m = n // 2
+        x = 0.5 * (x[0:2 * m:2] + x[1:2 * m:2])
+        size *= 2
+    return levels
+
+
+def block_transform(x, min_blocks=32, z=3.0, min_following=2):
+    """Flyvbjerg-Petersen block transform with a plateau test.
+
+    Plateau criterion: among the levels with at least min_blocks blocks (fewer blocks give error
+    estimates too noisy to judge), the plateau starts at the first level k that has at least
+    min_following later such levels (a plateau must be seen, not assumed from the last level) and
+    whose estimate v_k agrees with every one of them: |v_j - v_k| <= z v_k sqrt(r_j^2 + r_k^2),
+    r = sqrt(2/(n'-1)) the relative error of an estimate. The error bars are scaled by v_k, the
+    hypothesised plateau value, and not by each level's own estimate: a low fluctuation of a
+    level with few blocks would otherwise carry a too small error bar and spoil a true plateau.
+    z = 3 because each candidate is compared with several levels. The error returned is
+    sqrt(v_k). Without a plateau the estimate still rises at the last usable levels (too short
+    or drifting run): plateau=False and the error returned is the largest estimate over the
+    usable levels, a lower bound.
+    """
+    x = np.asarray(x, dtype=float)
+    if x.size < 2:
+        raise ValueError("need at least 2 samples")
+    levels = block_levels(x)
+    usable = [k for k, lv in enumerate(levels) if lv.n_blocks >= min_blocks]
+    plateau_level = -1
+    for i, k in enumerate(usable):
+        later = usable[i + 1:]
+        if len(later) < min_following:
+            break
+        vk, rk = levels[k].var_mean, np.sqrt(2.0 / (levels[k].n_blocks - 1))
+        if all(abs(levels[j].var_mean - vk) <= z * vk * np.hypot(np.sqrt(2.0 / (levels[j].n_blocks - 1)), rk)
+               for j in later):
+            plateau_level = k
+            break
+    if plateau_level >= 0:
+        lv = levels[plateau_level]
+        return BlockResult(float(x.mean()), lv.error, lv.error_err, True, plateau_level, levels)
+    pool = usable if usable else list(range(len(levels)))
+    k = max(pool, key=lambda j: levels[j].var_mean)
+    return BlockResult(float(x.mean()), levels[k].error, levels[k].error_err, False, -1, levels)
+
+
+def autocorrelation(x):
+    """Normalised autocorrelation rho(t), t = 0..n-1, by FFT (zero padded: no wrap-around)."""
+    x = np.asarray(x, dtype=float)
+    n = x.size
+    d = x - x.mean()
+    nfft = 1 << (2 * n - 1).bit_length()
+    f = np.fft.rfft(d, nfft)
+    acf = np.fft.irfft(f * np.conj(f), nfft)[:n]
+    if acf[0] <= 0:
+        return np.ones(n) if n else acf  # constant series
+    return acf / acf[0]
+
+
+def tau_int(x, c=5.0, return_window=False):
+    """Integrated autocorrelation time with Sokal's automatic window.
+
+    tau(M) = 1 + 2 sum_{t=1}^{M} rho(t); the window is the smallest M with M >= c tau(M)
+    (c ~ 5 keeps the truncation bias small for a nearly exponential decay while the noise of the
+    sum, ~ sqrt(2(2M+1)/n) tau, stays moderate). If no such M < n exists the series is too short
+    for an estimate and the last tau(M) is returned (an underestimate).
+    """
+    rho = autocorrelation(x)
+    if rho.size < 2:
+        return (1.0, 0) if return_window else 1.0
+    taus = 2.0 * np.cumsum(rho) - 1.0  # tau(M) for M = 0..n-1
+    m = np.arange(rho.size)
+    ok = np.nonzero(m >= c * taus)[0]
+    w = int(ok[0]) if ok.size else rho.size - 1
+    t = float(max(taus[w], 1e-12))  # anti-correlated series can give tau < 1; keep it positive
+    return (t, w) if return_window else t
+
+
+def detect_steady_state(x, n_candidates=100, max_fraction=0.75, c=5.0):
+    """Start index t0 of the stationary part of x.
+
+    Scans candidate starts t0 in [0, max_fraction n) and returns the one maximising the number of
+    effective samples (n - t0) / tau_int(x[t0:]): a transient inflates the variance and tau of
+    the tail that contains it, so cutting it off pays until the gain is eaten by the lost
+    samples. Returns (t0, tau_int of x[t0:], n_eff).
+    """
+    x = np.asarray(x, dtype=float)
+    n = x.size
+    if n < 8:
+        return 0, 1.0, float(n)
+    cands = np.unique(np.linspace(0, int(max_fraction * n), min(n_candidates, n)).astype(int))
+    best = (0, 1.0, -1.0)
+    for t0 in cands:
+        y = x[t0:]
+        if np.ptp(y) == 0:
+            return int(t0), 1.0, float(y.size)
+        t = tau_int(y, c=c)
+        neff = y.size / t
+        if neff > best[2]:
+            best = (int(t0), t, neff)
+    return best
+
+
+@dataclass
+class SeriesStats:
+    mean: float
+    error: float          # block-transform error (plateau value, or lower bound if no plateau)
+    tau_int: float
+    n_eff: float
+    plateau: bool
+    start: int            # first sample used (transient discarded before it)
+    n: int                # samples used
+    error_tau: float      # error from tau_int: std sqrt(tau_int / n), a cross-check
+
+    def as_dict(self, prefix=""):
+        return {prefix + k: v for k, v in asdict(self).items()}
+
+
+def summarize(x, discard_transient=True, start=None, min_blocks=32):
+    """mean, error, tau_int, n_eff and plateau flag of a series.
+
+    The transient is removed by detect_steady_state unless start is given (or
+    discard_transient=False). The error is the Flyvbjerg-Petersen plateau value.
+    """
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    if x.size < 2:
+        raise ValueError("series too short (%d finite samples)" % x.size)
+    if start is None:
+        start = detect_steady_state(x)[0] if discard_transient else 0
+    y = x[start:]
+    b = block_transform(y, min_blocks=min_blocks)
+    t, _ = tau_int(y, return_window=True)
+    sd = float(np.std(y, ddof=1)) if y.size > 1 else 0.0
+    return SeriesStats(mean=float(y.mean()), error=b.error, tau_int=t, n_eff=float(y.size / t),
+                       plateau=b.plateau, start=int(start), n=int(y.size),
+                       error_tau=sd * float(np.sqrt(t / y.size)))
