@@ -119,7 +119,7 @@ def tau_int(x, c=5.0, return_window=False):
     for an estimate and the last tau(M) is returned (an underestimate).
     """
     rho = autocorrelation(x)
-    if rho.size < 2:
+    if rho.size < 2 or np.ptp(x) == 0:
         return (1.0, 0) if return_window else 1.0
     taus = 2.0 * np.cumsum(rho) - 1.0  # tau(M) for M = 0..n-1
     m = np.arange(rho.size)
@@ -182,6 +182,8 @@ def summarize(x, discard_transient=True, start=None, min_blocks=32):
     if start is None:
         start = detect_steady_state(x)[0] if discard_transient else 0
     y = x[start:]
+    if np.ptp(y) == 0:  # constant (e.g. a fixed box dimension): exact, and rounding must not fake noise
+        return SeriesStats(float(y[0]), 0.0, 1.0, float(y.size), True, int(start), int(y.size), 0.0)
     b = block_transform(y, min_blocks=min_blocks)
     t, _ = tau_int(y, return_window=True)
     sd = float(np.std(y, ddof=1)) if y.size > 1 else 0.0

@@ -46,7 +46,9 @@ def make_tag(point):
     if "tag" in point:
         tag = str(point["tag"])
     else:
-        tag = "I%s_P%s" % (_num_str(point["I"]), _num_str(point["Pstar"]))
+        # %.12g: the same number always gives the same tag (2 and 2.0 -> "2"), so a resumed sweep
+        # recognises its points whatever the spelling in the grid file
+        tag = "I%.12g_P%.12g" % (float(point["I"]), float(point["Pstar"]))
     return re.sub(r"[^A-Za-z0-9._+-]", "_", tag)
 
 

@@ -1,0 +1,109 @@
+# GRANULAR_WET (GPL-2.0): readers of real LAMMPS output (tests/python/data, see README.md there).
+import os
+
+import numpy as np
+import pytest
+
+from granular_wet import logs
+
+DATA = os.path.join(os.path.dirname(__file__), "data")
+
+
+def test_two_runs_with_warning():
+    runs = logs.read_log(os.path.join(DATA, "log.two_runs"))
+    assert len(runs) == 2
+    r0, r1 = runs
+    assert r0.columns == ["Step", "Atoms", "KinEng", "Pxy", "Pyy", "v_mu"]
+    assert r1.columns == ["Step", "Time", "Atoms", "KinEng", "Pyy", "Press"]
+    assert not r0.partial and not r1.partial
+    # run 400 steps, thermo 50 -> 9 rows; the WARNING line between steps 150 and 200 is not a row
+    assert list(r0["Step"]) == list(range(0, 401, 50))
+    assert len(r0.warnings) == 1 and "Lost atoms" in r0.warnings[0]
+    assert r0["Atoms"][3] == 120 and r0["Atoms"][4] == 118
+    assert r0["v_mu"][1] == pytest.approx(0.34200716)
+    # mu = -pxy/pyy, computed by LAMMPS, agrees with the columns read
+    np.testing.assert_allclose(r0["v_mu"], -r0["Pxy"] / r0["Pyy"], rtol=1e-6)
+    assert list(r1["Step"]) == list(range(400, 701, 50))
+    np.testing.assert_allclose(r1["Time"], r1["Step"] * 2e-6)
+    assert r0.nsteps == 400 and r1.nsteps == 300 and r0.natoms == 118 and r0.nprocs == 1
+    assert r0.loop_time == pytest.approx(0.00200203)
+
+
+def test_partial_last_run_is_kept_and_flagged():
+    runs = logs.read_log(os.path.join(DATA, "log.partial"))
+    assert len(runs) == 2
+    assert not runs[0].partial
+    assert runs[1].partial and runs[1].loop_time is None
+    # rows 400..600 are complete; the row of step 650 was cut mid-line and is dropped
+    assert list(runs[1]["Step"]) == [400, 450, 500, 550, 600]
+    assert runs[1]["Press"][-1] == pytest.approx(0.86043945)
+
+
+def test_concat_runs_drops_repeated_step():
+    runs = logs.read_log(os.path.join(DATA, "log.two_runs"))
+    t = logs.concat_runs(runs)
+    assert sorted(t) == ["Atoms", "KinEng", "Pyy", "Step"]  # columns common to both runs
+    assert list(t["Step"]) == list(range(0, 701, 50))
+
+
+def test_generic_thermo_text():
+    # hand-written: default thermo style, a run killed after an ERROR, a fix print line inside
+    text = (
+        "LAMMPS (4 Feb 2025)\n"
+        "Per MPI rank memory allocation (min/avg/max) = 3 | 3 | 3 Mbytes\n"
+        "   Step          Temp          E_pair         E_mol          TotEng         Press     \n"
+        "         0   1.44          -6.7733681      0             -4.6218056     -5.0244179    \n"
+        "step 50 written by fix print\n"
+        "        50   nan           -6.7           0             -4.6            -nan\n"
+        "Loop time of 0.1 on 4 procs for 50 steps with 4000 atoms\n"
+        "Per MPI rank memory allocation (min/avg/max) = 3 | 3 | 3 Mbytes\n"
+        "   Step          Temp     \n"
+        "        50   1.0\n"
+        "ERROR: Lost atoms: original 4000 current 3999 (src/thermo.cpp:488)\n"
+    )
+    runs = logs.parse_log(text)
+    assert [len(r) for r in runs] == [2, 1]
+    assert not runs[0].partial and runs[1].partial
+    assert np.isnan(runs[0]["Temp"][1]) and np.isnan(runs[0]["Press"][1])
+    assert runs[0].nprocs == 4 and runs[0].natoms == 4000
+
+
+def test_ave_time_scalar():
+    f = logs.read_ave_file(os.path.join(DATA, "ave_time.dat"))
+    assert not f.is_blocks
+    assert f.columns == ["TimeStep", "c_thermo_temp", "c_thermo_press[2]", "c_thermo_press[4]"]
+    assert list(f["TimeStep"]) == list(range(50, 701, 50))
+    assert f["c_thermo_press[2]"][0] == pytest.approx(0.265207)
+
+
+def test_ave_time_vector():
+    f = logs.read_ave_file(os.path.join(DATA, "ave_vector.dat"))
+    assert f.is_blocks
+    assert f.block_columns == ["TimeStep", "Number-of-rows"] and f.columns == ["Row", "c_thermo_press"]
+    assert list(f.blocks["TimeStep"]) == list(range(100, 701, 100))
+    p = f["c_thermo_press"]
+    assert p.shape == (7, 6)
+    assert list(f["Row"][0]) == [1, 2, 3, 4, 5, 6]
+    assert p[0, 1] == pytest.approx(0.24936)  # pyy at step 100, also in ave_time.dat
+    s = logs.read_ave_file(os.path.join(DATA, "ave_time.dat"))
+    np.testing.assert_allclose(p[:, 1], s["c_thermo_press[2]"][1::2], rtol=1e-5)
+
+
+def test_ave_chunk_profile():
+    f = logs.read_ave_file(os.path.join(DATA, "vprofile.chunk"))
+    assert f.columns == ["Chunk", "Coord1", "Ncount", "vx"]
+    assert f["vx"].shape[1] == 4
+    y, vx, err = logs.read_ave_chunk_profile(os.path.join(DATA, "vprofile.chunk"), "vx")
+    np.testing.assert_allclose(y, [0.0005, 0.0015, 0.0025, 0.0035])
+    # the input ramps v_x from 0 to 0.2 m/s across y: the profile increases with y
+    assert np.all(np.diff(vx) > 0)
+    assert np.all(err > 0)
+
+
+def test_ave_file_cut_mid_block(tmp_path):
+    src = open(os.path.join(DATA, "ave_vector.dat")).read()
+    cut = src[: src.index("700 6") + 12]  # header of the last block and part of its rows
+    p = tmp_path / "cut.dat"
+    p.write_text(cut)
+    f = logs.read_ave_file(str(p))
+    assert f["c_thermo_press"].shape == (6, 6)

@@ -1,0 +1,140 @@
+# GRANULAR_WET (GPL-2.0): the sweep runner, killed mid-grid, resumes and runs every point exactly once.
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from granular_wet import sweep
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+FAKE_LMP = "%s %s" % (PYTHON, os.path.join(HERE, "fake_lmp.py"))
+FAKE_MPIRUN = "%s %s" % (PYTHON, os.path.join(HERE, "fake_mpirun.py"))
+GRID = {"I": [0.001, 0.01], "Pstar": [2, 3], "columns": {"mu": "v_mu", "phi": "v_phi"}}
+TAGS = ["I0.001_P2", "I0.01_P2", "I0.001_P3", "I0.01_P3"]
+
+
+def prepare(tmp_path, sleep):
+    (tmp_path / "grid.json").write_text(json.dumps(GRID))
+    (tmp_path / "template.in").write_text("# the fake lmp only checks that it exists\n")
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.path.join(os.path.dirname(os.path.dirname(HERE)), "python")
+    env["FAKE_LMP_COUNTER"] = str(tmp_path / "counter.txt")
+    env["FAKE_LMP_SLEEP"] = str(sleep)
+    env.pop("FAKE_LMP_FAIL", None)
+    return env
+
+
+def command(tmp_path, np_=2):
+    return [PYTHON, "-m", "granular_wet.sweep", "--grid", str(tmp_path / "grid.json"),
+            "--input", str(tmp_path / "template.in"), "--np", str(np_), "--out", str(tmp_path / "out"),
+            "--lmp", FAKE_LMP, "--mpirun", FAKE_MPIRUN, "--progress-interval", "0.5"]
+
+
+def counter(tmp_path):
+    p = tmp_path / "counter.txt"
+    return [l.split()[0] for l in p.read_text().splitlines()] if p.exists() else []
+
+
+def wait_mid_second_point(tmp_path, proc, timeout=60):
+    """Wait until the first point finished and the second is inside its run (its log half
+    written, the fake lmp sleeping): killing now interrupts a point, not a result write."""
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        assert proc.poll() is None, "sweep ended before it could be killed"
+        if len(counter(tmp_path)) == 1:
+            log = tmp_path / "out" / TAGS[1] / "log.lammps"
+            if log.exists() and "Step" in log.read_text():
+                return
+        time.sleep(0.02)
+    raise AssertionError("timeout waiting for the second point")
+
+
+def check_complete(tmp_path):
+    runs = counter(tmp_path)
+    assert sorted(runs) == sorted(TAGS), runs  # every point exactly once
+    with open(tmp_path / "out" / "flowcurve.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert sorted(r["tag"] for r in rows) == sorted(TAGS)
+    for r in rows:
+        # the fake lmp's stationary mu is 0.25 + 0.1/P* + 0.5 I (noise 0.01 after a transient)
+        expect = 0.25 + 0.1 / float(r["Pstar"]) + 0.5 * float(r["I"])
+        assert abs(float(r["mu"]) - expect) < 5 * float(r["mu_err"]) + 1e-3
+        assert float(r["mu_err"]) > 0 and r["mu_plateau"] == "1"
+    assert (tmp_path / "out" / "flowcurve.png").stat().st_size > 1000
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_killed_sweep_resumes(tmp_path, sig):
+    env = prepare(tmp_path, sleep=1.5)
+    # SIGKILL cannot be forwarded: kill the whole process group as a batch system or a
+    # terminal does; SIGTERM goes to the runner alone, which must stop its child itself.
+    proc = subprocess.Popen(command(tmp_path), env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            start_new_session=True)
+    wait_mid_second_point(tmp_path, proc)
+    if sig == signal.SIGKILL:
+        os.killpg(proc.pid, sig)
+    else:
+        proc.send_signal(sig)
+    out = proc.communicate(timeout=60)[0].decode()
+    assert proc.returncode in (-sig, 128 + sig), out
+    time.sleep(2.0)  # an orphaned fake lmp would finish (and count itself) within this time
+    assert counter(tmp_path) == [TAGS[0]]
+    assert (tmp_path / "out" / TAGS[0] / "result.json").exists()
+    assert not (tmp_path / "out" / TAGS[1] / "result.json").exists()
+    assert not list((tmp_path / "out").glob("**/*.tmp"))
+    env["FAKE_LMP_SLEEP"] = "0.05"
+    r = subprocess.run(command(tmp_path), env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=120)
+    text = r.stdout.decode()
+    assert r.returncode == 0, text
+    assert "4 points, 1 already done, 3 to run" in text
+    check_complete(tmp_path)
+    # a third invocation has nothing left to do
+    r = subprocess.run(command(tmp_path), env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=120)
+    assert r.returncode == 0 and "4 already done, 0 to run" in r.stdout.decode()
+    check_complete(tmp_path)
+
+
+def test_failed_point_is_recorded_and_retried(tmp_path):
+    env = prepare(tmp_path, sleep=0.05)
+    env["FAKE_LMP_FAIL"] = TAGS[2]
+    r = subprocess.run(command(tmp_path, np_=0), env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=120)
+    text = r.stdout.decode()
+    assert r.returncode == 1, text
+    assert "FAILED %s" % TAGS[2] in text
+    out = tmp_path / "out"
+    assert not (out / TAGS[2] / "result.json").exists()
+    assert json.loads((out / TAGS[2] / "failed.json").read_text())["returncode"] == 1
+    assert list(json.loads((out / "failures.json").read_text())) == [TAGS[2]]
+    assert sorted(counter(tmp_path)) == sorted(set(TAGS) - {TAGS[2]})
+    with open(out / "flowcurve.csv") as f:
+        assert len(list(csv.DictReader(f))) == 3
+    env.pop("FAKE_LMP_FAIL")
+    r = subprocess.run(command(tmp_path, np_=0), env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=120)
+    assert r.returncode == 0, r.stdout.decode()
+    assert not (out / TAGS[2] / "failed.json").exists()
+    assert json.loads((out / "failures.json").read_text()) == {}
+    check_complete(tmp_path)
+
+
+def test_command_line_and_grid(tmp_path):
+    g = tmp_path / "g.json"
+    g.write_text(json.dumps({"points": [{"I": 1e-3, "Pstar": 2, "seed": 5}, {"I": 0.01, "Pstar": 0.5}],
+                             "vars": {"kappa": 10000}, "columns": {"mu": "v_mu"}}))
+    points, opts = sweep.load_grid(str(g))
+    assert [p["tag"] for p in points] == ["I0.001_P2", "I0.01_P0.5"]
+    cmd = sweep.build_command(points[0], opts, "/x/in.shear", "lmp -sf opt", "mpirun", 4)
+    assert cmd[:7] == ["mpirun", "-np", "4", "lmp", "-sf", "opt", "-in"]
+    s = " ".join(cmd)
+    assert "-var I 0.001 -var Pstar 2 -var tag I0.001_P2 -var kappa 10000 -var seed 5" in s
+    assert sweep.build_command(points[1], opts, "in", "lmp", "mpirun", 0)[0] == "lmp"
+    g.write_text(json.dumps({"points": [{"I": 1e-3, "Pstar": 2}, {"I": 0.001, "Pstar": 2.0}]}))
+    with pytest.raises(ValueError, match="duplicate"):
+        sweep.load_grid(str(g))
