@@ -1,10 +1,14 @@
 #include "lmp_session.h"
 
 #include "exceptions.h"
+#include "force.h"
 #include "input.h"
+#include "lammpsplugin.h"
+#include "modify.h"
 #include "variable.h"
 
 #include <cstdlib>
+#include <dlfcn.h>
 #include <gmock/gmock.h>
 
 namespace gwtest {
@@ -16,6 +20,29 @@ std::string plugin_path()
 }
 
 std::string source_dir() { return GRANULAR_WET_SOURCE_DIR; }
+
+// LAMMPS keeps one process-wide list of loaded plugins and ignores a second `plugin load`, so a
+// second LAMMPS instance alive at the same time gets the styles registered here directly
+static void register_here(lammpsplugin_t *p, void *ptr)
+{
+  auto *lmp = static_cast<LAMMPS_NS::LAMMPS *>(ptr);
+  const std::string style = p->style;
+  if (style == "pair")
+    (*lmp->force->pair_map)[p->name] = (LAMMPS_NS::Force::PairCreator) p->creator.v1;
+  else if (style == "fix")
+    (*lmp->modify->fix_map)[p->name] = (LAMMPS_NS::Modify::FixCreator) p->creator.v2;
+  else if (style == "compute")
+    (*lmp->modify->compute_map)[p->name] = (LAMMPS_NS::Modify::ComputeCreator) p->creator.v2;
+}
+
+static void register_directly(LAMMPS_NS::LAMMPS *lmp)
+{
+  void *dso = dlopen(plugin_path().c_str(), RTLD_NOW | RTLD_GLOBAL);    // kept open for the process
+  if (!dso) throw std::runtime_error(std::string("cannot dlopen the plugin: ") + dlerror());
+  auto init = (lammpsplugin_initfunc) dlsym(dso, "lammpsplugin_init");
+  if (!init) throw std::runtime_error("plugin has no lammpsplugin_init");
+  (*init)(lmp, dso, (void *) &register_here);
+}
 
 Session::Session(MPI_Comm comm, bool load_plugin)
 {
@@ -29,7 +56,10 @@ Session::Session(MPI_Comm comm, bool load_plugin)
     args.push_back("none");
   }
   lmp = new LAMMPS_NS::LAMMPS((int) args.size(), (char **) args.data(), comm);
-  if (load_plugin) cmd("plugin load " + plugin_path());
+  if (load_plugin) {
+    cmd("plugin load " + plugin_path());
+    if (lmp->force->pair_map->count("wet/hertz/mindlin") == 0) register_directly(lmp);
+  }
 }
 
 Session::~Session() { delete lmp; }

@@ -1,0 +1,62 @@
+// Input blocks shared by the LAMMPS tests: small scenes built from nothing, in LJ units.
+#ifndef GRANULAR_WET_TEST_SCENES_H
+#define GRANULAR_WET_TEST_SCENES_H
+
+#include <string>
+
+#include "fmt/format.h"
+
+namespace gwtest {
+
+// two grains of diameter 1 on the x axis, grain 1 at the origin, grain 2 at x = sep
+inline std::string two_grains(double sep)
+{
+  return fmt::format(R"(units lj
+atom_style sphere
+atom_modify map array sort 0 0
+boundary p p p
+comm_modify vel yes
+region box block -4 4 -4 4 -4 4
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0 0
+set atom * diameter 1.0 density 1.0
+timestep 1e-5
+)", sep);
+}
+
+// a dense polydisperse (d in [0.95, 1.05]) fcc packing in a triclinic periodic box,
+// nx*ny*nz*4 grains, overlaps of a few percent, random velocities, ready to be sheared
+// by `fix deform ... xy erate ... remap v`
+inline std::string dense_box(int nx, int ny, int nz, int seed = 4128)
+{
+  return fmt::format(R"(units lj
+atom_style sphere
+atom_modify map array sort 0 0
+boundary p p p
+comm_modify vel yes
+lattice fcc 1.39
+region box prism 0 {} 0 {} 0 {} 0 0 0 units lattice
+create_box 1 box
+create_atoms 1 box
+variable d atom 0.95+0.1*random(0,1,{})
+set atom * diameter v_d
+set atom * density 1.0
+velocity all create 0.5 {} loop geom
+timestep 1e-4
+)", nx, ny, nz, seed, seed + 1);
+}
+
+// wet and dry coefficient lines (E = 1e5, nu = 0.3, mu = 0.3, zeta = 0.2, Gamma = 1, V = 1e-3)
+inline std::string wet_coeffs(const std::string &extra = "")
+{
+  return "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3 " + extra + "\n";
+}
+inline std::string dry_coeffs(const std::string &extra = "")
+{
+  return "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.2 " + extra + "\n";
+}
+
+}    // namespace gwtest
+
+#endif

@@ -1,0 +1,188 @@
+// Dense sheared packings: dry limit against stock pair granular, newton on/off, force = -dE/dx.
+#include "lmp_session.h"
+#include "scenes.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "modify.h"
+#include "fix.h"
+#include "compute.h"
+#include "update.h"
+
+#include <gmock/gmock.h>
+#include <algorithm>
+#include <cmath>
+
+using namespace gwtest;
+
+namespace {
+
+// restitution coefficient e -> LAMMPS's tsuji damping prefactor; ours is zeta = that / sqrt(6)
+double tsuji(double e)
+{
+  return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
+      18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
+}
+
+struct Diff {
+  double force = 0.0, torque = 0.0;    // max deviation relative to the largest value
+  double fmax = 0.0;
+};
+
+// largest deviation of forces and torques of b from a, matched by tag
+Diff compare(Session &a, Session &b)
+{
+  auto *A = a.lmp->atom, *B = b.lmp->atom;
+  Diff d;
+  double tmax = 0.0, df = 0.0, dtq = 0.0;
+  for (int i = 0; i < A->nlocal; i++) {
+    const int j = B->map(A->tag[i]);
+    for (int k = 0; k < 3; k++) {
+      d.fmax = std::max(d.fmax, std::fabs(A->f[i][k]));
+      tmax = std::max(tmax, std::fabs(A->torque[i][k]));
+      df = std::max(df, std::fabs(A->f[i][k] - B->f[j][k]));
+      dtq = std::max(dtq, std::fabs(A->torque[i][k] - B->torque[j][k]));
+    }
+  }
+  d.force = df / d.fmax;
+  d.torque = tmax > 0 ? dtq / tmax : dtq;
+  return d;
+}
+
+// copy the state of a into b so that two codes stay on one trajectory (round-off cannot grow)
+void sync(Session &a, Session &b)
+{
+  auto *A = a.lmp->atom, *B = b.lmp->atom;
+  for (int i = 0; i < A->nlocal; i++) {
+    const int j = B->map(A->tag[i]);
+    for (int k = 0; k < 3; k++) {
+      B->x[j][k] = A->x[i][k];
+      B->v[j][k] = A->v[i][k];
+      B->omega[j][k] = A->omega[i][k];
+    }
+  }
+}
+
+// steps both sessions one step at a time; returns the worst deviation seen
+Diff lockstep(Session &a, Session &b, int nsteps)
+{
+  Diff worst;
+  for (int n = 0; n < nsteps; n++) {
+    a.cmd("run 1 pre no post no");
+    b.cmd("run 1 pre no post no");
+    const Diff d = compare(a, b);
+    worst.force = std::max(worst.force, d.force);
+    worst.torque = std::max(worst.torque, d.torque);
+    worst.fmax = std::max(worst.fmax, d.fmax);
+    sync(a, b);
+  }
+  return worst;
+}
+
+// rows of a local compute (e.g. compute pair/local), computed now
+std::vector<std::vector<double>> local_rows(Session &s, const std::string &id)
+{
+  auto *c = s.lmp->modify->get_compute_by_id(id);
+  c->compute_local();
+  std::vector<std::vector<double>> rows;
+  for (int r = 0; r < c->size_local_rows; r++) {
+    if (c->size_local_cols == 0) rows.push_back({c->vector_local[r]});
+    else rows.emplace_back(c->array_local[r], c->array_local[r] + c->size_local_cols);
+  }
+  return rows;
+}
+
+const char *SHEAR = "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v\nthermo 1000000\n";
+
+}    // namespace
+
+// the dry limit equals stock pair granular (hertz/material, mindlin_rescale, tsuji, limit_damping)
+TEST(Dense, DryLimitMatchesStockGranular)
+{
+  const double e = 0.5, xt = 0.5;
+  Session stock, ours;
+  stock.cmds(dense_box(10, 10, 10));
+  stock.cmds(fmt::format("pair_style granular\npair_coeff * * hertz/material 1e5 {} 0.3 tangential mindlin_rescale "
+                        "NULL {} 0.3 damping tsuji limit_damping", e, xt));
+  stock.cmds(SHEAR);
+  ours.cmds(dense_box(10, 10, 10));
+  ours.cmds(fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g} damp_t {}\n",
+                        tsuji(e) / std::sqrt(6.0), xt));
+  ours.cmds(SHEAR);
+  ASSERT_EQ(stock.lmp->atom->natoms, 4000);
+  // count sliding contacts at the end to be sure the test exercised the Coulomb limit
+  const Diff d = lockstep(stock, ours, 400);
+  EXPECT_LT(d.force, 1e-10);
+  EXPECT_LT(d.torque, 1e-10);
+  EXPECT_GT(d.fmax, 0.0);
+  ours.cmd("compute pl all pair/local p1 p3");
+  ours.cmd("run 0 post no");
+  int sliding = 0, contacts = 0;
+  for (const auto &row : local_rows(ours, "pl"))
+    if (row[0] > 0.0) {
+      contacts++;
+      if (row[1] >= 0.3 * row[0] * (1 - 1e-9)) sliding++;
+    }
+  EXPECT_GT(contacts, 8000);
+  EXPECT_GT(sliding, 10) << "no sliding contact: the Coulomb limit was not exercised";
+}
+
+// the contact-law-identical dry style with a liquid-free pair_coeff and damping off still agrees:
+// the dry/no-damping kernel against stock with damping none
+TEST(Dense, DryUndampedMatchesStock)
+{
+  Session stock, ours;
+  stock.cmds(dense_box(6, 6, 6));
+  stock.cmds("pair_style granular\npair_coeff * * hertz/material 1e5 0.0 0.3 tangential mindlin_rescale NULL 0.0 "
+            "0.4 damping velocity");
+  stock.cmds(SHEAR);
+  ours.cmds(dense_box(6, 6, 6));
+  ours.cmds("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.4 0.0\n");
+  ours.cmds(SHEAR);
+  const Diff d = lockstep(stock, ours, 200);
+  EXPECT_LT(d.force, 1e-10);
+  EXPECT_LT(d.torque, 1e-10);
+}
+
+TEST(Dense, NewtonOnOffIdenticalWet)
+{
+  Session on, off;
+  on.cmds("newton on\n" + dense_box(6, 6, 6) + wet_coeffs() + SHEAR);
+  off.cmds("newton off\n" + dense_box(6, 6, 6) + wet_coeffs() + SHEAR);
+  const Diff d = lockstep(on, off, 300);
+  EXPECT_LT(d.force, 1e-10);
+  EXPECT_LT(d.torque, 1e-10);
+  // same bridges and virial
+  for (Session *s : {&on, &off})
+    s->cmds("compute pl all pair/local p5\ncompute nb all reduce sum c_pl inputs local\n"
+            "compute p all pressure NULL pair\nthermo_style custom step c_nb c_p[1] c_p[2] c_p[4]\nrun 0 post no\n");
+  EXPECT_GT(on.eval("c_nb"), 0.0);
+  EXPECT_EQ(on.eval("c_nb"), off.eval("c_nb"));
+  for (const char *c : {"c_p[1]", "c_p[2]", "c_p[4]"})
+    EXPECT_NEAR(on.eval(c), off.eval(c), 1e-12 * std::fabs(on.eval("c_p[1]"))) << c;
+}
+
+// force = -dE/dx of the tallied energy (elastic + capillary, frozen history) at zero velocity,
+// with bridges in contact and beyond contact
+TEST(Dense, ForceIsMinusGradientOfEnergy)
+{
+  Session s;
+  s.cmds(dense_box(3, 3, 3) + wet_coeffs());
+  s.cmd("velocity all set 0 0 0");
+  s.cmd("run 0 post no");    // bridges form at the contacts
+  // open some contacts: their bridges live on beyond contact
+  s.cmd("change_box all x scale 1.02 y scale 1.02 z scale 1.02 remap");
+  s.cmd("compute pl all pair/local p5 p9");
+  s.cmds("fix nd all numdiff 1 1e-6\nvariable df atom \"(fx-f_nd[1])^2+(fy-f_nd[2])^2+(fz-f_nd[3])^2\"\n"
+         "variable ff atom fx^2+fy^2+fz^2\ncompute sdf all reduce sum v_df\ncompute sff all reduce sum v_ff\n"
+         "thermo_style custom step pe c_sdf c_sff\nthermo 1\n");
+  s.cmd("run 2 post no");
+  int bridges = 0, open = 0;
+  for (const auto &row : local_rows(s, "pl")) {
+    bridges += row[0] > 0.5;
+    open += row[0] > 0.5 && row[1] < 0.5;
+  }
+  EXPECT_GT(open, 10) << "no bridge beyond contact: the test would not check the bridge energy";
+  EXPECT_GT(bridges, open);
+  EXPECT_LT(std::sqrt(s.eval("c_sdf") / s.eval("c_sff")), 1e-6);
+}

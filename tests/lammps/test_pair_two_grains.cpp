@@ -1,0 +1,168 @@
+// Two grains with pair wet/hertz/mindlin against analytic results.
+#include "lmp_session.h"
+#include "scenes.h"
+
+#include "atom.h"
+#include "contact_law.h"
+#include "force.h"
+#include "pair.h"
+
+#include <gmock/gmock.h>
+#include <cmath>
+
+using namespace gwtest;
+using GranularWet::PI;
+
+namespace {
+
+constexpr double E = 1e5, NU = 0.3;
+const double KN = 4.0 / 3.0 * GranularWet::effective_youngs(E, NU, E, NU);
+const double KT = 8.0 * GranularWet::effective_shear(E, NU, E, NU);
+constexpr double RSTAR = 0.25;
+
+// force and torque on grain with tag 1
+double f1(Session &s, int k) { return s.lmp->atom->f[s.lmp->atom->map(1)][k]; }
+double t1(Session &s, int k) { return s.lmp->atom->torque[s.lmp->atom->map(1)][k]; }
+
+void place(Session &s, double x2)
+{
+  s.cmd(fmt::format("set atom 2 x {:.17g}", x2));
+  s.cmd("run 0 post no");
+}
+
+}    // namespace
+
+TEST(TwoGrains, HertzNormalForce)
+{
+  Session s;
+  s.cmds(two_grains(1.0) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0\n");
+  for (double hh : {1e-5, 1e-4, 1e-3, 1e-2}) {
+    place(s, 1.0 - hh);
+    const double h = 1.0 - (1.0 - hh);    // the overlap as LAMMPS sees it (round-off of x)
+    const double expect = KN * std::sqrt(RSTAR * h) * h;
+    EXPECT_NEAR(-f1(s, 0), expect, 1e-12 * expect) << "h = " << h;
+    EXPECT_EQ(f1(s, 1), 0.0);
+    // equal grains: (E~ sqrt(a)/3) h^(3/2)
+    EXPECT_NEAR(-f1(s, 0), E / (1 - NU * NU) / 3.0 * std::pow(h, 1.5), 1e-10 * expect);
+  }
+  place(s, 1.001);
+  EXPECT_EQ(f1(s, 0), 0.0);
+}
+
+TEST(TwoGrains, DampingNeverTensile)
+{
+  Session s;
+  s.cmds(two_grains(1.0 - 1e-4) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.9\n");
+  // grain 2 flies away fast: viscous force would exceed the elastic one
+  s.cmd("velocity all set 0 0 0");
+  s.cmd("set atom 2 vx 10.0");
+  s.cmd("run 0 post no");
+  EXPECT_EQ(f1(s, 0), 0.0);
+  // approaching: elastic + 2 zeta sqrt(m* K_N) |vn|
+  s.cmd("set atom 2 vx -0.1");
+  s.cmd("run 0 post no");
+  const double h = 1e-4, a = std::sqrt(RSTAR * h), m = PI / 6.0;
+  const double expect = KN * a * h + 2 * 0.9 * std::sqrt(m / 2 * 1.5 * KN * a) * 0.1;
+  EXPECT_NEAR(-f1(s, 0), expect, 1e-10 * expect);
+}
+
+// constant slip by spinning grain 2 about z: elastic loading with slope K_T = 8 G* a_c, sliding at
+// mu F_N, elastic unloading with the same slope after reversal, down to -mu F_N
+TEST(TwoGrains, MindlinLoadingUnloadingSliding)
+{
+  const double h = 1e-3, mu = 0.3, R = 0.5, w = 0.2, dt = 1e-5;
+  Session s;
+  s.cmds(two_grains(1.0 - h) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.0\n");
+  s.cmd("set atom 2 omega 0 0 0.2");
+  s.cmd("thermo 1000000");
+  const double a = std::sqrt(RSTAR * h);
+  const double fn = KN * a * h, kt = KT * a, fmax = mu * fn;
+  const double per_step = kt * R * w * dt;    // slip R w dt per step
+  const int nslide = (int) std::ceil(fmax / per_step);
+  int n = 0;
+  for (int chunk : {nslide / 4, nslide / 4, nslide, nslide}) {
+    s.cmd(fmt::format("run {} post no", chunk));
+    n += chunk;
+    const double ft = std::min(n * per_step, fmax);
+    EXPECT_NEAR(f1(s, 1), -ft, 1e-9 * fmax) << "step " << n;
+    EXPECT_NEAR(t1(s, 2), -ft * (R - 0.5 * h), 1e-9 * fmax) << "step " << n;
+    EXPECT_NEAR(-f1(s, 0), fn, 1e-12 * fn);
+  }
+  // reverse the slip: elastic unloading from the Coulomb cone
+  s.cmd("set atom 2 omega 0 0 -0.2");
+  int m = 0;
+  for (int chunk : {nslide / 2, nslide, nslide}) {
+    s.cmd(fmt::format("run {} post no", chunk));
+    m += chunk;
+    const double ft = std::max(fmax - m * per_step, -fmax);
+    EXPECT_NEAR(f1(s, 1), -ft, 1e-9 * fmax) << "reversed step " << m;
+  }
+}
+
+// capillary force vs the table of REFERENCE.md (V = 1e-3 a^3, D_rupt = 0.1 a)
+TEST(TwoGrains, CapillaryForceCurveAndHysteresis)
+{
+  Session s;
+  s.cmds(two_grains(1.05) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3\n");
+  const double f0 = PI;    // pi Gamma a
+  // approaching from afar: nothing until contact
+  for (double d : {0.05, 0.01, 1e-4}) {
+    place(s, 1.0 + d);
+    EXPECT_EQ(f1(s, 0), 0.0) << "no bridge before contact, d = " << d;
+  }
+  // touch (overlap 1e-6): elastic minus F0
+  place(s, 1.0 - 1e-6);
+  EXPECT_NEAR(-f1(s, 0), KN * std::sqrt(RSTAR * 1e-6) * 1e-6 - f0, 1e-12);
+  const double table[][2] = {{1e-4, 0.9972}, {1e-3, 0.9720}, {1e-2, 0.7301}, {0.05, 0.1860}, {0.0999, 0.0583}};
+  for (const auto &row : table) {
+    place(s, 1.0 + row[0]);
+    EXPECT_NEAR(f1(s, 0) / f0, row[1], 6e-5) << "d = " << row[0];
+    // exact formula, tight
+    const double exact = f0 * (1.0 - row[0] / std::sqrt(row[0] * row[0] + 2e-3 / (PI * 0.5)));
+    EXPECT_NEAR(f1(s, 0), exact, 1e-13);
+  }
+  // rupture at D_rupt: zero, and it does not come back when the grains approach again without touching
+  place(s, 1.0 + 0.1 + 1e-9);
+  EXPECT_EQ(f1(s, 0), 0.0);
+  place(s, 1.05);
+  EXPECT_EQ(f1(s, 0), 0.0);
+}
+
+TEST(TwoGrains, RatioVolumeAndContactAngle)
+{
+  // vratio with theta: V = r a_h^3, D = (1 + theta/2) V^(1/3), F0 = 2 pi Gamma R_h cos(theta)
+  Session s;
+  s.cmds(two_grains(1.0 - 1e-6) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 2.0 vratio 1e-3 theta 20\n");
+  s.cmd("run 0 post no");
+  const double th = 20.0 * PI / 180.0, f0 = 2 * PI * 2.0 * 0.5 * std::cos(th), D = (1 + th / 2) * 0.1;
+  place(s, 1.0 + 0.03);
+  EXPECT_NEAR(f1(s, 0), f0 * (1.0 - 0.03 / std::sqrt(0.03 * 0.03 + 2e-3 / (PI * 0.5))), 1e-12);
+  place(s, 1.0 + D - 1e-6);
+  EXPECT_GT(f1(s, 0), 0.0);
+  place(s, 1.0 + D + 1e-6);
+  EXPECT_EQ(f1(s, 0), 0.0);
+}
+
+// grains pulled apart from contact: the kinetic energy lost to rupture equals the work of the
+// bridge force, 0.0295 F0 a, and the tallied energy is -W at contact and 0 after rupture
+TEST(TwoGrains, EnergyLostOverOneBridgeCycle)
+{
+  Session s;
+  s.cmds(two_grains(1.0 - 1e-9) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3\n");
+  s.cmds("fix 1 all nve/sphere\ncompute pe all pe\nthermo_style custom step pe ke\nthermo 100000\n");
+  s.cmd("run 0 post no");
+  const double W = 0.0295 * PI;    // REFERENCE.md
+  EXPECT_NEAR(s.eval("pe*atoms"), -W, 5e-5 * PI);
+  // relative speed v: kinetic energy of the relative motion m*/2 v^2 with m* = m/2 = pi/12
+  const double v = 1.0, ke0 = 0.5 * (PI / 12.0) * v * v;
+  s.cmd("set atom 1 vx -0.5");
+  s.cmd("set atom 2 vx 0.5");
+  s.cmd("timestep 1e-5");
+  s.cmd("run 30000 post no");    // gap grows to ~0.3 > D_rupt
+  const double ke1 = s.eval("ke*atoms");
+  EXPECT_EQ(s.eval("pe"), 0.0);
+  const double Wexact = -GranularWet::capillary_energy(PI, 2e-3 / (PI * 0.5), 0.0, 0.1);
+  EXPECT_NEAR(ke0 - ke1, Wexact, 1e-4 * Wexact);
+  EXPECT_NEAR(Wexact / PI, 0.0295, 5e-5);
+}
