@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "fix_flow_stats.h"
 #include "pair_wet_hertz_mindlin.h"
 
 using namespace LAMMPS_NS;
@@ -56,5 +57,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_pair(reg, lmp, handle, "wet/hertz/mindlin",
                 "Hertz-Mindlin-Coulomb contact with Maugis capillary bridges (GRANULAR_WET)",
                 &pair_creator<PairWetHertzMindlin>);
+  register_style(reg, lmp, handle, "fix", "flow/stats",
+                 "steady-state mean, block-transform error bar and tau_int of scalars (GRANULAR_WET)",
+                 &style_creator<FixFlowStats>);
   // fixes and computes: register_style(reg, lmp, handle, "fix", "name", "info", &style_creator<FixX>);
 }
