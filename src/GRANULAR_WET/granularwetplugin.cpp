@@ -8,6 +8,7 @@
 
 #include "fix_flow_stats.h"
 #include "pair_wet_hertz_mindlin.h"
+#include "fix_sigma22_ly.h"
 
 using namespace LAMMPS_NS;
 
@@ -60,5 +61,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "fix", "flow/stats",
                  "steady-state mean, block-transform error bar and tau_int of scalars (GRANULAR_WET)",
                  &style_creator<FixFlowStats>);
+  register_style(reg, lmp, handle, "fix", "sigma22/ly", "sigma22 held by the box height in Lees-Edwards shear (GRANULAR_WET)", &style_creator<FixSigma22Ly>);
   // fixes and computes: register_style(reg, lmp, handle, "fix", "name", "info", &style_creator<FixX>);
 }

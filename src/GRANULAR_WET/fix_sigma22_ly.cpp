@@ -1,0 +1,394 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_WET: fix sigma22/ly (GPL-2.0, as LAMMPS)
+
+   sigma22 = pyy (pair virial: contacts and bridges, plus fix virials, plus the kinetic part relative to the
+   streaming profile of compute temp/deform) is held at a target by changing L_y symmetrically about the box
+   centre. The y coordinates follow the box affinely through the streaming velocity: whenever the rate of L_y
+   changes from r to r', every grain receives v_y += (r' - r)(lambda_y - 1/2), and domain->h_rate[1] = dL_y/dt,
+   h_ratelo[1] = -h_rate[1]/2 (distance per time). Then the velocity shifts that LAMMPS applies for
+   fix deform ... remap v (atoms crossing the y boundary, ghost images across the y seam) and the streaming
+   profile of compute temp/deform are all the affine ones. The control law is in stress_control.h.
+------------------------------------------------------------------------- */
+
+#include "fix_sigma22_ly.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_deform.h"
+#include "force.h"
+#include "input.h"
+#include "math_const.h"
+#include "modify.h"
+#include "pair.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_PI;
+namespace SC = GranularWet::StressControl;
+
+static constexpr const char *STYLE = "sigma22/ly";
+
+/* ---------------------------------------------------------------------- */
+
+FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), target_const(0.0), target_ivar(-1), ctrl_every(1), erate(-1.0), ly_rate(0.0),
+    sigma_meas(0.0), sigma_t(0.0), pxy_meas(0.0), strain(0.0), dxy_run(0.0), gdot(0.0), xy_prev(0.0),
+    diam(0.0), rho(0.0), vgrains(0.0), f0(0.0), temperature(nullptr), pressure(nullptr)
+{
+  if (narg < 4)
+    error->all(FLERR, "Illegal fix {} command: missing target (fix ID all {} target [keyword value ...])",
+               STYLE, STYLE);
+  if (igroup != 0)
+    error->all(FLERR, "Fix {} must use group all (it moves the whole box), got group {}", STYLE, arg[1]);
+  if (domain->dimension != 3) error->all(FLERR, "Fix {} requires a 3d simulation", STYLE);
+  if (!domain->yperiodic)
+    error->all(FLERR, "Fix {} requires a periodic y dimension (boundary p p p)", STYLE);
+  if (!atom->radius_flag)
+    error->all(FLERR, "Fix {} requires atom attribute radius (atom_style sphere)", STYLE);
+
+  if (utils::strmatch(arg[3], "^v_")) {
+    target_var = arg[3] + 2;
+  } else {
+    target_const = utils::numeric(FLERR, arg[3], false, lmp);
+    if (target_const <= 0.0)
+      error->all(FLERR, "Fix {} target sigma22 must be > 0 (a number or v_name), got {}", STYLE, arg[3]);
+  }
+
+  int iarg = 4;
+  auto value = [&](const char *key) -> const char * {
+    if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix {} command: missing value after keyword {}", STYLE, key);
+    return arg[iarg + 1];
+  };
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "tau") {
+      par.tau = utils::numeric(FLERR, value("tau"), false, lmp);
+      if (par.tau <= 0.0)
+        error->all(FLERR, "Fix {} tau (response time in units of tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
+    } else if (key == "maxrate") {
+      par.maxrate = utils::numeric(FLERR, value("maxrate"), false, lmp);
+      if (par.maxrate <= 0.0)
+        error->all(FLERR, "Fix {} maxrate (bound on |dlnL_y/dt| tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
+    } else if (key == "tavg") {
+      par.tavg = utils::numeric(FLERR, value("tavg"), false, lmp);
+      if (par.tavg < 0.0)
+        error->all(FLERR, "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
+                   arg[iarg + 1]);
+    } else if (key == "every") {
+      ctrl_every = utils::inumeric(FLERR, value("every"), false, lmp);
+      if (ctrl_every <= 0)
+        error->all(FLERR, "Fix {} every (control interval in steps) must be > 0, got {}", STYLE, arg[iarg + 1]);
+    } else if (key == "erate") {
+      erate = utils::numeric(FLERR, value("erate"), false, lmp);
+      if (erate < 0.0)
+        error->all(FLERR, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE, arg[iarg + 1]);
+    } else {
+      error->all(FLERR, "Unknown fix {} keyword: {} (allowed: tau, maxrate, tavg, every, erate)", STYLE, key);
+    }
+    iarg += 2;
+  }
+
+  // another fix already changing L_y (fixes defined later are caught by Domain::init)
+  for (auto &ifix : modify->get_fix_list())
+    if (ifix != this && (ifix->box_change & BOX_CHANGE_Y))
+      error->all(FLERR,
+                 "Fix {} changes L_y, but fix {} (style {}) also changes L_y: remove its y/pressure "
+                 "setting or use fix {} alone",
+                 STYLE, ifix->id, ifix->style, STYLE);
+
+  box_change |= BOX_CHANGE_Y;
+  no_change_box = 1;
+  vector_flag = 1;
+  size_vector = NVEC;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  nevery = 1;
+
+  // the measurement: pressure with the kinetic part relative to the streaming profile
+  id_temp = std::string(id) + "_temp";
+  id_press = std::string(id) + "_press";
+  modify->add_compute(id_temp + " all temp/deform");
+  modify->add_compute(id_press + " all pressure " + id_temp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSigma22Ly::~FixSigma22Ly()
+{
+  if (modify) {
+    if (modify->get_compute_by_id(id_press)) modify->delete_compute(id_press);
+    if (modify->get_compute_by_id(id_temp)) modify->delete_compute(id_temp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSigma22Ly::setmask()
+{
+  int mask = 0;
+  mask |= PRE_EXCHANGE;
+  mask |= END_OF_STEP;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSigma22Ly::init()
+{
+  temperature = modify->get_compute_by_id(id_temp);
+  pressure = modify->get_compute_by_id(id_press);
+  if (!temperature || !pressure)
+    error->all(FLERR, "Fix {} lost its computes {} / {}", STYLE, id_temp, id_press);
+
+  if (!target_var.empty()) {
+    target_ivar = input->variable->find(target_var.c_str());
+    if (target_ivar < 0)
+      error->all(FLERR, "Variable {} for fix {} target does not exist", target_var, STYLE);
+    if (!input->variable->equalstyle(target_ivar))
+      error->all(FLERR, "Variable {} for fix {} target must be equal-style", target_var, STYLE);
+  }
+
+  for (auto &ifix : modify->get_fix_list()) {
+    if (ifix != this && (ifix->box_change & BOX_CHANGE_Y))
+      error->all(FLERR, "Fix {} changes L_y, but fix {} (style {}) also changes L_y", STYLE, ifix->id,
+                 ifix->style);
+    if (utils::strmatch(ifix->style, "^deform")) {
+      auto *def = dynamic_cast<FixDeform *>(ifix);
+      if (def && def->remapflag != Domain::V_REMAP)
+        error->all(FLERR, "Fix {} requires fix deform {} to use remap v (the Lees-Edwards velocity shifts)",
+                   STYLE, ifix->id);
+      if (ifix->igroup != 0)
+        error->all(FLERR, "Fix {} requires fix deform {} to use group all", STYLE, ifix->id);
+    }
+  }
+  if (!domain->deform_vremap)
+    error->all(FLERR,
+               "Fix {} requires a fix deform with remap v (e.g. fix ID all deform 1 xy variable ... remap v) "
+               "so that LAMMPS shifts velocities across the y boundary",
+               STYLE);
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Fix {} requires ghost velocities: use comm_modify vel yes", STYLE);
+  if (!force->pair) error->all(FLERR, "Fix {} requires a pair style", STYLE);
+}
+
+/* ----------------------------------------------------------------------
+   grain statistics: mean diameter a, density rho, grain volume, F0 from the pair style
+------------------------------------------------------------------------- */
+
+void FixSigma22Ly::measure_grains()
+{
+  double loc[3] = {0.0, 0.0, 0.0}, all[3];
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    const double d = 2.0 * atom->radius[i];
+    loc[0] += d;
+    const double vol = MY_PI / 6.0 * d * d * d;
+    loc[1] += vol;
+    loc[2] += atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+  }
+  MPI_Allreduce(loc, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (atom->natoms <= 0 || all[1] <= 0.0)
+    error->all(FLERR, "Fix {} needs grains with positive radius", STYLE);
+  diam = all[0] / (double) atom->natoms;
+  vgrains = all[1];
+  rho = all[2] / all[1];
+
+  // F0 = pi Gamma a cos(theta) of type pair 1-1, when the pair style has capillary bridges
+  f0 = 0.0;
+  int dim = 0;
+  auto **gam = (double **) force->pair->extract("gamma", dim);
+  if (gam && dim == 2 && atom->ntypes >= 1) {
+    double th = 0.0;
+    int dim2 = 0;
+    auto **theta = (double **) force->pair->extract("theta", dim2);
+    if (theta && dim2 == 2) th = theta[1][1] * MY_PI / 180.0;
+    f0 = MY_PI * gam[1][1] * diam * cos(th);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSigma22Ly::eval_target()
+{
+  double t = target_const;
+  if (target_ivar >= 0) {
+    modify->clearstep_compute();
+    t = input->variable->compute_equal(target_ivar);
+    modify->addstep_compute(update->ntimestep + ctrl_every);
+    if (!(t > 0.0))
+      error->all(FLERR, "Fix {} target variable {} must stay > 0, got {} at step {}", STYLE, target_var, t,
+                 update->ntimestep);
+  }
+  return t;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bigint FixSigma22Ly::next_control(bigint step) const { return (step / ctrl_every + 1) * ctrl_every; }
+
+void FixSigma22Ly::set_h_rate()
+{
+  domain->h_rate[1] = ly_rate;
+  domain->h_ratelo[1] = -0.5 * ly_rate;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSigma22Ly::setup(int /*vflag*/)
+{
+  measure_grains();
+  sigma_t = eval_target();
+  set_h_rate();
+  dxy_run = 0.0;
+  xy_prev = domain->xy;
+  pressure->addstep(next_control(update->ntimestep));
+}
+
+// fix deform's init() zeroes h_rate[1]: restore it before the setup communication of ghost velocities
+void FixSigma22Ly::setup_pre_exchange() { set_h_rate(); }
+void FixSigma22Ly::pre_exchange() { set_h_rate(); }
+
+/* ----------------------------------------------------------------------
+   affine velocity change when the rate of L_y changes by drate
+------------------------------------------------------------------------- */
+
+void FixSigma22Ly::kick(double drate)
+{
+  if (drate == 0.0) return;
+  double **x = atom->x;
+  double **v = atom->v;
+  const int nlocal = atom->nlocal;
+  const double *h_inv = domain->h_inv;
+  const double ylo = domain->boxlo[1], zlo = domain->boxlo[2];
+  for (int i = 0; i < nlocal; i++) {
+    double lam = h_inv[1] * (x[i][1] - ylo);
+    if (domain->triclinic) lam += h_inv[3] * (x[i][2] - zlo);
+    v[i][1] += drate * (lam - 0.5);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSigma22Ly::end_of_step()
+{
+  const bigint step = update->ntimestep;
+  const double dt = update->dt;
+
+  if (step % ctrl_every == 0) {
+    sigma_t = eval_target();
+    pressure->compute_vector();
+    sigma_meas = pressure->vector[1];
+    pxy_meas = pressure->vector[3];
+    const double t0 = SC::tau0(diam, rho, sigma_t);
+    const double lrate = SC::step(par, st, sigma_meas, sigma_t, t0, ctrl_every * dt);
+    const double new_rate = lrate * domain->yprd;
+    kick(new_rate - ly_rate);
+    ly_rate = new_rate;
+    pressure->addstep(step + ctrl_every);
+  }
+
+  // move the box symmetrically about its centre
+  const double dl = ly_rate * dt;
+  const double ly_mid = domain->yprd + 0.5 * dl;
+  domain->boxlo[1] -= 0.5 * dl;
+  domain->boxhi[1] += 0.5 * dl;
+  domain->set_global_box();
+  domain->set_local_box();
+  set_h_rate();
+
+  // shear bookkeeping: the tilt change since the last step (unwrapped across flips)
+  if (domain->triclinic) {
+    double dxy = domain->xy - xy_prev;
+    const double xprd = domain->xprd;
+    while (dxy > 0.5 * xprd) dxy -= xprd;
+    while (dxy < -0.5 * xprd) dxy += xprd;
+    gdot = dxy / (dt * domain->yprd);
+    xy_prev = domain->xy;
+  } else
+    gdot = 0.0;
+  strain += gdot * dt;
+  if (erate >= 0.0) dxy_run += erate * ly_mid * dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSigma22Ly::compute_vector(int n)
+{
+  const double vol = domain->xprd * domain->yprd * domain->zprd;
+  switch (n) {
+    case V_SIGMA:
+      return sigma_meas;
+    case V_SIGMA_F:
+      return st.sigma_f;
+    case V_TARGET:
+      return sigma_t;
+    case V_LY:
+      return domain->yprd;
+    case V_LYRATE:
+      return ly_rate;
+    case V_GDOT:
+      return gdot;
+    case V_STRAIN:
+      return strain;
+    case V_INERTIAL:
+      return sigma_t > 0.0 ? gdot * diam * sqrt(rho / sigma_t) : 0.0;
+    case V_PSTAR:
+      return f0 > 0.0 ? sigma_t * diam * diam / f0 : 0.0;
+    case V_PHI:
+      return vol > 0.0 ? vgrains / vol : 0.0;
+    case V_MU:
+      return sigma_meas != 0.0 ? -pxy_meas / sigma_meas : 0.0;
+    case V_DXY:
+      return dxy_run;
+    case V_VXY:
+      return erate >= 0.0 ? erate * domain->yprd : 0.0;
+    default:
+      return 0.0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSigma22Ly::write_restart(FILE *fp)
+{
+  const int n = 8;
+  double list[n + 1];
+  list[0] = n;
+  list[1] = ly_rate;
+  list[2] = st.sigma_f;
+  list[3] = st.primed ? 1.0 : 0.0;
+  list[4] = st.rate;
+  list[5] = strain;
+  list[6] = sigma_meas;
+  list[7] = pxy_meas;
+  list[8] = gdot;
+  if (comm->me == 0) {
+    int size = (n + 1) * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), n + 1, fp);
+  }
+}
+
+void FixSigma22Ly::restart(char *buf)
+{
+  auto *list = (double *) buf;
+  const int n = (int) list[0];
+  if (n < 8) error->all(FLERR, "Fix {} restart data is incompatible (got {} values)", STYLE, n);
+  ly_rate = list[1];
+  st.sigma_f = list[2];
+  st.primed = list[3] != 0.0;
+  st.rate = list[4];
+  strain = list[5];
+  sigma_meas = list[6];
+  pxy_meas = list[7];
+  gdot = list[8];
+}
