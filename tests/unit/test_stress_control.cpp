@@ -1,0 +1,125 @@
+// Unit tests of the pure control law of fix sigma22/ly (stress_control.h)
+#include "stress_control.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace SC = GranularWet::StressControl;
+
+TEST(StressControl, LawAndBound)
+{
+  SC::Params p;    // tau 10, maxrate 0.1
+  EXPECT_DOUBLE_EQ(SC::tau0(2.0, 4.0, 1.0), 4.0);
+  // (sigma - target) / (target tau tau0)
+  EXPECT_DOUBLE_EQ(SC::log_rate(p, 1.01, 1.0, 1.0), 0.001);
+  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.99, 1.0, 2.0), -0.0005);
+  // bounded by maxrate / tau0
+  EXPECT_DOUBLE_EQ(SC::log_rate(p, 100.0, 1.0, 1.0), 0.1);
+  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.0, 1.0, 0.5), -0.2);    // -1/(10*0.5) = -0.2 = -maxrate/tau0
+  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.0, 1.0, 0.1), -1.0);    // -1/(10*0.1) = -1 = -maxrate/tau0
+  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.0, 1.0, 2.0), -0.05);   // within the bound 0.05
+}
+
+TEST(StressControl, Smoothing)
+{
+  SC::Params p;
+  p.tavg = 1.0;
+  SC::State s;
+  SC::smooth(p, s, 2.0, 0.5, 1.0);
+  EXPECT_DOUBLE_EQ(s.sigma_f, 2.0);    // first sample taken as is
+  SC::smooth(p, s, 0.5, 0.5, 1.0);     // w = 0.5/1.5
+  EXPECT_NEAR(s.sigma_f, 2.0 + (0.5 - 2.0) / 3.0, 1e-15);
+  p.tavg = 0.0;
+  SC::smooth(p, s, 7.0, 0.5, 1.0);
+  EXPECT_DOUBLE_EQ(s.sigma_f, 7.0);
+}
+
+TEST(StressControl, MaxGain)
+{
+  SC::Params p;
+  EXPECT_DOUBLE_EQ(SC::max_gain(p, 1e-3, 1.0), 1.0);
+  p.tavg = 1.0;
+  const double w = 1e-3 / (1.0 + 1e-3);
+  EXPECT_NEAR(SC::max_gain(p, 1e-3, 1.0), w / 4.0, 0.1 * w / 4.0);
+  EXPECT_NEAR(SC::min_tau(SC::Params{}, 2500.0, 2e-4, 1.0), 0.5, 1e-12);
+}
+
+// An elastic-plastic plant: affine stiffness kappa_eff, stress relaxing at fixed L to a flow value that
+// falls with L (dilatancy); sigma_ss(x) = 1 - beta x, x = ln(L/L*). Returns the stress history.
+static std::vector<double> simulate(const SC::Params &p, double kappa_eff, double beta, double trelax,
+                                    double dt, double x0, int nsteps, double noise = 0.0)
+{
+  SC::State st;
+  double x = x0;
+  double s = 1.0 - beta * x;    // start in flow equilibrium at the wrong height
+  std::vector<double> hist;
+  unsigned seed = 12345u;
+  for (int n = 0; n < nsteps; n++) {
+    seed = seed * 1103515245u + 12345u;
+    const double eta = noise * (((seed >> 8) & 0xffff) / 65535.0 - 0.5);
+    const double rate = SC::step(p, st, s + eta, 1.0, 1.0, dt);
+    x += rate * dt;
+    s += -kappa_eff * rate * dt - (s - (1.0 - beta * x)) * dt / trelax;
+    hist.push_back(s);
+  }
+  return hist;
+}
+
+// the default converges from 30% over- and under-compression for kappa 1e3 .. 1e6 (time step 1/20 of the
+// Hertz contact time 0.6 kappa^-1/2 tau0), without overshoot beyond 5% after the first correction
+TEST(StressControl, DefaultConvergesOverKappaRange)
+{
+  const SC::Params p;
+  for (double kappa : {1e3, 1e4, 1e5, 1e6}) {
+    const double keff = SC::hertz_kappa_eff(kappa);
+    const double dt = 0.6 / std::sqrt(kappa) / 20.0;
+    EXPECT_LT(SC::loop_gain(p, keff, dt, 1.0), 1.0) << "kappa " << kappa;
+    for (double s0 : {1.3, 0.7}) {
+      const double beta = 40.0;
+      const double x0 = (1.0 - s0) / beta;
+      const int nsteps = (int) (30.0 / dt);
+      auto h = simulate(p, keff, beta, 10.0, dt, x0, nsteps);
+      // settled: |s - 1| < 1% for the last half
+      double worst = 0.0;
+      for (size_t n = h.size() / 2; n < h.size(); n++) worst = std::max(worst, std::fabs(h[n] - 1.0));
+      EXPECT_LT(worst, 0.01) << "kappa " << kappa << " s0 " << s0;
+      // no oscillation: the error never changes sign by more than 1% after it first crossed
+      bool crossed = false;
+      double overshoot = 0.0;
+      for (double v : h) {
+        if (!crossed && (v - 1.0) * (s0 - 1.0) <= 0.0) crossed = true;
+        if (crossed) overshoot = std::max(overshoot, -(v - 1.0) * (s0 > 1.0 ? 1.0 : -1.0));
+      }
+      EXPECT_LT(overshoot, 0.01) << "kappa " << kappa << " s0 " << s0;
+    }
+  }
+}
+
+// no bias: with noisy measurements the time average of the controlled stress equals the target up to
+// sigma_t tau tau0 (ln L(T) - ln L(0)) / T, at any gain
+TEST(StressControl, NoBiasAnyGain)
+{
+  for (double tau : {0.5, 10.0, 100.0}) {
+    SC::Params p;
+    p.tau = tau;
+    p.maxrate = 1e9;    // the identity holds while the rate bound is not active
+    SC::State st;
+    double x = 0.0, sum = 0.0;
+    const double dt = 1e-3;
+    const int n = 200000;
+    unsigned seed = 7u;
+    for (int i = 0; i < n; i++) {
+      seed = seed * 1103515245u + 12345u;
+      const double eta = 0.5 * (((seed >> 8) & 0xffff) / 65535.0 - 0.5);
+      // stiff nonlinear plant: s = exp(-200 x) (Hertz-like asymmetry) plus noise
+      const double s = std::exp(-200.0 * x) + eta;
+      sum += s;
+      x += SC::step(p, st, s, 1.0, 1.0, dt) * dt;
+    }
+    const double mean = sum / n;
+    EXPECT_NEAR(mean - 1.0, tau * x / (n * dt), 1e-9) << "tau " << tau;
+    EXPECT_NEAR(mean, 1.0, 0.005) << "tau " << tau;
+  }
+}
