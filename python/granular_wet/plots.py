@@ -27,11 +27,13 @@ def _save(fig, path):
 
 
 def _groups(rows):
+    # Series by target P* when the table has one: a measured P* scatters around it.
     by = {}
     for r in rows:
-        if r.get("I") is None or r.get("Pstar") is None:
+        p = r.get("Pstar_target", r.get("Pstar"))
+        if r.get("I") is None or p is None:
             continue
-        by.setdefault(float(r["Pstar"]), []).append(r)
+        by.setdefault(float(p), []).append(r)
     return {p: sorted(v, key=lambda r: float(r["I"])) for p, v in sorted(by.items())}
 
 

@@ -28,8 +28,6 @@ def ar1(phi, n, seed):
 def test_atomic_write_keeps_old_content_on_failure(tmp_path):
     p = tmp_path / "t.csv"
     flowcurve.atomic_write_text(p, "old\n")
-
-
     with pytest.raises(TypeError):
         flowcurve.atomic_write_text(p, 12345)  # write() fails after the temp file exists
     assert p.read_text() == "old\n"
