@@ -129,18 +129,27 @@ def tau_int(x, c=5.0, return_window=False):
     return (t, w) if return_window else t
 
 
-def detect_steady_state(x, n_candidates=100, max_fraction=0.75, c=5.0):
+def detect_steady_state(x, n_candidates=100, max_fraction=0.75, c=5.0, max_samples=2 ** 15):
     """Start index t0 of the stationary part of x.
 
     Scans candidate starts t0 in [0, max_fraction n) and returns the one maximising the number of
     effective samples (n - t0) / tau_int(x[t0:]): a transient inflates the variance and tau of
     the tail that contains it, so cutting it off pays until the gain is eaten by the lost
-    samples. Returns (t0, tau_int of x[t0:], n_eff).
+    samples. Series longer than max_samples are scanned as averages of blocks of
+    b = ceil(n / max_samples) samples (one FFT per candidate would otherwise dominate the cost);
+    t0 is then a multiple of b, and the tau_int returned (in samples of x) is at least b.
+    Returns (t0, tau_int of x[t0:], n_eff).
     """
     x = np.asarray(x, dtype=float)
     n = x.size
     if n < 8:
         return 0, 1.0, float(n)
+    b = -(-n // max_samples)
+    if b > 1:
+        m = n // b
+        t0, tau, neff = detect_steady_state(x[:m * b].reshape(m, b).mean(axis=1), n_candidates,
+                                            max_fraction, c, max_samples)
+        return t0 * b, tau * b, neff
     cands = np.unique(np.linspace(0, int(max_fraction * n), min(n_candidates, n)).astype(int))
     best = (0, 1.0, -1.0)
     for t0 in cands:

@@ -101,3 +101,16 @@ def test_constant_series():
     x = np.full(1000, 0.3)
     s = stats.summarize(x)
     assert s.mean == 0.3 and s.error == 0.0 and s.tau_int == 1.0 and s.plateau
+
+
+def test_steady_state_long_series_is_scanned_in_blocks():
+    # 2^18 samples > max_samples = 2^15: the scan runs on averages of 8 samples
+    n, mean = 2 ** 18, -0.7
+    t = np.arange(n)
+    x = mean + 5.0 * np.exp(-t / 4000.0) + ar1(0.3, n, seed=21)
+    t0, tau, _ = stats.detect_steady_state(x)
+    assert t0 % 8 == 0 and 15000 <= t0 <= 80000  # 5 exp(-t/4000) < 0.01 after t = 25000
+    s = stats.summarize(x)
+    assert s.start == t0 and s.plateau
+    assert abs(s.mean - mean) < 3 * s.error
+    assert s.tau_int == pytest.approx((1 + 0.3) / (1 - 0.3), rel=0.15)
