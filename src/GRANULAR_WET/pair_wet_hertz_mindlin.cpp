@@ -62,7 +62,11 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   kernel = nullptr;
 
   // placeholder so that the history fix keeps its place in the fix list; replaced in init_style()
-  history_id = "NEIGH_HISTORY_WHM" + std::to_string(instance_me);
+  // A fixed ID, so that read_restart finds the bridges whatever pair instance wrote them; a
+  // suffix only when another instance (pair hybrid) already holds it
+  history_id = "NEIGH_HISTORY_WHM";
+  if (modify->get_fix_by_id(history_id) || modify->get_fix_by_id(history_id + "_DUMMY"))
+    history_id += std::to_string(instance_me);
   fix_history = nullptr;
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(history_id + "_DUMMY all DUMMY"));
 }
@@ -520,7 +524,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
       }
 
       double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
-      double ktu = 0.0;
+      double etan = 0.0;
       if (FRICTION) {
         const double vt[3] = {vr0 - vnnr * nx, vr1 - vnnr * ny, vr2 - vnnr * nz};
         const double wr0 = radi * omega[i][0] + radj * omega[j][0];
@@ -531,15 +535,23 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
         const double n3[3] = {nx, ny, nz};
         const double kt_eff = p.kt * a_c;
         const double fcrit = p.mu * fn;
-        mindlin_rescale_displacement(hist, a_c, hist[3]);
+        // work on a copy: force evaluations in setup (start of every run) leave the history as
+        // it is, so that splitting a run or restarting it does not change the trajectory
+        double u[3] = {hist[0], hist[1], hist[2]};
+        mindlin_rescale_displacement(u, a_c, hist[3]);
         if (history_update) {
-          rotate_into_plane(hist, n3, kt_eff, fcrit);
-          hist[0] += vtr[0] * dt;
-          hist[1] += vtr[1] * dt;
-          hist[2] += vtr[2] * dt;
+          rotate_into_plane(u, n3, kt_eff, fcrit);
+          u[0] += vtr[0] * dt;
+          u[1] += vtr[1] * dt;
+          u[2] += vtr[2] * dt;
+        }
+        const TangentialResult t = coulomb_tangential(u, vtr, kt_eff, p.xt * cdamp, fcrit);
+        if (history_update) {
+          hist[0] = u[0];
+          hist[1] = u[1];
+          hist[2] = u[2];
           hist[3] = a_c;
         }
-        const TangentialResult t = coulomb_tangential(hist, vtr, kt_eff, p.xt * cdamp, fcrit);
         fx += t.f[0];
         fy += t.f[1];
         fz += t.f[2];
@@ -556,7 +568,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
           torque[j][1] += ty * lj;
           torque[j][2] += tz * lj;
         }
-        if (EVFLAG) ktu = kt_eff;
+        if (EVFLAG) etan = mindlin_energy(kt_eff, u);
       }
 
       f[i][0] += fx;
@@ -571,7 +583,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
       if (EVFLAG) {
         if (eflag_either) {
           evdwl = hertz_energy(p.kn, a_c, h);
-          if (FRICTION) evdwl += mindlin_energy(ktu, hist);
+          if (FRICTION) evdwl += etan;
           if (WET) {
             double c, drupt;
             bridge_geometry(p, 2.0 * rstar, c, drupt);
@@ -657,7 +669,32 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
       }
       return false;
     };
-    if (!lookup(i, j, 1.0) && j < atom->nlocal) lookup(j, i, -1.0);
+    if (!lookup(i, j, 1.0)) {
+      if (j < atom->nlocal) {
+        lookup(j, i, -1.0);
+      } else {
+        // the pair may be held by the owned copy J of j, with an image of i as neighbour
+        const int J = atom->map(atom->tag[j]);
+        if (J >= 0 && J < atom->nlocal) {
+          const int jnum = list->numneigh[J];
+          const int *jlist = list->firstneigh[J];
+          double **x = atom->x;
+          for (int jj = 0; jj < jnum; jj++) {
+            const int k = jlist[jj] & NEIGHMASK;
+            if (atom->tag[k] != atom->tag[i]) continue;
+            const double ex = (x[J][0] - x[k][0]) + (x[i][0] - x[j][0]);
+            const double ey = (x[J][1] - x[k][1]) + (x[i][1] - x[j][1]);
+            const double ez = (x[J][2] - x[k][2]) + (x[i][2] - x[j][2]);
+            if (ex * ex + ey * ey + ez * ez > 1e-20 * rsq) continue;
+            const double *hv = &fix_history->firstvalue[J][NHIST * jj];
+            for (int m = 0; m < 3; m++) hist[m] = -hv[m];
+            hist[3] = hv[3];
+            flag = fix_history->firstflag[J][jj];
+            break;
+          }
+        }
+      }
+    }
   }
 
   const double dx = atom->x[i][0] - atom->x[j][0];
@@ -717,6 +754,41 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
 }
 
 /* ----------------------------------------------------------------------
+   contacts, bridges and bridges between grains not in contact, over the pair's own list
+   and history flags (each pair once across ranks: half weight for owned-ghost pairs
+   with newton off); local sums, the caller reduces
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::count_bridges(double &contacts, double &bridges, double &open) const
+{
+  contacts = bridges = open = 0.0;
+  if (!list || !fix_history) return;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double w = (newton || j < nlocal) ? 1.0 : 0.5;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double radsum = radius[i] + radius[j];
+      const bool touching = dx * dx + dy * dy + dz * dz < radsum * radsum;
+      const bool wetpair = param[type[i]][type[j]].fcap > 0.0;
+      if (touching) {
+        contacts += w;
+        if (wetpair) bridges += w;
+      } else if (wet && wetpair && fix_history->firstflag[i][jj]) {
+        bridges += w;
+        open += w;
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
    history seen from j: tangential displacement flips, contact radius does not
 ------------------------------------------------------------------------- */
 
@@ -738,6 +810,12 @@ void *PairWetHertzMindlin::extract(const char *str, int &dim)
   if (strcmp(str, "volume") == 0) return (void *) volume;
   if (strcmp(str, "theta") == 0) return (void *) theta;
   if (strcmp(str, "zeta") == 0) return (void *) zeta;
+  // local (this rank) contacts, bridges, bridges beyond contact, counted now
+  if (strcmp(str, "bridge_counts") == 0) {
+    count_bridges(bridge_counts[0], bridge_counts[1], bridge_counts[2]);
+    dim = 1;
+    return (void *) bridge_counts;
+  }
   return nullptr;
 }
 

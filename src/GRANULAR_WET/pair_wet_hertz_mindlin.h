@@ -33,6 +33,9 @@ class PairWetHertzMindlin : public Pair {
   void *extract(const char *, int &) override;
   double memory_usage() override;
 
+  // local sums over the pair's own neighbour list (see the .cpp); valid after a force computation
+  void count_bridges(double &contacts, double &bridges, double &open) const;
+
   // per-contact history: tangential displacement (3), contact radius of the last step
   static constexpr int NHIST = 4;
 
@@ -71,6 +74,7 @@ class PairWetHertzMindlin : public Pair {
   FixNeighHistory *fix_history;
   std::string history_id;
   int neighprev;
+  double bridge_counts[3];
 
   using Kernel = void (PairWetHertzMindlin::*)();
   Kernel kernel;

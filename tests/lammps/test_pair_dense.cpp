@@ -8,6 +8,8 @@
 #include "fix.h"
 #include "compute.h"
 #include "update.h"
+#include "integrate.h"
+#include "timer.h"
 
 #include <gmock/gmock.h>
 #include <algorithm>
@@ -63,19 +65,47 @@ void sync(Session &a, Session &b)
   }
 }
 
-// steps both sessions one step at a time; returns the worst deviation seen
+// one run of n steps driven step by step (as the run command does, without its per-call setup)
+void begin_run(Session &s, int n)
+{
+  auto *u = s.lmp->update;
+  u->whichflag = 1;
+  u->nsteps = n;
+  u->beginstep = u->firststep = u->ntimestep;
+  u->endstep = u->laststep = u->ntimestep + n;
+  s.lmp->init();
+  s.lmp->timer->init();
+  s.lmp->timer->barrier_start();
+  u->integrate->setup(1);
+}
+
+void end_run(Session &s)
+{
+  auto *u = s.lmp->update;
+  s.lmp->timer->barrier_stop();
+  u->integrate->cleanup();
+  u->whichflag = 0;
+  u->firststep = u->laststep = 0;
+  u->beginstep = u->endstep = 0;
+}
+
+// steps both sessions one step at a time inside one run; returns the worst deviation seen
 Diff lockstep(Session &a, Session &b, int nsteps)
 {
   Diff worst;
+  begin_run(a, nsteps);
+  begin_run(b, nsteps);
   for (int n = 0; n < nsteps; n++) {
-    a.cmd("run 1 pre no post no");
-    b.cmd("run 1 pre no post no");
+    a.lmp->update->integrate->run(1);
+    b.lmp->update->integrate->run(1);
     const Diff d = compare(a, b);
     worst.force = std::max(worst.force, d.force);
     worst.torque = std::max(worst.torque, d.torque);
     worst.fmax = std::max(worst.fmax, d.fmax);
     sync(a, b);
   }
+  end_run(a);
+  end_run(b);
   return worst;
 }
 

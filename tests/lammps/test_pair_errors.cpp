@@ -1,0 +1,130 @@
+// Bad input to pair wet/hertz/mindlin: a clear LAMMPS error naming the command and what is allowed.
+#include "lmp_session.h"
+#include "scenes.h"
+
+#include <gmock/gmock.h>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+using namespace gwtest;
+
+namespace {
+
+const char *PS = "pair_style wet/hertz/mindlin\n";
+
+std::string error_for_coeff(const std::string &coeff)
+{
+  Session s;
+  s.cmds(two_grains(0.999));
+  s.cmd("pair_style wet/hertz/mindlin");
+  return error_of(s, coeff);
+}
+
+}    // namespace
+
+TEST(PairErrors, WrongAtomStyle)
+{
+  Session s;
+  s.cmds("units lj\natom_style atomic\nregion b block 0 2 0 2 0 2\ncreate_box 1 b\ncreate_atoms 1 single 1 1 1\n"
+         "mass 1 1.0\ncomm_modify vel yes\n");
+  s.cmds(std::string(PS) + "pair_coeff * * 1e5 0.3 0.3 0.1\n");
+  EXPECT_LMP_ERROR(s, "run 0", "Pair wet/hertz/mindlin requires atom attributes radius, rmass, omega");
+}
+
+TEST(PairErrors, GhostVelocitiesOff)
+{
+  Session s;
+  s.cmds(two_grains(0.999));
+  s.cmd("comm_modify vel no");
+  s.cmds(std::string(PS) + "pair_coeff * * 1e5 0.3 0.3 0.1\n");
+  EXPECT_LMP_ERROR(s, "run 0", "requires ghost atoms to store velocity: use comm_modify vel yes");
+}
+
+TEST(PairErrors, MissingCoefficients)
+{
+  Session s;
+  s.cmds(two_grains(0.999));
+  s.cmd("pair_style wet/hertz/mindlin");
+  EXPECT_LMP_ERROR(s, "run 0", "[Aa]ll pair coeffs are not set|coefficients for type 1 are not set");
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3"),
+              ::testing::ContainsRegex("expected I J E nu mu zeta"));
+}
+
+TEST(PairErrors, BadValues)
+{
+  EXPECT_THAT(error_for_coeff("pair_coeff * * -1 0.3 0.3 0.1"), ::testing::ContainsRegex("E must be > 0"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.5 0.3 0.1"), ::testing::ContainsRegex("nu must be in \\(-1, 0.5\\)"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 -0.1 0.1"), ::testing::ContainsRegex("mu must be >= 0"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 -1"), ::testing::ContainsRegex("zeta .* must be >= 0"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 gamma -1 volume 1e-3"),
+              ::testing::ContainsRegex("gamma must be >= 0"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 gamma 1 volume 0"),
+              ::testing::ContainsRegex("volume must be > 0"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 theta 95"),
+              ::testing::ContainsRegex("theta must be in \\[0, 90\\)"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 damp_t -2"), ::testing::ContainsRegex("damp_t must be >= 0"));
+}
+
+TEST(PairErrors, NonFinite)
+{
+  EXPECT_THAT(error_for_coeff("pair_coeff * * inf 0.3 0.3 0.1"), ::testing::ContainsRegex("E must be finite|Expected floating point"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 nan 0.3 0.1"), ::testing::ContainsRegex("nu must be finite|Expected floating point"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 abc 0.1"), ::testing::ContainsRegex("Expected floating point"));
+}
+
+TEST(PairErrors, IncompleteBridge)
+{
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 gamma 1"),
+              ::testing::ContainsRegex("gamma > 0 needs the bridge volume"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 volume 1e-3"),
+              ::testing::ContainsRegex("volume was given without surface tension"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 vratio 1e-3"),
+              ::testing::ContainsRegex("one of volume or vratio"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 gamma"), ::testing::ContainsRegex("[Mm]issing argument"));
+}
+
+TEST(PairErrors, UnknownKeywords)
+{
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 colour 3"),
+              ::testing::ContainsRegex("Unknown pair_coeff wet/hertz/mindlin keyword: colour \\(allowed: damp_t"));
+  Session s;
+  s.cmds(two_grains(0.999));
+  EXPECT_LMP_ERROR(s, "pair_style wet/hertz/mindlin speed 2", "Unknown pair_style wet/hertz/mindlin keyword: speed");
+  EXPECT_LMP_ERROR(s, "pair_style wet/hertz/mindlin dt_fraction -1", "dt_fraction must be a positive number");
+}
+
+TEST(PairErrors, MixingVolumeModes)
+{
+  Session s;
+  s.cmds("units lj\natom_style sphere\ncomm_modify vel yes\nregion b block -3 3 -3 3 -3 3\ncreate_box 2 b\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 2 single 1 0 0\nset atom * diameter 1 density 1\n");
+  s.cmds(std::string(PS) + "pair_coeff 1 1 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3\n"
+                           "pair_coeff 2 2 1e5 0.3 0.3 0.1 gamma 1 vratio 1e-3\n");
+  EXPECT_LMP_ERROR(s, "run 0", "types 1 and 2 give the bridge volume in different ways");
+}
+
+// the log of `run 0` in a fresh session with the given time step (warnings go to the log)
+std::string run0_log(double dt)
+{
+  const std::string path = fmt::format("/tmp/gw_dtwarn_{}.log", getpid());
+  Session s;
+  s.cmds(two_grains(0.99) + std::string(PS) + "pair_coeff * * 1e5 0.3 0.3 0.1\n");
+  s.cmd(fmt::format("timestep {}", dt));
+  s.cmd("log " + path);
+  s.cmd("run 0 post no");
+  s.cmd("log none");
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(path.c_str());
+  return text.str();
+}
+
+TEST(PairErrors, TimestepWarning)
+{
+  // overlap 0.01: sqrt(m*/K_N) = 2.4e-3, so dt = 1e-3 is far above 1/20 of it, 1e-5 is not
+  EXPECT_THAT(run0_log(1e-3), ::testing::ContainsRegex("timestep 0.001 exceeds 0.05 of the shortest contact time"));
+  EXPECT_THAT(run0_log(1e-5), ::testing::Not(::testing::HasSubstr("exceeds")));
+}

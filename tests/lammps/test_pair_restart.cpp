@@ -1,0 +1,116 @@
+// write_restart / read_restart with live bridges: the run after read_restart continues the uninterrupted one.
+#include "lmp_session.h"
+#include "scenes.h"
+
+#include "atom.h"
+#include "compute.h"
+#include "modify.h"
+#include "force.h"
+#include "pair.h"
+
+#include <gmock/gmock.h>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <unistd.h>
+
+using namespace gwtest;
+
+namespace {
+
+struct Counts {
+  int bridges = 0, open = 0;    // all bridges, and bridges between grains not in contact
+};
+
+// counted by the pair style over its own list and history flags, summed over ranks
+Counts count_bridges(Session &s)
+{
+  s.cmd("run 0 post no");
+  int dim = 0;
+  auto *c = (double *) s.lmp->force->pair->extract("bridge_counts", dim);
+  double all[3];
+  MPI_Allreduce(c, all, 3, MPI_DOUBLE, MPI_SUM, s.lmp->world);
+  Counts n;
+  n.bridges = (int) std::lround(all[1]);
+  n.open = (int) std::lround(all[2]);
+  return n;
+}
+
+std::map<int, std::array<double, 6>> state(Session &s)
+{
+  std::map<int, std::array<double, 6>> m;
+  auto *a = s.lmp->atom;
+  for (int i = 0; i < a->nlocal; i++)
+    m[a->tag[i]] = {a->x[i][0], a->x[i][1], a->x[i][2], a->f[i][0], a->f[i][1], a->f[i][2]};
+  return m;
+}
+
+const char *RUN = "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\nthermo 1000000\n";
+
+}    // namespace
+
+TEST(PairRestart, RunAfterReadRestartContinues)
+{
+  const std::string file = fmt::format("/tmp/gw_restart_{}.bin", getpid());
+  Session a;
+  a.cmds(dense_box(5, 5, 5) + wet_coeffs() + RUN);
+  a.cmd("run 300 post no");
+  // open some contacts so that bridges beyond contact are part of the restart
+  a.cmd("velocity all scale 2.0");
+  a.cmd("run 100 post no");
+  const Counts at_write = count_bridges(a);
+  ASSERT_GT(at_write.open, 0) << "no bridge beyond contact: the test would not check their restart";
+  a.cmd("write_restart " + file);
+
+  Session b;
+  b.cmd("read_restart " + file);
+  b.cmd("atom_modify sort 0 0");
+  const Counts at_read = count_bridges(b);
+  EXPECT_EQ(at_read.bridges, at_write.bridges);
+  EXPECT_EQ(at_read.open, at_write.open);
+  a.cmds(RUN);
+  b.cmds(RUN);
+  // the two runs step together: deviations stay at round-off (they would grow chaotically over
+  // long runs from the different summation order of a rebuilt neighbour list)
+  for (int chunk : {0, 1, 10, 40}) {
+    a.cmd(fmt::format("run {} post no", chunk));
+    b.cmd(fmt::format("run {} post no", chunk));
+    const auto ref = state(a), got = state(b);
+    ASSERT_EQ(got.size(), ref.size());
+    double dx = 0.0, df = 0.0, fmax = 0.0;
+    for (const auto &[tag, r] : ref) {
+      const auto &g = got.at(tag);
+      for (int k = 0; k < 3; k++) {
+        dx = std::max(dx, std::fabs(g[k] - r[k]));
+        df = std::max(df, std::fabs(g[3 + k] - r[3 + k]));
+        fmax = std::max(fmax, std::fabs(r[3 + k]));
+      }
+    }
+    EXPECT_LT(dx, 1e-12) << "after " << chunk << " more steps";
+    EXPECT_LT(df / fmax, 1e-10) << "after " << chunk << " more steps";
+  }
+  std::remove(file.c_str());
+}
+
+// a restart without the bridges would differ: a fresh history (no bridges beyond contact) gives
+// other forces at once, which shows the comparison above can fail
+TEST(PairRestart, LosingBridgesWouldShow)
+{
+  const std::string file = fmt::format("/tmp/gw_restart2_{}.bin", getpid());
+  Session a;
+  a.cmds(dense_box(4, 4, 4) + wet_coeffs() + RUN);
+  a.cmd("run 200 post no");
+  a.cmd("velocity all scale 2.0");
+  a.cmd("run 100 post no");
+  a.cmd("write_data " + file + " nocoeff");
+  const Counts with = count_bridges(a);
+  Session b;
+  b.cmds("units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n");
+  b.cmd("read_data " + file);
+  b.cmd("pair_style wet/hertz/mindlin");
+  b.cmd("pair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3");
+  const Counts without = count_bridges(b);
+  EXPECT_GT(with.open, 0);
+  EXPECT_EQ(without.open, 0);
+  std::remove(file.c_str());
+}
