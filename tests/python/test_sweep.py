@@ -83,6 +83,10 @@ def test_killed_sweep_resumes(tmp_path, sig):
         proc.send_signal(sig)
     out = proc.communicate(timeout=60)[0].decode()
     assert proc.returncode in (-sig, 128 + sig), out
+    # progress: points done/total, elapsed time, running point and its last thermo step
+    assert "0/4 done, 0 failed | running I0.001_P2 for 0:00:0" in out and ", step " in out
+    if sig == signal.SIGTERM:
+        assert "interrupted by signal 15" in out
     time.sleep(2.0)  # an orphaned fake lmp would finish (and count itself) within this time
     assert counter(tmp_path) == [TAGS[0]]
     assert (tmp_path / "out" / TAGS[0] / "result.json").exists()
