@@ -188,8 +188,11 @@ def read_ave_file(path):
         else:
             body.append(s.split())
     title = " ".join(comments[0]) if comments else ""
-    if len(comments) >= 3:
-        # Block layout: comment 2 names the block-header fields, comment 3 the row fields.
+    # Block layout (ave/time vector mode, ave/chunk, ave/histo): LAMMPS names the second field of
+    # the block header "Number-of-rows/chunks/bins" in the second-last comment line; the last
+    # comment line names the row fields.
+    blocks = len(comments) >= 3 and len(comments[-2]) >= 2 and comments[-2][1].startswith("Number-of-")
+    if blocks:
         bcols, rcols = comments[-2], comments[-1]
         bvals = []
         rows = []

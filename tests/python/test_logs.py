@@ -107,3 +107,13 @@ def test_ave_file_cut_mid_block(tmp_path):
     p.write_text(cut)
     f = logs.read_ave_file(str(p))
     assert f["c_thermo_press"].shape == (6, 6)
+
+
+def test_scalar_file_with_more_comment_lines(tmp_path):
+    # three comment lines but rows as wide as the last one: a scalar table, not blocks
+    p = tmp_path / "series.dat"
+    p.write_text("# fix flow/stats fs: raw series\n# written by a test\n# step strain steady v_mu\n"
+                 "100 0.01 0 0.5\n200 0.02 1 0.4\n300 0.03 1 0.41\n")
+    f = logs.read_ave_file(str(p))
+    assert not f.is_blocks and f.columns == ["step", "strain", "steady", "v_mu"]
+    assert list(f["v_mu"]) == [0.5, 0.4, 0.41]
