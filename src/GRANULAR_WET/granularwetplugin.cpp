@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "compute_flow_stress.h"
 #include "fix_flow_stats.h"
 #include "pair_wet_hertz_mindlin.h"
 #include "fix_sigma22_ly.h"
@@ -61,6 +62,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "fix", "flow/stats",
                  "steady-state mean, block-transform error bar and tau_int of scalars (GRANULAR_WET)",
                  &style_creator<FixFlowStats>);
+  register_style(reg, lmp, handle, "compute", "flow/stress",
+                 "contact/capillary/kinetic stress split, coordination and bridge counts (GRANULAR_WET)",
+                 &style_creator<ComputeFlowStress>);
   register_style(reg, lmp, handle, "fix", "sigma22/ly", "sigma22 held by the box height in Lees-Edwards shear (GRANULAR_WET)", &style_creator<FixSigma22Ly>);
   // fixes and computes: register_style(reg, lmp, handle, "fix", "name", "info", &style_creator<FixX>);
 }
