@@ -106,6 +106,8 @@ def parse_log(text):
                 close(True)
             else:
                 continue
+        if s.startswith("WARNING") or s.startswith("ERROR"):
+            continue  # never a header, and a header may follow it
         # Header: LAMMPS prints it right after the "Per MPI rank memory" line; its first
         # column is normally "Step". All tokens must be non-numeric.
         is_header = (tokens[0] == "Step" or after_memory) and all(_floats([t]) is None for t in tokens)

@@ -57,7 +57,8 @@ def test_generic_thermo_text():
         "        50   nan           -6.7           0             -4.6            -nan\n"
         "Loop time of 0.1 on 4 procs for 50 steps with 4000 atoms\n"
         "Per MPI rank memory allocation (min/avg/max) = 3 | 3 | 3 Mbytes\n"
-        "   Step          Temp     \n"
+        "WARNING: Inconsistent image flags (src/domain.cpp:1051)\n"
+        "   Elapsed       Temp     \n"
         "        50   1.0\n"
         "ERROR: Lost atoms: original 4000 current 3999 (src/thermo.cpp:488)\n"
     )
@@ -66,6 +67,7 @@ def test_generic_thermo_text():
     assert not runs[0].partial and runs[1].partial
     assert np.isnan(runs[0]["Temp"][1]) and np.isnan(runs[0]["Press"][1])
     assert runs[0].nprocs == 4 and runs[0].natoms == 4000
+    assert runs[1].columns == ["Elapsed", "Temp"]  # header found after the memory line, not by "Step"
 
 
 def test_ave_time_scalar():
