@@ -183,6 +183,7 @@ def summarize(x, discard_transient=True, start=None, min_blocks=32):
 
     The transient is removed by detect_steady_state unless start is given (or
     discard_transient=False). The error is the Flyvbjerg-Petersen plateau value.
+    Non-finite samples (a nan printed by LAMMPS) are dropped first; start indexes what remains.
     """
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
