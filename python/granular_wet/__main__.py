@@ -96,7 +96,8 @@ def main(argv=None):
     if argv and argv[0] == "sweep":
         from . import sweep
         return sweep.main(argv[1:])
-    ap = argparse.ArgumentParser(prog="python3 -m granular_wet", description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python3 -m granular_wet", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
 
     def logargs(p):

@@ -43,6 +43,8 @@ with open(log, "w") as f:
         if k == nrows // 2:
             f.flush()
             time.sleep(sleep)
+    if tag in os.environ.get("FAKE_LMP_PARTIAL", "").split(","):
+        sys.exit(0)  # exits "successfully" with a log cut mid-run (as some MPI aborts do)
     f.write("Loop time of 1.0 on 1 procs for %d steps with 100 atoms\n\nTotal wall time: 0:00:01\n" % (100 * (nrows - 1)))
 counter = os.environ.get("FAKE_LMP_COUNTER")
 if counter:

@@ -27,6 +27,7 @@ def prepare(tmp_path, sleep):
     env["FAKE_LMP_COUNTER"] = str(tmp_path / "counter.txt")
     env["FAKE_LMP_SLEEP"] = str(sleep)
     env.pop("FAKE_LMP_FAIL", None)
+    env.pop("FAKE_LMP_PARTIAL", None)
     return env
 
 
@@ -126,6 +127,17 @@ def test_failed_point_is_recorded_and_retried(tmp_path):
     assert not (out / TAGS[2] / "failed.json").exists()
     assert json.loads((out / "failures.json").read_text()) == {}
     check_complete(tmp_path)
+
+
+def test_incomplete_log_is_a_failure(tmp_path):
+    env = prepare(tmp_path, sleep=0.0)
+    env["FAKE_LMP_PARTIAL"] = TAGS[0]
+    r = subprocess.run(command(tmp_path, np_=0), env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=120)
+    text = r.stdout.decode()
+    assert r.returncode == 1 and "FAILED %s: reduction failed: last run" % TAGS[0] in text, text
+    assert not (tmp_path / "out" / TAGS[0] / "result.json").exists()
+    assert (tmp_path / "out" / TAGS[1] / "result.json").exists()
 
 
 def test_command_line_and_grid(tmp_path):
