@@ -6,6 +6,7 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "compute_flow_linearity.h"
 #include "compute_flow_stress.h"
 #include "fix_flow_stats.h"
 #include "pair_wet_hertz_mindlin.h"
@@ -65,6 +66,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "compute", "flow/stress",
                  "contact/capillary/kinetic stress split, coordination and bridge counts (GRANULAR_WET)",
                  &style_creator<ComputeFlowStress>);
+  register_style(reg, lmp, handle, "compute", "flow/linearity",
+                 "deviation of a binned v_x(y) profile from the affine shear profile (GRANULAR_WET)",
+                 &style_creator<ComputeFlowLinearity>);
   register_style(reg, lmp, handle, "fix", "sigma22/ly", "sigma22 held by the box height in Lees-Edwards shear (GRANULAR_WET)", &style_creator<FixSigma22Ly>);
   // fixes and computes: register_style(reg, lmp, handle, "fix", "name", "info", &style_creator<FixX>);
 }

@@ -1,0 +1,192 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
+
+   compute flow/linearity: see compute_flow_linearity.h and
+   doc/compute_flow_linearity.rst.
+------------------------------------------------------------------------- */
+
+#include "compute_flow_linearity.h"
+
+#include "arg_info.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "modify.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+ComputeFlowLinearity::ComputeFlowLinearity(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), fix(nullptr), ycol(0), vcol(0), ccol(-1), reduced(1), rate_given(0),
+    rate_value(0.0), tolerance(0.1)
+{
+  if (narg < 6) utils::missing_cmd_args(FLERR, "compute flow/linearity", error);
+
+  ArgInfo argi(arg[3], ArgInfo::FIX);
+  if (argi.get_type() != ArgInfo::FIX || argi.get_dim() != 0)
+    error->all(FLERR, 3, "Illegal compute flow/linearity command: expected f_ID of a fix ave/chunk "
+               "(without index), got {}", arg[3]);
+  id_fix = argi.get_name();
+  ycol = utils::inumeric(FLERR, arg[4], false, lmp) - 1;
+  vcol = utils::inumeric(FLERR, arg[5], false, lmp) - 1;
+  if (ycol < 0)
+    error->all(FLERR, 4, "Illegal compute flow/linearity command: coordinate column must be >= 1, "
+               "got {}", arg[4]);
+  if (vcol < 0)
+    error->all(FLERR, 5, "Illegal compute flow/linearity command: velocity column must be >= 1, "
+               "got {}", arg[5]);
+
+  int iarg = 6;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("compute flow/linearity ") + arg[iarg], error);
+    if (strcmp(arg[iarg], "units") == 0) {
+      if (strcmp(arg[iarg + 1], "reduced") == 0)
+        reduced = 1;
+      else if (strcmp(arg[iarg + 1], "box") == 0)
+        reduced = 0;
+      else
+        error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: units must be reduced "
+                   "or box, got {}", arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "rate") == 0) {
+      if (strcmp(arg[iarg + 1], "box") == 0)
+        rate_given = 0;
+      else {
+        rate_given = 1;
+        rate_value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      }
+    } else if (strcmp(arg[iarg], "count") == 0) {
+      if (strcmp(arg[iarg + 1], "none") == 0)
+        ccol = -1;
+      else {
+        ccol = utils::inumeric(FLERR, arg[iarg + 1], false, lmp) - 1;
+        if (ccol < 0)
+          error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: count column must "
+                     "be >= 1 or none, got {}", arg[iarg + 1]);
+      }
+    } else if (strcmp(arg[iarg], "tolerance") == 0) {
+      tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(tolerance > 0.0))
+        error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: tolerance must be > 0, "
+                   "got {}", arg[iarg + 1]);
+    } else
+      error->all(FLERR, iarg, "Illegal compute flow/linearity command: unknown keyword {} (allowed: "
+                 "units, rate, count, tolerance)", arg[iarg]);
+    iarg += 2;
+  }
+
+  vector_flag = 1;
+  size_vector = NVEC;
+  extvector = 0;
+  vector = new double[NVEC];
+  for (int i = 0; i < NVEC; i++) vector[i] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeFlowLinearity::~ComputeFlowLinearity()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeFlowLinearity::init()
+{
+  fix = modify->get_fix_by_id(id_fix);
+  if (!fix) error->all(FLERR, "Fix ID {} for compute flow/linearity does not exist", id_fix);
+  if (!fix->array_flag)
+    error->all(FLERR, "Compute flow/linearity: fix {} does not produce a global array", id_fix);
+  const int ncols = fix->size_array_cols;
+  for (int c : {ycol, vcol, ccol})
+    if (c >= ncols)
+      error->all(FLERR, "Compute flow/linearity: fix {} array has {} columns, column {} asked for",
+                 id_fix, ncols, c + 1);
+  if (!rate_given && !domain->triclinic)
+    error->all(FLERR, "Compute flow/linearity needs a triclinic (sheared) box for the imposed rate, "
+               "or the rate keyword");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeFlowLinearity::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  // the time average is defined only on the fix's output steps (as for compute reduce)
+  if (update->whichflag > 0 && fix->global_freq > 0 && update->ntimestep % fix->global_freq)
+    error->all(FLERR, "Fix {} used by compute flow/linearity is not computed at a compatible time",
+               id_fix);
+
+  const double ly = domain->yprd;
+  // imposed rate: d(xy)/dt / L_y with the current L_y (fix deform's h_rate[5] is the tilt rate)
+  const double rate = rate_given ? rate_value : (ly > 0.0 ? domain->h_rate[5] / ly : 0.0);
+
+  // bins, with zero-count bins dropped; weights are counts when a count column is given
+  const int nrows = fix->size_array_rows;
+  std::vector<double> y, v, w;
+  for (int i = 0; i < nrows; i++) {
+    const double wi = (ccol >= 0) ? fix->compute_array(i, ccol) : 1.0;
+    if (!(wi > 0.0)) continue;
+    const double c = fix->compute_array(i, ycol);
+    y.push_back(reduced ? c * ly : c);
+    v.push_back(fix->compute_array(i, vcol));
+    w.push_back(wi);
+  }
+  const int n = static_cast<int>(y.size());
+  for (int i = 0; i < NVEC; i++) vector[i] = 0.0;
+  vector[V_RATE] = rate;
+  vector[V_NBINS] = n;
+  if (n < 2) return;
+
+  // weighted least-squares line v = a + b y
+  double sw = 0.0, sy = 0.0, sv = 0.0;
+  for (int k = 0; k < n; k++) {
+    sw += w[k];
+    sy += w[k] * y[k];
+    sv += w[k] * v[k];
+  }
+  const double ym = sy / sw, vm = sv / sw;
+  double syy = 0.0, syv = 0.0;
+  for (int k = 0; k < n; k++) {
+    syy += w[k] * (y[k] - ym) * (y[k] - ym);
+    syv += w[k] * (y[k] - ym) * (v[k] - vm);
+  }
+  const double fit = (syy > 0.0) ? syv / syy : 0.0;
+  vector[V_FITRATE] = fit;
+  // the velocity scale of the flow: the affine velocity difference across the box
+  const double vscale = std::fabs(rate) * ly;
+  if (!(vscale > 0.0)) return;    // no imposed shear: nothing to compare with
+  vector[V_RATIO] = fit / rate;
+
+  // deviation from the affine profile of slope `rate`, its offset the weighted mean
+  // (a uniform drift of the whole packing is not a deviation from linearity)
+  const double c = vm - rate * ym;
+  double s2 = 0.0, dmax = 0.0;
+  for (int k = 0; k < n; k++) {
+    const double d = v[k] - (c + rate * y[k]);
+    s2 += w[k] * d * d;
+    dmax = std::max(dmax, std::fabs(d));
+  }
+  vector[V_RMS] = std::sqrt(s2 / sw) / vscale;
+  vector[V_MAX] = dmax / vscale;
+
+  // largest local shear rate between neighbouring bins (in y order), over the imposed one:
+  // about 1 for a linear profile, large inside a shear band
+  std::vector<int> order(n);
+  for (int k = 0; k < n; k++) order[k] = k;
+  std::sort(order.begin(), order.end(), [&y](int a, int b) { return y[a] < y[b]; });
+  double smax = 0.0;
+  for (int k = 0; k + 1 < n; k++) {
+    const double dy = y[order[k + 1]] - y[order[k]];
+    if (dy > 0.0) smax = std::max(smax, std::fabs((v[order[k + 1]] - v[order[k]]) / dy));
+  }
+  vector[V_LOCALSLOPE] = smax / std::fabs(rate);
+  vector[V_FLAG] = (vector[V_RMS] > tolerance) ? 1.0 : 0.0;
+}

@@ -1,0 +1,45 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
+
+   compute flow/linearity: how far a time-averaged velocity profile v_x(y)
+   (the global array of a fix ave/chunk over compute chunk/atom bin/1d y) is
+   from the affine profile of the imposed shear rate; flags shear
+   localisation. It reads the profile rather than binning itself because an
+   instantaneous profile is dominated by noise: the deviation of the average
+   is what tells a shear band, not the average of the deviation.
+   See doc/compute_flow_linearity.rst.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_COMPUTE_FLOW_LINEARITY_H
+#define LMP_COMPUTE_FLOW_LINEARITY_H
+
+#include "compute.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class ComputeFlowLinearity : public Compute {
+ public:
+  ComputeFlowLinearity(class LAMMPS *, int, char **);
+  ~ComputeFlowLinearity() override;
+
+  void init() override;
+  void compute_vector() override;
+
+  // vector entries, 0-based
+  enum { V_FITRATE, V_RATE, V_RATIO, V_RMS, V_MAX, V_LOCALSLOPE, V_FLAG, V_NBINS, NVEC };
+
+ private:
+  std::string id_fix;
+  class Fix *fix;
+  int ycol, vcol, ccol;    // 0-based columns of the fix array: coordinate, v_x, count (-1: none)
+  int reduced;             // coordinates in reduced (0..1) units
+  int rate_given;
+  double rate_value;
+  double tolerance;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
