@@ -140,10 +140,9 @@ TEST(FlowStress, DampedPartsSumToPairVirial)
   }
 }
 
-// friction and damping after a run 0. Disabled: in the set-up force call (no history update) the
-// pair rescales the stored tangential displacement for a shrinking contact without recording the
-// new contact radius, so single() rescales it a second time (and the next step a third time).
-TEST(FlowStress, DISABLED_FrictionPartsSumToPairVirialAfterRun0)
+// friction and damping after a run 0: the set-up force call must leave the tangential history
+// as single() reads it (it once rescaled the spring of shrinking contacts a second time)
+TEST(FlowStress, FrictionAndDampingPartsSumToPairVirialAfterRun0)
 {
   Session s;
   s.cmds(dense_box(3, 3, 3) + wet_coeffs() + SHEAR + OUTPUTS);
