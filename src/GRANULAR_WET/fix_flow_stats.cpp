@@ -379,8 +379,8 @@ void FixFlowStats::update_estimates()
   vec[V_NPLATEAU] = nplateau;
   vec[V_NSAMPLES] = static_cast<double>(n);
 
+  // the raw series is O(n) text: written at the end of each run only (post_run), not every Nfreq
   if (!file.empty()) write_file();
-  if (!series_file.empty()) write_series();
 }
 
 /* ---------------------------------------------------------------------- */

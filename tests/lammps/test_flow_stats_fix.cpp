@@ -2,6 +2,7 @@
 // transform of flow_stats.h (no FFTW in this executable) and tau_int by direct lag sums, so that
 // the FFT path of the fix is checked by an independent computation.
 #include "lmp_session.h"
+#include "scenes.h"
 
 #include "fix.h"
 #include "flow_stats.h"
@@ -330,4 +331,28 @@ TEST(FixFlowStats, Errors)
   // an overflow gives inf, which the fix refuses where it appears
   s.cmd("variable inf equal 1.0e300*1.0e300+0.0*step");
   EXPECT_LMP_ERROR(s, "fix st all flow/stats 1 10 v_inf\nrun 10\n", "is not finite");
+}
+
+// in a sheared wet packing: the fix schedules the virial of compute pressure on its own sample steps
+// (Nevery not a divisor of the thermo interval) and samples compute flow/stress
+TEST(FixFlowStats, SamplesPressureAndFlowStressInAShearedPacking)
+{
+  Session s;
+  // no damping: the split's forces at the end of a step are then those of the step (see its doc)
+  s.cmds(dense_box(2, 2, 2) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.0 gamma 1.0 volume 1e-3\n" +
+         "fix nve all nve/sphere\nfix d all deform 1 xy erate 0.5 remap v\n"
+         "compute tdef all temp/deform\ncompute p all pressure tdef\n"
+         "compute fs all flow/stress tdef\n"
+         "fix st all flow/stats 7 70 c_p[2] c_fs[8] c_fs[9] series " + tmpname("packing.txt") + "\n"
+         "thermo 1000\n");
+  s.cmd("run 700");
+  EXPECT_EQ(vec(s, 7), 101.0);
+  // c_fs[9] (P_yy of the split) and c_p[2] are the same number, sampled on the same steps
+  const auto rows = read_table(tmpname("packing.txt"));
+  ASSERT_EQ(rows.size(), 101u);
+  for (const auto &r : rows) EXPECT_NEAR(r[5], r[3], 1e-9 * std::fabs(r[3])) << "step " << r[0];
+  EXPECT_NEAR(arr(s, 1, 1), arr(s, 3, 1), 1e-9 * std::fabs(arr(s, 1, 1)));
+  EXPECT_GT(vec(s, 5), 0.0);    // sheared: strain ~ 0.5 * 700 * 1e-4
+  EXPECT_NEAR(vec(s, 5), 0.5 * 700 * 1e-4, 1e-9);
+  std::remove(tmpname("packing.txt").c_str());
 }
