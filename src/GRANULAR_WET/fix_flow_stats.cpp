@@ -512,6 +512,10 @@ void FixFlowStats::write_restart(FILE *fp)
   list.insert(list.end(), sample_strain.begin(), sample_strain.end());
   for (int i = 0; i < nvalues; i++)
     list.insert(list.end(), acc.series(i).begin(), acc.series(i).end());
+  // the restart record length is an int count of bytes
+  if (list.size() * sizeof(double) > static_cast<std::size_t>(MAXSMALLINT))
+    error->all(FLERR, "Fix flow/stats {}: {} samples are too many for a restart record: sample less "
+               "often (Nevery)", id, n);
   if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);

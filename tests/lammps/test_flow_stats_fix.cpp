@@ -297,8 +297,13 @@ TEST(FixFlowStats, FixHaltStopsAtTolerance)
          "fix st all flow/stats 1 100 v_u\n"
          "variable err equal f_st\n"
          "fix stop all halt 100 v_err < 0.005 error continue\n");
+  // 101 samples: the plateau level would have 12 < 16 blocks, so no error bar is trusted yet
+  s.cmd("run 100");
+  EXPECT_EQ(s.eval("f_st"), FS::HUGE_REL);
+  EXPECT_EQ(arr(s, 1, 6), 0.0);
   s.cmd("run 100000");
   const LAMMPS_NS::bigint stopped = s.lmp->update->ntimestep;
+  EXPECT_GT(stopped, 500);    // (0.29/1.5/0.005)^2 ~ 1500 white-noise samples are needed
   EXPECT_LT(stopped, 100000);
   EXPECT_EQ(stopped % 100, 0);
   EXPECT_LT(s.eval("f_st"), 0.005);
