@@ -82,6 +82,10 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
       if (par.tavg < 0.0)
         error->all(FLERR, "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
                    arg[iarg + 1]);
+    } else if (key == "nsmooth") {
+      par.nsmooth = utils::numeric(FLERR, value("nsmooth"), false, lmp);
+      if (par.nsmooth < 0.0)
+        error->all(FLERR, "Fix {} nsmooth (smoothing in time steps) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "every") {
       ctrl_every = utils::inumeric(FLERR, value("every"), false, lmp);
       if (ctrl_every <= 0)
@@ -91,7 +95,7 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
       if (erate < 0.0)
         error->all(FLERR, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else {
-      error->all(FLERR, "Unknown fix {} keyword: {} (allowed: tau, maxrate, tavg, every, erate)", STYLE, key);
+      error->all(FLERR, "Unknown fix {} keyword: {} (allowed: tau, maxrate, tavg, nsmooth, every, erate)", STYLE, key);
     }
     iarg += 2;
   }
@@ -289,6 +293,7 @@ void FixSigma22Ly::end_of_step()
     sigma_meas = pressure->vector[1];
     pxy_meas = pressure->vector[3];
     const double t0 = SC::tau0(diam, rho, sigma_t);
+    par.dt = dt;
     const double lrate = SC::step(par, st, sigma_meas, sigma_t, t0, ctrl_every * dt);
     const double new_rate = lrate * domain->yprd;
     kick(new_rate - ly_rate);
@@ -351,6 +356,10 @@ double FixSigma22Ly::compute_vector(int n)
       return dxy_run;
     case V_VXY:
       return erate >= 0.0 ? erate * domain->yprd : 0.0;
+    case V_ETAB: {
+      const double t0 = (sigma_t > 0.0 && rho > 0.0) ? SC::tau0(diam, rho, sigma_t) : 0.0;
+      return t0 > 0.0 ? st.eta_b / t0 : 0.0;
+    }
     default:
       return 0.0;
   }
@@ -360,7 +369,7 @@ double FixSigma22Ly::compute_vector(int n)
 
 void FixSigma22Ly::write_restart(FILE *fp)
 {
-  const int n = 8;
+  const int n = 14;
   double list[n + 1];
   list[0] = n;
   list[1] = ly_rate;
@@ -371,6 +380,12 @@ void FixSigma22Ly::write_restart(FILE *fp)
   list[6] = sigma_meas;
   list[7] = pxy_meas;
   list[8] = gdot;
+  list[9] = st.sigma_prev;
+  list[10] = st.drate;
+  list[11] = st.sxy;
+  list[12] = st.sxx;
+  list[13] = st.eta_b;
+  list[14] = st.nsteps;
   if (comm->me == 0) {
     int size = (n + 1) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -382,7 +397,7 @@ void FixSigma22Ly::restart(char *buf)
 {
   auto *list = (double *) buf;
   const int n = (int) list[0];
-  if (n < 8) error->all(FLERR, "Fix {} restart data is incompatible (got {} values)", STYLE, n);
+  if (n < 14) error->all(FLERR, "Fix {} restart data is incompatible (got {} values)", STYLE, n);
   ly_rate = list[1];
   st.sigma_f = list[2];
   st.primed = list[3] != 0.0;
@@ -391,4 +406,10 @@ void FixSigma22Ly::restart(char *buf)
   sigma_meas = list[6];
   pxy_meas = list[7];
   gdot = list[8];
+  st.sigma_prev = list[9];
+  st.drate = list[10];
+  st.sxy = list[11];
+  st.sxx = list[12];
+  st.eta_b = list[13];
+  st.nsteps = list[14];
 }

@@ -43,6 +43,7 @@ class FixSigma22Ly : public Fix {
     V_MU,           // mu* = -pxy/pyy
     V_DXY,          // xy displacement since the start of the run, int gamma_dot L_y dt (erate keyword)
     V_VXY,          // d xy/dt = gamma_dot L_y (erate keyword)
+    V_ETAB,         // viscous feedthrough estimate eta_b / (sigma_t tau0)
     NVEC
   };
 

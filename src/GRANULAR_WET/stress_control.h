@@ -5,7 +5,7 @@
 //
 //     d ln L_y / dt = clamp( (sigma_f - sigma_t) / (sigma_t * tau * tau0),  -maxrate/tau0, +maxrate/tau0 )
 //
-//   sigma_f   measured sigma22, optionally smoothed by an exponential average of time constant tavg*tau0
+//   sigma_f   measured sigma22 smoothed by an exponential average of time constant tavg*tau0 + nsmooth*dt
 //   sigma_t   target sigma22 (> 0)
 //   tau0      a sqrt(rho / sigma_t): inertial time of the grains under the target stress
 //   tau       dimensionless response time of the cell (default 10)
@@ -33,26 +33,45 @@ struct Params {
   double tau = 10.0;        // cell response time in units of tau0
   double maxrate = 0.1;     // bound on |d ln L_y/dt| in units of 1/tau0
   double tavg = 0.0;        // smoothing time of the measured stress in units of tau0 (0: none)
+  double nsmooth = 0.0;     // plus this many MD time steps
+  double dt = 0.0;          // the MD time step (set by the fix)
+  double forget = 0.99;     // forgetting factor of the feedthrough regression (per control step)
+  double eta_b_max = 100.0; // bound of the feedthrough estimate in units of eta = sigma_t tau tau0
+  double eta_b_prior = 10.0;// initial estimate in units of eta, forgotten at the rate of the regression: a fresh
+                            // controller starts sluggish rather than alternating (overestimating eta_b is safe)
 };
 
 struct State {
   double sigma_f = 0.0;     // smoothed stress
   double rate = 0.0;        // current d ln L_y / dt (1/time)
   bool primed = false;      // sigma_f holds a value
+  // online estimate of the viscous feedthrough eta_b (in units of sigma_t * time)
+  double sigma_prev = 0.0;  // raw stress at the previous control step (units of sigma_t)
+  double drate = 0.0;       // rate change applied after the previous control step
+  double sxy = 0.0, sxx = 0.0;
+  double eta_b = 0.0;
+  double nsteps = 0.0;      // control steps taken
 };
 
 // inertial time of the grains: tau0 = a sqrt(rho / sigma_t)
 inline double tau0(double a, double rho, double sigma_t) { return a * std::sqrt(rho / sigma_t); }
 
-// exponential average with time constant tavg*tau0 sampled every dt_c (first sample taken as is)
+// smoothing time and weight per control interval dt_c
+inline double smoothing_time(const Params &p, double t0) { return p.tavg * t0 + p.nsmooth * p.dt; }
+inline double weight(const Params &p, double dt_c, double t0)
+{
+  const double tf = smoothing_time(p, t0);
+  return tf > 0.0 ? dt_c / (tf + dt_c) : 1.0;
+}
+
+// exponential average sampled every dt_c (first sample taken as is)
 inline double smooth(const Params &p, State &s, double sigma, double dt_c, double t0)
 {
-  if (!s.primed || p.tavg <= 0.0) {
+  if (!s.primed) {
     s.sigma_f = sigma;
     s.primed = true;
   } else {
-    const double w = dt_c / (p.tavg * t0 + dt_c);
-    s.sigma_f += w * (sigma - s.sigma_f);
+    s.sigma_f += weight(p, dt_c, t0) * (sigma - s.sigma_f);
   }
   return s.sigma_f;
 }
@@ -65,11 +84,37 @@ inline double log_rate(const Params &p, double sigma_f, double sigma_t, double t
   return std::clamp(r, -rmax, rmax);
 }
 
-// one control step: sample, smooth, new rate (1/time); returns d ln L_y/dt
+// feedthrough regression: the stress jump that follows each rate change, eta_b = -<dsigma drate>/<drate^2>
+inline void update_feedthrough(const Params &p, State &s, double sig_n, double t0)
+{
+  const double eta = p.tau * t0;
+  double est = 0.0;
+  if (s.primed) {
+    const double ds = sig_n - s.sigma_prev;
+    s.sxy = p.forget * s.sxy + ds * s.drate;
+    s.sxx = p.forget * s.sxx + s.drate * s.drate;
+    if (s.sxx > 0.0) est = std::clamp(-s.sxy / s.sxx, 0.0, p.eta_b_max * eta);
+  }
+  const double prior = p.eta_b_prior * eta * std::pow(p.forget, s.nsteps);
+  s.eta_b = std::max(est, prior);
+  s.nsteps += 1.0;
+  s.sigma_prev = sig_n;
+}
+
+// one control step: sample, smooth, new rate (1/time); returns d ln L_y/dt.
+// The measured stress holds the viscous answer -eta_b * rate to the current rate; the update is implicit in it,
+//   rate' = (sigma_f/sigma_t - 1 + eta_b rate) / (eta + eta_b),   eta = tau tau0,
+// i.e. exactly the law applied to the stress that will be measured at the new rate (eta_b = 0: the plain law).
 inline double step(const Params &p, State &s, double sigma, double sigma_t, double t0, double dt_c)
 {
+  update_feedthrough(p, s, sigma / sigma_t, t0);
   smooth(p, s, sigma, dt_c, t0);
-  s.rate = log_rate(p, s.sigma_f, sigma_t, t0);
+  const double eta = p.tau * t0;
+  const double r = (s.sigma_f / sigma_t - 1.0 + s.eta_b * s.rate) / (eta + s.eta_b);
+  const double rmax = p.maxrate / t0;
+  const double rnew = std::clamp(r, -rmax, rmax);
+  s.drate = rnew - s.rate;
+  s.rate = rnew;
   return s.rate;
 }
 
@@ -89,9 +134,23 @@ inline double loop_gain(const Params &p, double kappa_eff, double dt_c, double t
 // and is stable for g < 2 (2-w)/w.
 inline double max_gain(const Params &p, double dt_c, double t0)
 {
-  if (p.tavg <= 0.0) return 1.0;
-  const double w = dt_c / (p.tavg * t0 + dt_c);
+  const double w = weight(p, dt_c, t0);
+  if (w >= 1.0) return 1.0;
   return (2.0 * (1.0 - std::sqrt(1.0 - w)) - w) / w;
+}
+
+// Viscous feedthrough. The fix changes the streaming velocity of all grains at once when it changes the rate,
+// so contact damping answers instantly: sigma22 = sigma_el - eta_b d ln L_y/dt with eta_b ~ 0.6 kappa_eff t_c
+// sigma22 (t_c: Hertz contact time; measured on wet packings). Without smoothing the update every step then
+// alternates with the ratio eta_b/eta (eta = sigma_t tau tau0) per step: sustained for eta_b/eta >= 1. With the
+// smoothing weight w the alternation is absent when w (1 + eta_b/eta) <= 1.
+inline double feedthrough_ratio(const Params &p, double eta_b_over_sigma, double t0)
+{
+  return eta_b_over_sigma / (p.tau * t0);
+}
+inline bool feedthrough_monotone(const Params &p, double eta_b_over_sigma, double dt_c, double t0)
+{
+  return weight(p, dt_c, t0) * (1.0 + feedthrough_ratio(p, eta_b_over_sigma, t0)) <= 1.0;
 }
 
 // smallest tau for which the loop gain stays within max_gain for an elastic plant kappa_eff
