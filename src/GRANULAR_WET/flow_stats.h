@@ -232,12 +232,27 @@ struct TransientResult {
 
 // Candidate cuts t0 = k n / (2 ncand) for k = 0..(3/2) ncand (at most 3/4 of the series is cut,
 // so at least a quarter is kept); the cut with the largest (n - t0)/tau_int(x[t0:]) wins.
-inline TransientResult detect_transient(const double *x, std::size_t n, std::size_t ncand = 40)
+// A series longer than max_samples is first averaged in blocks of b = ceil(n / max_samples)
+// samples: the cut is then found to within b samples at a cost independent of n (one FFT of
+// 1e6 samples per candidate made a detection take about 20 s).
+inline TransientResult detect_transient(const double *x, std::size_t n, std::size_t ncand = 40,
+                                        std::size_t max_samples = 1u << 14)
 {
   TransientResult best;
   if (n < 8) {
     best.neff = static_cast<double>(n);
     return best;
+  }
+  if (max_samples < 8) max_samples = 8;
+  if (n > max_samples) {
+    const std::size_t b = (n + max_samples - 1) / max_samples;
+    std::vector<double> coarse(n / b);
+    for (std::size_t k = 0; k < coarse.size(); ++k) coarse[k] = mean(x + k * b, b);
+    TransientResult c = detect_transient(coarse.data(), coarse.size(), ncand, max_samples);
+    c.t0 *= b;
+    c.tau *= static_cast<double>(b);    // in samples, approximately (exact for tau >> b)
+    c.neff = static_cast<double>(n - c.t0) / c.tau;
+    return c;
   }
   if (ncand < 1) ncand = 1;
   const std::size_t kmax = (3 * ncand) / 2;

@@ -183,6 +183,23 @@ TEST(FlowStats, TransientDetected)
   EXPECT_LT(detect_transient(y.data(), n).t0, n / 4);
 }
 
+TEST(FlowStats, TransientDetectedInLongSeriesOnBlockAverages)
+{
+  const std::size_t n = 1 << 20;    // detection on 2^14 blocks of 64 samples
+  const double T = 20000.0;
+  auto x = ar1(n, 0.95, 23, 1.0);
+  for (std::size_t i = 0; i < n; ++i) x[i] += 3.0 * std::exp(-double(i) / T);
+  const TransientResult tr = detect_transient(x.data(), n);
+  const std::size_t b = (n + (1u << 14) - 1) / (1u << 14);
+  EXPECT_EQ(tr.t0 % b, 0u);
+  EXPECT_GT(tr.t0, std::size_t(2 * T));
+  EXPECT_LT(tr.t0, n / 2);
+  const Estimate steady = estimate(x.data() + tr.t0, n - tr.t0);
+  EXPECT_NEAR(steady.mean, 1.0, 3.0 * steady.error);
+  // a short series is not coarsened: same answer with any larger limit
+  EXPECT_EQ(detect_transient(x.data(), 10000).t0, detect_transient(x.data(), 10000, 40, 1u << 20).t0);
+}
+
 TEST(FlowStats, AccumulatorMatchesOffline)
 {
   const std::size_t n = 5000;
