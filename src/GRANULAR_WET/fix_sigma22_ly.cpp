@@ -41,7 +41,7 @@ static constexpr const char *STYLE = "sigma22/ly";
 FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), target_const(0.0), target_ivar(-1), ctrl_every(1), erate(-1.0), ly_rate(0.0),
     sigma_meas(0.0), sigma_t(0.0), pxy_meas(0.0), strain(0.0), dxy_run(0.0), gdot(0.0), xy_prev(0.0),
-    diam(0.0), rho(0.0), vgrains(0.0), f0(0.0), temperature(nullptr), pressure(nullptr)
+    xy_prev_set(false), diam(0.0), rho(0.0), vgrains(0.0), f0(0.0), temperature(nullptr), pressure(nullptr)
 {
   if (narg < 4)
     error->all(FLERR, "Illegal fix {} command: missing target (fix ID all {} target [keyword value ...])",
@@ -182,6 +182,14 @@ void FixSigma22Ly::init()
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix {} requires ghost velocities: use comm_modify vel yes", STYLE);
   if (!force->pair) error->all(FLERR, "Fix {} requires a pair style", STYLE);
+
+  // fix deform (xy variable) takes its tilt_start in its init(): the xy displacement restarts with it
+  dxy_run = 0.0;
+  // the tilt of the last step: kept across runs (and in the restart file), so no step of strain is lost
+  if (!xy_prev_set) {
+    xy_prev = domain->xy;
+    xy_prev_set = true;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -252,8 +260,6 @@ void FixSigma22Ly::setup(int /*vflag*/)
   measure_grains();
   sigma_t = eval_target();
   set_h_rate();
-  dxy_run = 0.0;
-  xy_prev = domain->xy;
   pressure->addstep(next_control(update->ntimestep));
 }
 
@@ -369,7 +375,7 @@ double FixSigma22Ly::compute_vector(int n)
 
 void FixSigma22Ly::write_restart(FILE *fp)
 {
-  const int n = 14;
+  const int n = 15;
   double list[n + 1];
   list[0] = n;
   list[1] = ly_rate;
@@ -386,6 +392,7 @@ void FixSigma22Ly::write_restart(FILE *fp)
   list[12] = st.sxx;
   list[13] = st.eta_b;
   list[14] = st.nsteps;
+  list[15] = xy_prev;
   if (comm->me == 0) {
     int size = (n + 1) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -412,4 +419,8 @@ void FixSigma22Ly::restart(char *buf)
   st.sxx = list[12];
   st.eta_b = list[13];
   st.nsteps = list[14];
+  if (n >= 15) {
+    xy_prev = list[15];
+    xy_prev_set = true;
+  }
 }

@@ -60,6 +60,7 @@ class FixSigma22Ly : public Fix {
   double ly_rate;     // dL_y/dt (distance/time), also domain->h_rate[1]
   double sigma_meas, sigma_t, pxy_meas;
   double strain, dxy_run, gdot, xy_prev;
+  bool xy_prev_set;
   double diam, rho, vgrains, f0;
 
   std::string id_temp, id_press;

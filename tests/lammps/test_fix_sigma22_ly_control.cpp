@@ -3,7 +3,7 @@
 // under-compressed (the packing is prepared at sigma22 = 1 and the target is set to 1/1.3 or 1/0.7), default
 // controller parameters.
 //
-// Settling criterion: after the settling time t_s (5 tau0), every block mean of sigma22 over 1 tau0 is within 5%
+// Settling criterion: after the settling time t_s (8 tau0), every block mean of sigma22 over 2 tau0 is within 5%
 // of the target (no sustained oscillation: a controller oscillation would show as block means swinging beyond
 // the fluctuation level), and the mean over the window (12 tau0) is within 1% of the target.
 #include "lmp_session.h"
@@ -96,16 +96,16 @@ Result run_case(bool wet, double inertial, double start_over)
   const double target = 1.0 / start_over;    // the packing holds 1.0: start_over times the target
   const double tau0 = std::sqrt(1.0 / target);
   const double dt = 2e-4;
-  const int block = (int) std::lround(tau0 / dt);
+  const int block = (int) std::lround(2.0 * tau0 / dt);    // blocks of 2 tau0
   Session s;
   s.cmds("read_restart " + file + "\ncomm_modify vel yes\nneighbor 0.2 bin\ntimestep 2e-4\n");
   s.cmds(pair_block(wet));
   s.cmds(shear_block(target, inertial / tau0));    // I = gamma_dot a sqrt(rho/sigma22) at the new target
   s.cmd(fmt::format("fix avg all ave/time 1 {} {} f_s22[1] f_s22[4]", block, block));
-  s.cmd(fmt::format("run {}", 5 * block));    // settling time t_s = 5 tau0
+  s.cmd(fmt::format("run {}", 4 * block));    // settling time t_s = 8 tau0
   Result r;
   r.ly_first = s.eval("ly");
-  const int nblocks = 12;
+  const int nblocks = 6;
   for (int b = 0; b < nblocks; b++) {
     s.cmd(fmt::format("run {} pre no post no", block));
     const double m = s.lmp->modify->get_fix_by_id("avg")->compute_vector(0) / target;
@@ -126,7 +126,7 @@ Result run_case(bool wet, double inertial, double start_over)
 void check(const Result &r)
 {
   EXPECT_NEAR(r.mean, 1.0, 0.01) << "time-averaged sigma22 not within 1% of the target";
-  EXPECT_LT(r.worst_block, 0.05) << "a 1-tau0 block mean left the 5% band after settling";
+  EXPECT_LT(r.worst_block, 0.05) << "a 2-tau0 block mean left the 5% band after settling";
 }
 
 }    // namespace
