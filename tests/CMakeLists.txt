@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(GW_TEST_ENV
-  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1"
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_mpi_yield_when_idle=1"
   "PYTHONPATH=${CMAKE_SOURCE_DIR}/python" "GRANULAR_WET_PLUGIN=$<TARGET_FILE:granularwetplugin>"
   "GRANULAR_WET_BUILD=${CMAKE_BINARY_DIR}" "PATH=${LAMMPS_DIR}/../../../bin:$ENV{PATH}")
 

@@ -121,7 +121,8 @@ export PYTHONPATH="$ROOT/python\${PYTHONPATH:+:\$PYTHONPATH}"
 export GRANULAR_WET_ROOT="$ROOT"
 export GRANULAR_WET_PYTHON=/usr/bin/python3
 # Open MPI refuses root without these; more ranks than cores needs oversubscription.
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# (yield when idle: oversubscribed ranks must not spin on the cores the busy ones need)
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
 EOF
   say "ready: source $BUILD/env.sh"
 }

@@ -27,6 +27,7 @@ timestep 1e-5
 
 // a dense polydisperse (d in [0.95, 1.05]) fcc packing in a triclinic periodic box,
 // nx*ny*nz*4 grains, overlaps of a few percent, random velocities, ready to be sheared
+// (diameters from the positions, not random() or IDs: the same packing on any number of ranks)
 // by `fix deform ... xy erate ... remap v`
 inline std::string dense_box(int nx, int ny, int nz, int seed = 4128)
 {
@@ -39,7 +40,7 @@ lattice fcc 1.39
 region box prism 0 {} 0 {} 0 {} 0 0 0 units lattice
 create_box 1 box
 create_atoms 1 box
-variable d atom 0.95+0.1*random(0,1,{})
+variable d atom 0.95+0.1*((floor(1000*x)*{}+floor(1000*y)*31+floor(1000*z)*17)%997)/997
 set atom * diameter v_d
 set atom * density 1.0
 velocity all create 0.5 {} loop geom

@@ -1,0 +1,129 @@
+// Run on 4 ranks: the same scene on 1, 2 and 4 ranks (sub-communicators of MPI_COMM_WORLD) gives
+// the same totals (forces, torques, virial, bridge counts), and a restart written on 4 ranks
+// continues on 1 rank.
+#include "lmp_session.h"
+#include "scenes.h"
+
+#include "force.h"
+#include "pair.h"
+
+#include <gmock/gmock.h>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+using namespace gwtest;
+
+namespace {
+
+constexpr int NQ = 9;
+const char *NAMES[NQ] = {"sum f^2", "sum torque^2", "pxx", "pyy", "pxy", "ke", "contacts", "bridges", "open bridges"};
+
+const char *OBSERVE = "compute tq all property/atom tqx tqy tqz\n"
+                      "variable f2 atom fx^2+fy^2+fz^2\nvariable t2 atom c_tq[1]^2+c_tq[2]^2+c_tq[3]^2\n"
+                      "compute sf all reduce sum v_f2 v_t2\ncompute p all pressure NULL pair\n"
+                      "thermo_style custom step c_sf[1] c_sf[2] c_p[1] c_p[2] c_p[4] ke\nthermo_modify norm no\n";
+
+std::array<double, NQ> totals(Session &s)
+{
+  std::array<double, NQ> q{};
+  if (!s.lmp) return q;
+  s.cmd("run 0 post no");
+  const char *ex[6] = {"c_sf[1]", "c_sf[2]", "c_p[1]", "c_p[2]", "c_p[4]", "ke"};
+  for (int k = 0; k < 6; k++) q[k] = s.eval(ex[k]);
+  int dim;
+  auto *c = (double *) s.lmp->force->pair->extract("bridge_counts", dim);
+  MPI_Allreduce(c, &q[6], 3, MPI_DOUBLE, MPI_SUM, s.lmp->world);
+  return q;
+}
+
+// a communicator of the first n ranks of world (MPI_COMM_NULL on the others)
+MPI_Comm first_ranks(int n)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm c;
+  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &c);
+  return c;
+}
+
+std::array<double, NQ> run_on(int nranks, const std::string &newton, int steps)
+{
+  MPI_Comm comm = first_ranks(nranks);
+  std::array<double, NQ> q{};
+  {
+    Session s(comm);
+    if (s.lmp) {
+      s.cmds("newton " + newton + "\n" + dense_box(6, 6, 6) + wet_coeffs() +
+             "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\n" + OBSERVE);
+      s.cmd(fmt::format("run {} post no", steps));
+      q = totals(s);
+    }
+  }
+  if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+  MPI_Bcast(q.data(), NQ, MPI_DOUBLE, 0, MPI_COMM_WORLD);    // world rank 0 is in every group
+  return q;
+}
+
+void expect_same(const std::array<double, NQ> &a, const std::array<double, NQ> &b, const std::string &what)
+{
+  for (int k = 0; k < NQ; k++) {
+    if (k >= 6)
+      EXPECT_EQ(a[k], b[k]) << what << ": " << NAMES[k];
+    else
+      EXPECT_NEAR(a[k], b[k], 1e-9 * std::fabs(a[k]) + 1e-12) << what << ": " << NAMES[k];
+  }
+}
+
+}    // namespace
+
+TEST(PairMPI, WorldHasFourRanks)
+{
+  int n;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  ASSERT_EQ(n, 4) << "run this test with mpirun -np 4";
+}
+
+TEST(PairMPI, SameTotalsOn1_2_4RanksNewtonOnAndOff)
+{
+  const int nsteps = std::getenv("GW_MPI_STEPS") ? atoi(std::getenv("GW_MPI_STEPS")) : 150;
+  const auto ref = run_on(1, "on", nsteps);
+  EXPECT_GT(ref[7], 0.0);
+  EXPECT_GT(ref[8], 0.0) << "no bridge beyond contact in the scene";
+  for (int n : {2, 4}) expect_same(ref, run_on(n, "on", nsteps), fmt::format("{} ranks, newton on", n));
+  for (int n : {1, 2, 4}) expect_same(ref, run_on(n, "off", nsteps), fmt::format("{} ranks, newton off", n));
+}
+
+TEST(PairMPI, RestartWrittenOn4ContinuesOn1)
+{
+  const std::string file = "/tmp/gw_mpi_restart.bin";
+  std::array<double, NQ> ref{}, got{};
+  {
+    Session s(MPI_COMM_WORLD);
+    s.cmds(dense_box(6, 6, 6) + wet_coeffs() +
+           "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\n" + OBSERVE);
+    s.cmd("run 100 post no");
+    s.cmd("write_restart " + file);
+    s.cmds("fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\n");
+    s.cmd("run 20 post no");
+    ref = totals(s);
+  }
+  MPI_Comm one = first_ranks(1);
+  {
+    Session s(one);
+    if (s.lmp) {
+      s.cmd("read_restart " + file);
+      s.cmds(std::string("fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\n") + OBSERVE);
+      s.cmd("run 20 post no");
+      got = totals(s);
+    }
+  }
+  if (one != MPI_COMM_NULL) MPI_Comm_free(&one);
+  MPI_Bcast(got.data(), NQ, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  expect_same(ref, got, "restart 4 -> 1 ranks");
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) std::remove(file.c_str());
+}
