@@ -5,7 +5,9 @@
 #        LAMMPS_VERSION=20260704 tools/setup.sh   (LAMMPS 4 Jul 2026, build dir ./build-20260704)
 # Environment: GRANULAR_WET_CACHE (default ~/.cache/granular_wet), GRANULAR_WET_BUILD (plugin build dir),
 #              GRANULAR_WET_JOBS (parallel build jobs, default nproc).
-# Exit codes: 0 ok, 2 bad usage, 3 something the machine cannot provide (message says what).
+#              GRANULAR_WET_TESTS (ON/OFF: build the tests too, default ON).
+# Exit codes: 0 ok, 2 bad usage, 3 something this machine cannot provide (a package, the LAMMPS source),
+#             4 a build failed (message says which, and where the log is).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -94,12 +96,17 @@ build_lammps() {
   fetch_tarball
   say "building LAMMPS $LMP_DATE into $LMP_HOME (takes several minutes)"
   rm -rf "$LMP_HOME"; mkdir -p "$LMP_HOME/src"
-  tar -xf "$CACHE/downloads/$LMP_TARBALL" -C "$LMP_HOME/src" --strip-components=1
-  [ -f "$LMP_HOME/src/cmake/CMakeLists.txt" ] || die "unexpected layout of $LMP_TARBALL (no cmake/CMakeLists.txt)"
+  tar -xf "$CACHE/downloads/$LMP_TARBALL" -C "$LMP_HOME/src"
+  # some orig tarballs have one top folder, others (4 Jul 2026) none
+  local top; top=$(ls -A "$LMP_HOME/src")
+  if [ "$(echo "$top" | wc -l)" = 1 ] && [ -d "$LMP_HOME/src/$top" ]; then
+    mv "$LMP_HOME/src/$top" "$LMP_HOME/src.tmp" && rmdir "$LMP_HOME/src" && mv "$LMP_HOME/src.tmp" "$LMP_HOME/src"
+  fi
+  [ -f "$LMP_HOME/src/cmake/CMakeLists.txt" ] || die "unexpected layout of $LMP_TARBALL (no cmake/CMakeLists.txt)" 4
   cmake -S "$LMP_HOME/src/cmake" -B "$LMP_HOME/build" -D CMAKE_INSTALL_PREFIX="$LMP_HOME/install" "${LMP_OPTS[@]}" \
-    >"$LMP_HOME/configure.log" 2>&1 || die "LAMMPS configure failed: see $LMP_HOME/configure.log"
-  cmake --build "$LMP_HOME/build" -j "$JOBS" >"$LMP_HOME/build.log" 2>&1 || die "LAMMPS build failed: see $LMP_HOME/build.log"
-  cmake --install "$LMP_HOME/build" >"$LMP_HOME/install.log" 2>&1 || die "LAMMPS install failed: see $LMP_HOME/install.log"
+    >"$LMP_HOME/configure.log" 2>&1 || die "LAMMPS configure failed: see $LMP_HOME/configure.log" 4
+  cmake --build "$LMP_HOME/build" -j "$JOBS" >"$LMP_HOME/build.log" 2>&1 || die "LAMMPS build failed: see $LMP_HOME/build.log" 4
+  cmake --install "$LMP_HOME/build" >"$LMP_HOME/install.log" 2>&1 || die "LAMMPS install failed: see $LMP_HOME/install.log" 4
   echo "$stamp" >"$LMP_HOME/stamp"
 }
 
@@ -108,10 +115,13 @@ build_plugin() {
   say "building the plugin in $BUILD"
   cmake -S "$ROOT" -B "$BUILD" -D CMAKE_BUILD_TYPE=Release \
     -D LAMMPS_SOURCE_DIR="$LMP_HOME/src" -D CMAKE_PREFIX_PATH="$LMP_HOME/install" \
-    -D GRANULAR_WET_LAMMPS_DATE="$LMP_DATE" >"$BUILD.configure.log" 2>&1 \
-    || { cat "$BUILD.configure.log" >&2; die "plugin configure failed"; }
-  cmake --build "$BUILD" -j "$JOBS" 2>&1 | tail -n 200 >"$BUILD.build.log" ; [ "${PIPESTATUS[0]}" = 0 ] \
-    || { cat "$BUILD.build.log" >&2; die "plugin build failed"; }
+    -D GRANULAR_WET_LAMMPS_VERSION="$LAMMPS_VERSION" -D GRANULAR_WET_TESTS="${GRANULAR_WET_TESTS:-ON}" \
+    >"$BUILD.configure.log" 2>&1 \
+    || { cat "$BUILD.configure.log" >&2; die "plugin configure failed" 4; }
+  if ! cmake --build "$BUILD" -j "$JOBS" >"$BUILD.build.log" 2>&1; then
+    grep -E "error|Error" "$BUILD.build.log" | head -n 40 >&2
+    die "plugin build failed (log: $BUILD.build.log)" 4
+  fi
   cat >"$BUILD/env.sh" <<EOF
 # Source this file to use GRANULAR_WET (LAMMPS $LMP_DATE) from any folder.
 export PATH="$LMP_HOME/install/bin:\$PATH"
