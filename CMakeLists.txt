@@ -67,7 +67,8 @@ target_compile_definitions(granularwetplugin PRIVATE
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>
   GRANULAR_WET_LAMMPS_VERSION=${LAMMPS_VERSION})
 target_link_libraries(granularwetplugin PRIVATE MPI::MPI_CXX PkgConfig::FFTW3)
-target_compile_options(granularwetplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# no errno from sqrt: lets the compiler inline the square roots of the contact kernel (nothing here reads errno)
+target_compile_options(granularwetplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
 
 # ---------------------------------------------------------------- tests
 if(GRANULAR_WET_TESTS)

@@ -95,20 +95,32 @@ inline void mindlin_rescale_displacement(double *u, double a_c, double a_prev)
   }
 }
 
-inline void rotate_into_plane(double *u, const double *nx, double kt_eff, double fcrit)
+// Rotation of u into the tangent plane, keeping its length, given un = u.n and x = un^2/|u|^2
+// (the caller may get x from a division it shares with other quantities).
+inline void rotate_into_plane_x(double *u, const double *nx, double un, double x, double kt_eff, double fcrit)
 {
-  const double un = u[0] * nx[0] + u[1] * nx[1] + u[2] * nx[2];
-  // skip negligible normal components, as LAMMPS does (keeps the dry limit bitwise close)
+  // skip negligible normal components, as LAMMPS does (keeps the dry limit close to it)
   if (std::fabs(un) * kt_eff <= 1e-10 * fcrit) return;
-  const double mag = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
   u[0] -= un * nx[0];
   u[1] -= un * nx[1];
   u[2] -= un * nx[2];
-  const double pmag = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  const double s = pmag > 0.0 ? mag / pmag : 0.0;
+  // rescale to the old length: s = sqrt(1/(1-x)). The normal turns little in one step (x ~ 1e-8),
+  // where the series is exact to round-off and saves the square roots
+  double s;
+  if (x < 1e-4)
+    s = 1.0 + x * (0.5 + x * (0.375 + x * 0.3125));
+  else
+    s = x < 1.0 ? 1.0 / std::sqrt(1.0 - x) : 0.0;
   u[0] *= s;
   u[1] *= s;
   u[2] *= s;
+}
+
+inline void rotate_into_plane(double *u, const double *nx, double kt_eff, double fcrit)
+{
+  const double un = u[0] * nx[0] + u[1] * nx[1] + u[2] * nx[2];
+  const double mag2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  rotate_into_plane_x(u, nx, un, mag2 > 0.0 ? un * un / mag2 : 1.0, kt_eff, fcrit);
 }
 
 // force from the (already updated) displacement plus optional tangential damping,
@@ -126,10 +138,15 @@ inline TangentialResult coulomb_tangential(double *u, const double *vt, double k
     r.sliding = true;
     const double umag2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
     if (umag2 != 0.0) {
+      // u back on the cone: u = -(s f + c vt)/kt = s u + (s-1) c vt/kt
       const double s = fcrit / std::sqrt(fsq);
       for (int k = 0; k < 3; k++) {
         r.f[k] *= s;
-        u[k] = -(r.f[k] + cdamp_t * vt[k]) / kt_eff;
+        u[k] *= s;
+      }
+      if (cdamp_t != 0.0) {
+        const double g = (s - 1.0) * cdamp_t / kt_eff;
+        for (int k = 0; k < 3; k++) u[k] += g * vt[k];
       }
     } else {
       r.f[0] = r.f[1] = r.f[2] = 0.0;

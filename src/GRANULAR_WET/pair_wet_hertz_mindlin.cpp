@@ -493,10 +493,20 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
       touch[jj] = 1;
       double *hist = &allhist[NHIST * jj];
       const double r = sqrt(rsq);
-      const double rinv = 1.0 / r;
+      // one division for 1/r, R*, m* and 1/|u|^2 (the rotation of the tangential spring)
+      const double mi = DAMP ? rmass[i] : 1.0, mj = DAMP ? rmass[j] : 1.0;
+      const double msum = mi + mj;
+      double u2 = 1.0;
+      if (FRICTION) {
+        const double w = hist[0] * hist[0] + hist[1] * hist[1] + hist[2] * hist[2];
+        if (w > 1e-150) u2 = w;
+      }
+      const double rr = r * radsum;
+      const double inv = 1.0 / (rr * msum * u2);
+      const double rinv = radsum * msum * u2 * inv;
       const double h = radsum - r;
       const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
-      const double rstar = radi * radj / radsum;
+      const double rstar = radi * radj * r * msum * u2 * inv;
       const double a_c = sqrt(rstar * h);
       const double fel = hertz_force(p.kn, a_c, h);
 
@@ -507,8 +517,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 
       double fn = fel, cdamp = 0.0;
       if (DAMP) {
-        double mi = rmass[i], mj = rmass[j];
-        double meff = mi * mj / (mi + mj);
+        double meff = mi * mj * rr * u2 * inv;
         if (fbit) {
           if (mask[i] & fbit) meff = mj;
           if (mask[j] & fbit) meff = mi;
@@ -538,9 +547,11 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
         // work on a copy: force evaluations in setup (start of every run) leave the history as
         // it is, so that splitting a run or restarting it does not change the trajectory
         double u[3] = {hist[0], hist[1], hist[2]};
+        const double un0 = u[0] * nx + u[1] * ny + u[2] * nz;
+        const double x = un0 * un0 * rr * msum * inv;    // (u.n)^2/|u|^2, unchanged by the rescale
         mindlin_rescale_displacement(u, a_c, hist[3]);
         if (history_update) {
-          rotate_into_plane(u, n3, kt_eff, fcrit);
+          rotate_into_plane_x(u, n3, u[0] * nx + u[1] * ny + u[2] * nz, x, kt_eff, fcrit);
           u[0] += vtr[0] * dt;
           u[1] += vtr[1] * dt;
           u[2] += vtr[2] * dt;
