@@ -113,14 +113,15 @@ build_lammps() {
 # ---------------------------------------------------------------- 4. the plugin and build/env.sh
 build_plugin() {
   say "building the plugin in $BUILD"
+  mkdir -p "$BUILD"
   cmake -S "$ROOT" -B "$BUILD" -D CMAKE_BUILD_TYPE=Release \
     -D LAMMPS_SOURCE_DIR="$LMP_HOME/src" -D CMAKE_PREFIX_PATH="$LMP_HOME/install" \
     -D GRANULAR_WET_LAMMPS_VERSION="$LAMMPS_VERSION" -D GRANULAR_WET_TESTS="${GRANULAR_WET_TESTS:-ON}" \
-    >"$BUILD.configure.log" 2>&1 \
-    || { cat "$BUILD.configure.log" >&2; die "plugin configure failed" 4; }
-  if ! cmake --build "$BUILD" -j "$JOBS" >"$BUILD.build.log" 2>&1; then
-    grep -E "error|Error" "$BUILD.build.log" | head -n 40 >&2
-    die "plugin build failed (log: $BUILD.build.log)" 4
+    >"$BUILD/configure.log" 2>&1 \
+    || { cat "$BUILD/configure.log" >&2; die "plugin configure failed" 4; }
+  if ! cmake --build "$BUILD" -j "$JOBS" >"$BUILD/build.log" 2>&1; then
+    grep -E "error|Error" "$BUILD/build.log" | head -n 40 >&2
+    die "plugin build failed (log: $BUILD/build.log)" 4
   fi
   cat >"$BUILD/env.sh" <<EOF
 # Source this file to use GRANULAR_WET (LAMMPS $LMP_DATE) from any folder.
