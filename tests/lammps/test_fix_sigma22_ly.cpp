@@ -9,6 +9,7 @@
 #include "fix.h"
 #include "modify.h"
 #include "update.h"
+#include "fmt/format.h"
 
 #include <gmock/gmock.h>
 
@@ -231,6 +232,67 @@ TEST(FixSigma22Ly, DeformPressureStoresStrainRate)
   EXPECT_GT(std::fabs(c.ghost_shift - c.dldt), 0.5 * std::fabs(c.dldt)) << "so it misses dL/dt";
   std::printf("[ info ] deform/pressure: dLy/dt %.5f h_rate[1] %.5f ghost shift %.5f streaming slope*Ly %.5f\n",
               c.dldt, c.hrate, c.ghost_shift, c.slope * c.ly);
+}
+
+// ----------------------------------------------------------------------------------------------------------
+// The "bias" of fix deform/pressure at gain 1 (pyy 0.92 instead of 1 in thermo samples) is aliasing: with
+// normalize/pressure gain 1 the loop gain per step exceeds 2 and L_y and pyy alternate every step (a period-2
+// limit cycle, amplitude ~8%); the mean over every step is the target, the mean over even (or odd) steps is not.
+// fix sigma22/ly has no such cycle at any tau its documentation allows (0.5 .. 100 tested here: even = all).
+namespace {
+struct Parity {
+  double all = 0.0, even = 0.0, odd = 0.0;
+};
+Parity parity_means(Session &s, int nsteps)
+{
+  s.cmds("variable podd equal (step%2)*2*v_pyy\n"
+         "variable peven equal (1-step%2)*2*v_pyy\n");
+  s.cmd("fix pav all ave/time 1 1 1 v_pyy v_peven v_podd ave running");
+  s.cmd(fmt::format("run {}", nsteps));
+  auto *f = s.lmp->modify->get_fix_by_id("pav");
+  return {f->compute_vector(0), f->compute_vector(1), f->compute_vector(2)};
+}
+}    // namespace
+
+TEST(FixSigma22Ly, DeformPressureGainOneIsPeriodTwo)
+{
+  Prepared &p = prepared();
+  Session s;
+  s.cmds(from_packed(p.restart));
+  s.cmds(DRY_PAIR);
+  s.cmds("compute tdef all temp/deform\n"
+         "fix dp all deform/pressure 1 y pressure 1.0 1.0 xy erate/rescale 0.01 normalize/pressure yes "
+         "max/rate 0.5 remap v flip yes\n"
+         "fix_modify dp temp tdef\n"
+         "compute pc all pressure tdef\nvariable pyy equal c_pc[2]\n"
+         "fix nve all nve/sphere\n");
+  s.cmd("run 2000");
+  Parity m = parity_means(s, 6000);
+  std::printf("[ info ] deform/pressure gain 1: <pyy> all %.4f even %.4f odd %.4f\n", m.all, m.even, m.odd);
+  EXPECT_NEAR(m.all, 1.0, 0.02);
+  EXPECT_GT(std::fabs(m.even - m.odd), 0.05) << "expected the period-2 cycle";
+}
+
+TEST(FixSigma22Ly, NoPeriodTwoAtAnyDocumentedGain)
+{
+  Prepared &p = prepared();
+  for (double tau : {0.5, 10.0, 100.0}) {
+    Session s;
+    s.cmds(from_packed(p.restart));
+    s.cmds(DRY_PAIR);
+    s.cmds(shear_block("1.0", 0.1, fmt::format("tau {}", tau)));
+    s.cmd("variable pyy equal f_s22[1]");
+    s.cmd("run 2000");
+    const double l0 = s.eval("ly");
+    Parity m = parity_means(s, 6000);
+    const double l1 = s.eval("ly");
+    // no bias: <pyy> - 1 = tau tau0 ln(L1/L0) / t (tau0 = 1), the lag while the packing still compacts
+    const double lag = tau * std::log(l1 / l0) / (6000 * 2e-4);
+    std::printf("[ info ] sigma22/ly tau %g: <pyy> all %.4f even %.4f odd %.4f, lag tau dlnL/dt %.4f\n", tau, m.all,
+                m.even, m.odd, lag);
+    EXPECT_NEAR(m.even, m.odd, 0.005) << "tau " << tau;
+    EXPECT_NEAR(m.all - 1.0, lag, 0.01) << "tau " << tau;
+  }
 }
 
 // ----------------------------------------------------------------------------------------------------------
