@@ -88,6 +88,10 @@ LMP_OPTS=(-D CMAKE_BUILD_TYPE=Release -D BUILD_MPI=on -D BUILD_OMP=off -D BUILD_
 stamp_of() { printf '%s\n' "$LMP_TARBALL" "${LMP_OPTS[@]}" | sha256sum | cut -c1-16; }
 
 build_lammps() {
+  # one build of a version at a time (two set-ups started together wait for each other)
+  mkdir -p "$CACHE"
+  exec 9>"$CACHE/lammps-$LAMMPS_VERSION.lock"
+  flock 9
   local stamp; stamp=$(stamp_of)
   if [ -f "$LMP_HOME/stamp" ] && [ "$(cat "$LMP_HOME/stamp")" = "$stamp" ] && [ -x "$LMP_HOME/install/bin/lmp" ]; then
     say "LAMMPS $LMP_DATE cached in $LMP_HOME"

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Pair-time benchmark: runs in.bench_pair (all styles in one LAMMPS process, one script) and prints
+"""Pair-time benchmark (pair CPU seconds from `timer full`): runs in.bench_pair (all styles in one LAMMPS process, one script) and prints
 pair time per atom-step and the ratios asked for: dry <= 0.5 x granular, dry <= 0.8 x gran/hertz/history,
 wet <= 1.25 x dry.
 
@@ -26,9 +26,11 @@ def parse(log):
         if m and style:
             runs.append([int(m.group(1)), int(m.group(2)), None])
             continue
-        m = re.match(r"Pair\s+\|\s*\S+\s*\|\s*(\S+)\s*\|", line)
+        # timer full: "Pair | min | avg | max | %varavg | %CPU | %total": CPU seconds = avg * %CPU,
+        # which other load on the machine does not inflate (wall time does)
+        m = re.match(r"Pair\s+\|\s*\S+\s*\|\s*(\S+)\s*\|\s*\S+\s*\|\s*\S+\s*\|\s*(\S+)\s*\|", line)
         if m and style and runs and runs[-1][2] is None:
-            runs[-1][2] = float(m.group(1))
+            runs[-1][2] = float(m.group(1)) * float(m.group(2)) / 100.0
             continue
         if line.startswith("BENCH end") and style:
             steps, atoms, pair = runs[-1]
@@ -68,7 +70,7 @@ def main():
              "granular": "granular hertz/material+mindlin_rescale+tsuji", "granhertz": "gran/hertz/history"}
     # per style the fastest of the repetitions (least disturbed by other load), per atom-step
     per = {}
-    print(f"\n{'style':50s} {'pair s (min)':>12s} {'us/atom-step':>13s}")
+    print(f"\n{'style':50s} {'pair cpu s':>12s} {'us/atom-step':>13s}")
     for k in ("wetdry", "wetwet", "granular", "granhertz"):
         best = min(runs, key=lambda r: r[k][0])[k]
         pair, atoms, steps = best

@@ -436,6 +436,13 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 
   double evdwl = 0.0;
 
+  // queue of the contacts of one atom (flushed when full)
+  constexpr int NQ = 16;
+  int nq = 0, q_jj[NQ], q_j[NQ];
+  const Param *q_p[NQ];
+  double q_d[NQ][3], q_rsq[NQ], q_r[NQ], q_rinv[NQ], q_xfac[NQ], q_rstar[NQ], q_meff[NQ], q_h[NQ];
+  double q_ac[NQ], q_cd[NQ];
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
@@ -445,6 +452,144 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
     double *allhist = firsthist[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    // the contacts queued for atom i: geometry first (independent iterations), then forces
+    auto contacts = [&]() {
+      for (int k = 0; k < nq; k++) q_r[k] = sqrt(q_rsq[k]);
+      for (int k = 0; k < nq; k++) {
+        const int j = q_j[k];
+        const double radj = radius[j];
+        const double radsum = radi + radj;
+        const double r = q_r[k];
+        // one division for 1/r, R*, m* and 1/|u|^2 (the rotation of the tangential spring)
+        const double mi = DAMP ? rmass[i] : 1.0, mj = DAMP ? rmass[j] : 1.0;
+        const double msum = mi + mj;
+        double u2 = 1.0;
+        if (FRICTION) {
+          const double *hist = &allhist[NHIST * q_jj[k]];
+          const double w = hist[0] * hist[0] + hist[1] * hist[1] + hist[2] * hist[2];
+          if (w > 1e-150) u2 = w;
+        }
+        const double rr = r * radsum;
+        const double inv = 1.0 / (rr * msum * u2);
+        q_rinv[k] = radsum * msum * u2 * inv;
+        q_xfac[k] = rr * msum * inv;
+        q_rstar[k] = radi * radj * r * msum * u2 * inv;
+        q_meff[k] = mi * mj * rr * u2 * inv;
+        q_h[k] = radsum - r;
+      }
+      for (int k = 0; k < nq; k++) q_ac[k] = sqrt(q_rstar[k] * q_h[k]);
+      if (DAMP) {
+        for (int k = 0; k < nq; k++) {
+          double meff = q_meff[k];
+          if (fbit) {
+            if (mask[i] & fbit) meff = rmass[q_j[k]];
+            if (mask[q_j[k]] & fbit) meff = rmass[i];
+          }
+          q_cd[k] = damping_coefficient(q_p[k]->zeta, meff, hertz_stiffness(q_p[k]->kn, q_ac[k]));
+        }
+      }
+
+      for (int k = 0; k < nq; k++) {
+        const int j = q_j[k];
+        const Param &p = *q_p[k];
+        double *hist = &allhist[NHIST * q_jj[k]];
+        const double delx = q_d[k][0], dely = q_d[k][1], delz = q_d[k][2];
+        const double radj = radius[j];
+        const double rinv = q_rinv[k], h = q_h[k], rstar = q_rstar[k], a_c = q_ac[k];
+        const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
+        const double fel = hertz_force(p.kn, a_c, h);
+
+        const double vr0 = v[i][0] - v[j][0];
+        const double vr1 = v[i][1] - v[j][1];
+        const double vr2 = v[i][2] - v[j][2];
+        const double vnnr = vr0 * nx + vr1 * ny + vr2 * nz;
+
+        double fn = fel, cdamp = 0.0;
+        if (DAMP) {
+          cdamp = q_cd[k];
+          fn = normal_contact_force(fel, cdamp, vnnr);
+        }
+        double fntot = fn;
+        double f0 = 0.0;
+        if (WET) {
+          f0 = p.fcap * 2.0 * rstar;
+          fntot -= f0;
+        }
+
+        double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
+        double etan = 0.0;
+        if (FRICTION) {
+          const double vt[3] = {vr0 - vnnr * nx, vr1 - vnnr * ny, vr2 - vnnr * nz};
+          const double wr0 = radi * omega[i][0] + radj * omega[j][0];
+          const double wr1 = radi * omega[i][1] + radj * omega[j][1];
+          const double wr2 = radi * omega[i][2] + radj * omega[j][2];
+          const double vtr[3] = {vt[0] - (wr1 * nz - wr2 * ny), vt[1] - (wr2 * nx - wr0 * nz),
+                                 vt[2] - (wr0 * ny - wr1 * nx)};
+          const double n3[3] = {nx, ny, nz};
+          const double kt_eff = p.kt * a_c;
+          const double fcrit = p.mu * fn;
+          // work on a copy: force evaluations in setup (start of every run) leave the history as
+          // it is, so that splitting a run or restarting it does not change the trajectory
+          double u[3] = {hist[0], hist[1], hist[2]};
+          const double un0 = u[0] * nx + u[1] * ny + u[2] * nz;
+          const double x = un0 * un0 * q_xfac[k];    // (u.n)^2/|u|^2, unchanged by the rescale
+          mindlin_rescale_displacement(u, a_c, hist[3]);
+          if (history_update) {
+            rotate_into_plane_x(u, n3, u[0] * nx + u[1] * ny + u[2] * nz, x, kt_eff, fcrit);
+            u[0] += vtr[0] * dt;
+            u[1] += vtr[1] * dt;
+            u[2] += vtr[2] * dt;
+          }
+          const TangentialResult t = coulomb_tangential(u, vtr, kt_eff, p.xt * cdamp, fcrit);
+          if (history_update) {
+            hist[0] = u[0];
+            hist[1] = u[1];
+            hist[2] = u[2];
+            hist[3] = a_c;
+          }
+          fx += t.f[0];
+          fy += t.f[1];
+          fz += t.f[2];
+          // torque -(n x Ft) about each centre, lever arm to the contact plane
+          const double tx = -(ny * t.f[2] - nz * t.f[1]);
+          const double ty = -(nz * t.f[0] - nx * t.f[2]);
+          const double tz = -(nx * t.f[1] - ny * t.f[0]);
+          const double li = radi - 0.5 * h, lj = radj - 0.5 * h;
+          torque[i][0] += tx * li;
+          torque[i][1] += ty * li;
+          torque[i][2] += tz * li;
+          if (NEWTON || j < nlocal) {
+            torque[j][0] += tx * lj;
+            torque[j][1] += ty * lj;
+            torque[j][2] += tz * lj;
+          }
+          if (EVFLAG) etan = mindlin_energy(kt_eff, u);
+        }
+
+        f[i][0] += fx;
+        f[i][1] += fy;
+        f[i][2] += fz;
+        if (NEWTON || j < nlocal) {
+          f[j][0] -= fx;
+          f[j][1] -= fy;
+          f[j][2] -= fz;
+        }
+
+        if (EVFLAG) {
+          if (eflag_either) {
+            evdwl = hertz_energy(p.kn, a_c, h);
+            if (FRICTION) evdwl += etan;
+            if (WET) {
+              double c, drupt;
+              bridge_geometry(p, 2.0 * rstar, c, drupt);
+              evdwl += capillary_energy(f0, c, -h, drupt);
+            }
+          }
+          ev_tally_xyz(i, j, nlocal, NEWTON, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
+        }
+      }
+      nq = 0;
+    };
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -489,121 +634,19 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
         continue;
       }
 
-      // in contact (a bridge forms, or stays, at contact)
+      // in contact (a bridge forms, or stays, at contact): queued, so that the square roots and the
+      // division of several contacts overlap (they are the latency chain of the kernel)
       touch[jj] = 1;
-      double *hist = &allhist[NHIST * jj];
-      const double r = sqrt(rsq);
-      // one division for 1/r, R*, m* and 1/|u|^2 (the rotation of the tangential spring)
-      const double mi = DAMP ? rmass[i] : 1.0, mj = DAMP ? rmass[j] : 1.0;
-      const double msum = mi + mj;
-      double u2 = 1.0;
-      if (FRICTION) {
-        const double w = hist[0] * hist[0] + hist[1] * hist[1] + hist[2] * hist[2];
-        if (w > 1e-150) u2 = w;
-      }
-      const double rr = r * radsum;
-      const double inv = 1.0 / (rr * msum * u2);
-      const double rinv = radsum * msum * u2 * inv;
-      const double h = radsum - r;
-      const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
-      const double rstar = radi * radj * r * msum * u2 * inv;
-      const double a_c = sqrt(rstar * h);
-      const double fel = hertz_force(p.kn, a_c, h);
-
-      const double vr0 = v[i][0] - v[j][0];
-      const double vr1 = v[i][1] - v[j][1];
-      const double vr2 = v[i][2] - v[j][2];
-      const double vnnr = vr0 * nx + vr1 * ny + vr2 * nz;
-
-      double fn = fel, cdamp = 0.0;
-      if (DAMP) {
-        double meff = mi * mj * rr * u2 * inv;
-        if (fbit) {
-          if (mask[i] & fbit) meff = mj;
-          if (mask[j] & fbit) meff = mi;
-        }
-        cdamp = damping_coefficient(p.zeta, meff, hertz_stiffness(p.kn, a_c));
-        fn = normal_contact_force(fel, cdamp, vnnr);
-      }
-      double fntot = fn;
-      double f0 = 0.0;
-      if (WET) {
-        f0 = p.fcap * 2.0 * rstar;
-        fntot -= f0;
-      }
-
-      double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
-      double etan = 0.0;
-      if (FRICTION) {
-        const double vt[3] = {vr0 - vnnr * nx, vr1 - vnnr * ny, vr2 - vnnr * nz};
-        const double wr0 = radi * omega[i][0] + radj * omega[j][0];
-        const double wr1 = radi * omega[i][1] + radj * omega[j][1];
-        const double wr2 = radi * omega[i][2] + radj * omega[j][2];
-        const double vtr[3] = {vt[0] - (wr1 * nz - wr2 * ny), vt[1] - (wr2 * nx - wr0 * nz),
-                               vt[2] - (wr0 * ny - wr1 * nx)};
-        const double n3[3] = {nx, ny, nz};
-        const double kt_eff = p.kt * a_c;
-        const double fcrit = p.mu * fn;
-        // work on a copy: force evaluations in setup (start of every run) leave the history as
-        // it is, so that splitting a run or restarting it does not change the trajectory
-        double u[3] = {hist[0], hist[1], hist[2]};
-        const double un0 = u[0] * nx + u[1] * ny + u[2] * nz;
-        const double x = un0 * un0 * rr * msum * inv;    // (u.n)^2/|u|^2, unchanged by the rescale
-        mindlin_rescale_displacement(u, a_c, hist[3]);
-        if (history_update) {
-          rotate_into_plane_x(u, n3, u[0] * nx + u[1] * ny + u[2] * nz, x, kt_eff, fcrit);
-          u[0] += vtr[0] * dt;
-          u[1] += vtr[1] * dt;
-          u[2] += vtr[2] * dt;
-        }
-        const TangentialResult t = coulomb_tangential(u, vtr, kt_eff, p.xt * cdamp, fcrit);
-        if (history_update) {
-          hist[0] = u[0];
-          hist[1] = u[1];
-          hist[2] = u[2];
-          hist[3] = a_c;
-        }
-        fx += t.f[0];
-        fy += t.f[1];
-        fz += t.f[2];
-        // torque -(n x Ft) about each centre, lever arm to the contact plane
-        const double tx = -(ny * t.f[2] - nz * t.f[1]);
-        const double ty = -(nz * t.f[0] - nx * t.f[2]);
-        const double tz = -(nx * t.f[1] - ny * t.f[0]);
-        const double li = radi - 0.5 * h, lj = radj - 0.5 * h;
-        torque[i][0] += tx * li;
-        torque[i][1] += ty * li;
-        torque[i][2] += tz * li;
-        if (NEWTON || j < nlocal) {
-          torque[j][0] += tx * lj;
-          torque[j][1] += ty * lj;
-          torque[j][2] += tz * lj;
-        }
-        if (EVFLAG) etan = mindlin_energy(kt_eff, u);
-      }
-
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      if (NEWTON || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-      }
-
-      if (EVFLAG) {
-        if (eflag_either) {
-          evdwl = hertz_energy(p.kn, a_c, h);
-          if (FRICTION) evdwl += etan;
-          if (WET) {
-            double c, drupt;
-            bridge_geometry(p, 2.0 * rstar, c, drupt);
-            evdwl += capillary_energy(f0, c, -h, drupt);
-          }
-        }
-        ev_tally_xyz(i, j, nlocal, NEWTON, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
-      }
+      q_jj[nq] = jj;
+      q_j[nq] = j;
+      q_d[nq][0] = delx;
+      q_d[nq][1] = dely;
+      q_d[nq][2] = delz;
+      q_rsq[nq] = rsq;
+      q_p[nq] = &p;
+      if (++nq == NQ) contacts();
     }
+    if (nq) contacts();
   }
 }
 
