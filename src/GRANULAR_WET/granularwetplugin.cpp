@@ -23,23 +23,9 @@ template <class T> void *style_creator(void *lmp, int narg, char **arg)
   return new T(static_cast<LAMMPS *>(lmp), narg, arg);
 }
 
-void register_pair(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *name,
-                   const char *info, lammpsplugin_factory1 *creator)
-{
-  lammpsplugin_t p{};
-  p.version = LAMMPS_VERSION;
-  p.style = "pair";
-  p.name = name;
-  p.info = info;
-  p.author = "GRANULAR_WET developers";
-  p.creator.v1 = creator;
-  p.handle = handle;
-  (*reg)(&p, lmp);
-}
-
-[[maybe_unused]] void register_style(lammpsplugin_regfunc reg, void *lmp, void *handle,
-                                     const char *style, const char *name, const char *info,
-                                     lammpsplugin_factory2 *creator)
+// one style: pair styles are created by factory v1 (LAMMPS *), fixes and computes by v2
+void register_one(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style, const char *name,
+                  const char *info, lammpsplugin_factory1 *v1, lammpsplugin_factory2 *v2)
 {
   lammpsplugin_t p{};
   p.version = LAMMPS_VERSION;
@@ -47,9 +33,24 @@ void register_pair(lammpsplugin_regfunc reg, void *lmp, void *handle, const char
   p.name = name;
   p.info = info;
   p.author = "GRANULAR_WET developers";
-  p.creator.v2 = creator;
+  if (v1)
+    p.creator.v1 = v1;
+  else
+    p.creator.v2 = v2;
   p.handle = handle;
   (*reg)(&p, lmp);
+}
+
+void register_pair(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *name, const char *info,
+                   lammpsplugin_factory1 *creator)
+{
+  register_one(reg, lmp, handle, "pair", name, info, creator, nullptr);
+}
+
+void register_style(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style, const char *name,
+                    const char *info, lammpsplugin_factory2 *creator)
+{
+  register_one(reg, lmp, handle, style, name, info, nullptr, creator);
 }
 
 }    // namespace
@@ -69,6 +70,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   register_style(reg, lmp, handle, "compute", "flow/linearity",
                  "deviation of a binned v_x(y) profile from the affine shear profile (GRANULAR_WET)",
                  &style_creator<ComputeFlowLinearity>);
-  register_style(reg, lmp, handle, "fix", "sigma22/ly", "sigma22 held by the box height in Lees-Edwards shear (GRANULAR_WET)", &style_creator<FixSigma22Ly>);
-  // fixes and computes: register_style(reg, lmp, handle, "fix", "name", "info", &style_creator<FixX>);
+  register_style(reg, lmp, handle, "fix", "sigma22/ly",
+                 "sigma22 held by the box height in Lees-Edwards shear (GRANULAR_WET)",
+                 &style_creator<FixSigma22Ly>);
 }
