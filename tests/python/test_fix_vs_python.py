@@ -1,0 +1,74 @@
+# GRANULAR_WET (GPL-2.0): fix flow/stats (C++, flow_stats.h) and granular_wet.stats (python) on the same
+# series. The series is made inside LAMMPS: a moving average over M = 20 samples of white noise
+# (fix ave/time window), whose tau_int is M; the fix writes the raw series it accumulated.
+import glob
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from granular_wet import stats
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def find(paths):
+    for p in paths:
+        if p and os.path.exists(p):
+            return p
+    return None
+
+
+LMP = find([os.environ.get("GRANULAR_WET_LMP"), shutil.which("lmp")] +
+           sorted(glob.glob(os.path.expanduser("~/.cache/granular_wet/lammps-20250204/install/bin/lmp"))))
+PLUGIN = find([os.environ.get("GRANULAR_WET_PLUGIN"), os.path.join(ROOT, "build", "granularwetplugin.so")])
+
+INPUT = """
+plugin load {plugin}
+units lj
+atom_style atomic
+region b block 0 1 0 1 0 1
+create_box 1 b
+mass 1 1.0
+variable w equal normal(0.0,1.0,{seed})
+fix ma all ave/time 1 1 1 v_w ave window 20
+variable x equal 2.0+f_ma
+fix st all flow/stats 1 {n} v_x discard steps 40 series series.txt
+thermo_style custom step v_x
+thermo {n}
+run {n}
+print "FIX $(f_st[1][1]:%.17g) $(f_st[1][2]:%.17g) $(f_st[1][4]:%.17g) $(f_st[1][6]:%.17g) $(f_st[1][8]:%.17g)"
+"""
+
+
+@pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the built plugin")
+@pytest.mark.parametrize("seed", [2718, 31415])
+def test_fix_agrees_with_python(tmp_path, seed):
+    n = 2 ** 15
+    (tmp_path / "in.x").write_text(INPUT.format(plugin=PLUGIN, seed=seed, n=n))
+    env = dict(os.environ)
+    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
+    env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    out = subprocess.run([LMP, "-in", "in.x", "-log", "none"], cwd=tmp_path, env=env, check=True,
+                         capture_output=True, text=True).stdout
+    line = [l for l in out.splitlines() if l.startswith("FIX ")][-1]
+    mean_f, err_f, tau_f, plateau_f, err_tau_f = (float(v) for v in line.split()[1:])
+
+    data = np.loadtxt(tmp_path / "series.txt", comments="#")
+    steady = data[data[:, 2] > 0.5, 3]    # columns: step, strain, steady flag, value
+    assert steady.size > 30000
+    py = stats.summarize(steady, discard_transient=False)
+
+    # the same samples: the same mean; the same FFT autocorrelation with Sokal's window: the same tau
+    assert mean_f == pytest.approx(py.mean, rel=1e-12, abs=1e-12)
+    assert tau_f == pytest.approx(py.tau_int, rel=1e-8)
+    # and both near the truth: tau_int of a 20-sample moving average is 20
+    assert tau_f == pytest.approx(20.0, rel=0.2)
+    # the two block-transform plateaus (Lee et al. in C++, a 3-sigma rule in python) pick their
+    # levels differently: they must agree within their own uncertainty, and with sigma sqrt(tau/n)
+    assert plateau_f == 1.0 and py.plateau
+    assert err_f == pytest.approx(py.error, rel=0.25)
+    assert err_f == pytest.approx(err_tau_f, rel=0.25)
