@@ -119,3 +119,20 @@ def test_scalar_file_with_more_comment_lines(tmp_path):
     f = logs.read_ave_file(str(p))
     assert not f.is_blocks and f.columns == ["step", "strain", "steady", "v_mu"]
     assert list(f["v_mu"]) == [0.5, 0.4, 0.41]
+
+
+def test_log_of_the_project_example():
+    """examples/wet_shear_box (plugin loaded): the thermo block and the RESULT line agree."""
+    path = os.path.join(DATA, "log.wet_shear_box")
+    runs = logs.read_log(path)
+    assert len(runs) == 1 and not runs[0].partial
+    r = runs[0]
+    assert r.columns[:5] == ["Step", "v_strain", "c_sig[2]", "c_sig[4]", "v_mu"]
+    assert list(r["Step"]) == list(range(0, 6001, 2000))
+    # strain = gamma_dot t = 0.5 * 1e-4 * step; Phi fixed (constant volume); mu* = -sigma12/sigma22
+    np.testing.assert_allclose(r["v_strain"], 0.5e-4 * r["Step"], rtol=1e-6)
+    assert np.ptp(r["v_phi"]) == 0.0 and 0.55 < r["v_phi"][0] < 0.65
+    np.testing.assert_allclose(r["v_mu"], -r["c_sig[4]"] / r["c_sig[2]"], rtol=1e-6)
+    result = [l for l in open(path) if l.startswith("RESULT")][-1].split()
+    assert float(result[3]) == pytest.approx(r["v_mu"][-1], abs=1e-4)
+    assert r.natoms == 1372
