@@ -78,11 +78,18 @@ struct Prepared {
   double xprd = 0.0;
 };
 
-Prepared &prepared()
+Prepared &prepared(bool need_history = false)
 {
   static Prepared p;
-  if (!p.restart.empty()) return p;
-  p.restart = tmpname("packed.restart");
+  if (!p.restart.empty() && (!need_history || !p.t.empty())) return p;
+  // shared by the test processes ctest starts (one per test), written once, atomically
+  const std::string shared = "/tmp/gw_s22_v2_packed.restart";
+  if (!need_history && access(shared.c_str(), R_OK) == 0) {
+    p.restart = shared;
+    return p;
+  }
+  p.restart = shared;
+  const std::string tmp = tmpname("packed.restart");
   Session s;
   s.cmds(loose_scene());
   s.cmds(DRY_PAIR);
@@ -96,7 +103,8 @@ Prepared &prepared()
     p.xy.push_back(s.eval("xy"));
     p.gdot_fix.push_back(c > 0 ? fixv(s, "s22", 5) : 0.1);
   }
-  s.cmd("write_restart " + p.restart);
+  s.cmd("write_restart " + tmp);
+  std::rename(tmp.c_str(), shared.c_str());
   return p;
 }
 
@@ -112,7 +120,7 @@ std::string from_packed(const std::string &restart)
 // the loose lattice under shear), through box flips; stock `xy erate` would drift with L_y.
 TEST(FixSigma22Ly, TrueShearRateWhileLyChanges)
 {
-  Prepared &p = prepared();
+  Prepared &p = prepared(true);
   const double ly0 = p.ly.front(), ly1 = p.ly.back();
   EXPECT_LT(ly1 / ly0, 0.8) << "L_y should change by several percent in this test";
   int flips = 0;
