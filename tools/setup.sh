@@ -130,7 +130,8 @@ build_plugin() {
   cat >"$BUILD/env.sh" <<EOF
 # Source this file to use GRANULAR_WET (LAMMPS $LMP_DATE) from any folder.
 export PATH="$LMP_HOME/install/bin:\$PATH"
-export LD_LIBRARY_PATH="$LMP_HOME/install/lib:$LMP_HOME/install/lib64\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}"
+# the build folder too: \`plugin load granularwetplugin.so\` (a bare name) is resolved by dlopen
+export LD_LIBRARY_PATH="$LMP_HOME/install/lib:$LMP_HOME/install/lib64:$BUILD\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}"
 export LAMMPS_PLUGIN_PATH="$BUILD\${LAMMPS_PLUGIN_PATH:+:\$LAMMPS_PLUGIN_PATH}"
 export PYTHONPATH="$ROOT/python\${PYTHONPATH:+:\$PYTHONPATH}"
 export GRANULAR_WET_ROOT="$ROOT"
