@@ -22,10 +22,14 @@ rc26=$?
 set -e
 case $rc26 in
   0) echo "[test] LAMMPS 4 Jul 2026: plugin builds; smoke run:"
-     ( . "$ROOT/build-20260704/env.sh" && cd "$(mktemp -d)" &&
-       lmp -in "$ROOT/tests/smoke/in.two_grains" -var plugin "$ROOT/build-20260704/granularwetplugin.so" -echo none |
-       grep -E "^SMOKE" | tee /dev/stderr | grep -q "SMOKE F/F0 = 0.1860" ) \
-       || { echo "[test] FAILED: smoke run against LAMMPS 4 Jul 2026 (expected F/F0 = 0.1860)"; rc=1; } ;;
+     smoke=$( . "$ROOT/build-20260704/env.sh" && cd "$(mktemp -d)" &&
+              lmp -in "$ROOT/tests/smoke/in.two_grains" -var plugin "$ROOT/build-20260704/granularwetplugin.so" \
+                  -echo none 2>&1 | grep -E "^SMOKE|ERROR" ) || true
+     echo "$smoke"
+     case "$smoke" in
+       *"SMOKE F/F0 = 0.1860"*) ;;
+       *) echo "[test] FAILED: smoke run against LAMMPS 4 Jul 2026 (expected F/F0 = 0.1860)"; rc=1 ;;
+     esac ;;
   3) echo "[test] LAMMPS 4 Jul 2026: its Debian source package cannot be had on this machine: build check skipped" ;;
   *) echo "[test] FAILED: the plugin does not build against LAMMPS 4 Jul 2026 (setup exit $rc26)"; rc=1 ;;
 esac
