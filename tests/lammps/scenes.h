@@ -48,6 +48,29 @@ timestep 1e-4
 )", nx, ny, nz, seed, seed + 1);
 }
 
+// 1000 grains (d in [0.9, 1.1]) on a perturbed simple cubic lattice of spacing 1.1 in a triclinic
+// periodic box: solid fraction 0.39, no contacts (the fix sigma22/ly tests compress it)
+inline std::string loose_scene()
+{
+  return R"(units lj
+atom_style sphere
+atom_modify map array
+dimension 3
+boundary p p p
+comm_modify vel yes
+lattice sc 0.7513148
+region box prism 0 10 0 10 0 10 0 0 0 units lattice
+create_box 1 box
+create_atoms 1 box
+displace_atoms all random 0.04 0.04 0.04 8713 units box
+variable d atom 0.9+0.2*((id*7919)%1000)/1000
+set group all diameter v_d
+set group all density 1.0
+neighbor 0.2 bin
+timestep 2e-4
+)";
+}
+
 // wet and dry coefficient lines (E = 1e5, nu = 0.3, mu = 0.3, zeta = 0.2, Gamma = 1, V = 1e-3)
 inline std::string wet_coeffs(const std::string &extra = "")
 {

@@ -2,6 +2,7 @@
 // streaming profile), the fix deform/pressure strain-rate bias, the true shear rate while L_y changes, restart
 // continuity and every error message. Stock pair granular (dry); the wet pair in test_fix_sigma22_ly_control.
 #include "lmp_session.h"
+#include "scenes.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -23,29 +24,6 @@
 using namespace gwtest;
 
 namespace {
-
-// 1000 grains (d in [0.9, 1.1], deterministic in the atom id so that any rank count builds the same scene) on a
-// perturbed simple cubic lattice of spacing 1.1 in a triclinic periodic box: solid fraction 0.39, no contacts
-std::string loose_scene()
-{
-  return R"(units lj
-atom_style sphere
-atom_modify map array
-dimension 3
-boundary p p p
-comm_modify vel yes
-lattice sc 0.7513148
-region box prism 0 10 0 10 0 10 0 0 0 units lattice
-create_box 1 box
-create_atoms 1 box
-displace_atoms all random 0.04 0.04 0.04 8713 units box
-variable d atom 0.9+0.2*((id*7919)%1000)/1000
-set group all diameter v_d
-set group all density 1.0
-neighbor 0.2 bin
-timestep 2e-4
-)";
-}
 
 const char *DRY_PAIR = "pair_style granular\n"
                        "pair_coeff * * hertz/material 1e6 0.5 0.3 tangential mindlin NULL 1.0 0.09 "

@@ -7,6 +7,7 @@
 // of the target (no sustained oscillation: a controller oscillation would show as block means swinging beyond
 // the fluctuation level), and the mean over the window (10 tau0) is within 1% of the target.
 #include "lmp_session.h"
+#include "scenes.h"
 
 #include "fix.h"
 #include "fmt/format.h"
@@ -26,27 +27,6 @@
 using namespace gwtest;
 
 namespace {
-
-std::string loose_scene()
-{
-  return R"(units lj
-atom_style sphere
-atom_modify map array
-dimension 3
-boundary p p p
-comm_modify vel yes
-lattice sc 0.7513148
-region box prism 0 10 0 10 0 10 0 0 0 units lattice
-create_box 1 box
-create_atoms 1 box
-displace_atoms all random 0.04 0.04 0.04 8713 units box
-variable d atom 0.9+0.2*((id*7919)%1000)/1000
-set group all diameter v_d
-set group all density 1.0
-neighbor 0.2 bin
-timestep 2e-4
-)";
-}
 
 // E = 1e6 (kappa ~ 1e4 at sigma22 = 1), mu = 0.09; wet: Gamma = 1/pi so F0 = pi Gamma a = 1 (P* = sigma22),
 // V = 1e-3 a^3

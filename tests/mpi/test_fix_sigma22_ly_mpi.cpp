@@ -4,6 +4,7 @@
 // once contacts form, so longer runs part). Launched on 4 ranks:
 // rank 0 runs alone, ranks 1-2 together, rank 3 idles.
 #include "lmp_session.h"
+#include "scenes.h"
 
 #include "fix.h"
 #include "modify.h"
@@ -17,23 +18,7 @@
 using namespace gwtest;
 
 namespace {
-const char *SCENE = R"(units lj
-atom_style sphere
-atom_modify map array
-dimension 3
-boundary p p p
-comm_modify vel yes
-lattice sc 0.7513148
-region box prism 0 10 0 10 0 10 0 0 0 units lattice
-create_box 1 box
-create_atoms 1 box
-displace_atoms all random 0.04 0.04 0.04 8713 units box
-variable d atom 0.9+0.2*((id*7919)%1000)/1000
-set group all diameter v_d
-set group all density 1.0
-neighbor 0.2 bin
-timestep 2e-4
-pair_style granular
+const std::string SCENE = loose_scene() + R"(pair_style granular
 pair_coeff * * hertz/material 1e6 0.5 0.3 tangential mindlin NULL 1.0 0.09 damping tsuji limit_damping
 fix s22 all sigma22/ly 1.0 erate 0.1
 variable dxy equal f_s22[12]
