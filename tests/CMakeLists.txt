@@ -28,7 +28,6 @@ function(gw_lammps_test src)
     GRANULAR_WET_PLUGIN="$<TARGET_FILE:granularwetplugin>"
     GRANULAR_WET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(${name} granularwetplugin)
-  set(${name}_TARGET ${name} PARENT_SCOPE)
 endfunction()
 
 file(GLOB LMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_*.cpp)

@@ -59,7 +59,6 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   dt_warned = 0;
   freeze_group_bit = 0;
   neighprev = 0;
-  kernel = nullptr;
 
   // placeholder so that the history fix keeps its place in the fix list; replaced in init_style()
   // A fixed ID, so that read_restart finds the bridges whatever pair instance wrote them; a
@@ -708,16 +707,20 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   double hist[NHIST] = {0.0, 0.0, 0.0, 0.0};
   int flag = 0;
   if (fix_history && list) {
+    // copy one stored history, seen from i (sign -1 when stored from the partner's side)
+    auto take = [&](int a, int jj, double sign) {
+      const double *hv = &fix_history->firstvalue[a][NHIST * jj];
+      for (int k = 0; k < 3; k++) hist[k] = sign * hv[k];
+      hist[3] = hv[3];
+      flag = fix_history->firstflag[a][jj];
+    };
     auto lookup = [&](int a, int b, double sign) {
       const int jnum = list->numneigh[a];
       const int *jlist = list->firstneigh[a];
       for (int jj = 0; jj < jnum; jj++) {
         neighprev = (neighprev + 1 < jnum) ? neighprev + 1 : 0;
         if ((jlist[neighprev] & NEIGHMASK) == b) {
-          const double *hv = &fix_history->firstvalue[a][NHIST * neighprev];
-          for (int k = 0; k < 3; k++) hist[k] = sign * hv[k];
-          hist[3] = hv[3];
-          flag = fix_history->firstflag[a][neighprev];
+          take(a, neighprev, sign);
           return true;
         }
       }
@@ -740,10 +743,7 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
             const double ey = (x[J][1] - x[k][1]) + (x[i][1] - x[j][1]);
             const double ez = (x[J][2] - x[k][2]) + (x[i][2] - x[j][2]);
             if (ex * ex + ey * ey + ez * ez > 1e-20 * rsq) continue;
-            const double *hv = &fix_history->firstvalue[J][NHIST * jj];
-            for (int m = 0; m < 3; m++) hist[m] = -hv[m];
-            hist[3] = hv[3];
-            flag = fix_history->firstflag[J][jj];
+            take(J, jj, -1.0);
             break;
           }
         }

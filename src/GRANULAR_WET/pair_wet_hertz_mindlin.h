@@ -77,9 +77,7 @@ class PairWetHertzMindlin : public Pair {
   double bridge_counts[3];
 
   using Kernel = void (PairWetHertzMindlin::*)();
-  Kernel kernel;
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
-  void select_kernel();
   void check_timestep();
 
   void allocate();

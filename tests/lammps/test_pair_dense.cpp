@@ -3,9 +3,7 @@
 #include "scenes.h"
 
 #include "atom.h"
-#include "domain.h"
 #include "modify.h"
-#include "fix.h"
 #include "compute.h"
 #include "update.h"
 #include "integrate.h"

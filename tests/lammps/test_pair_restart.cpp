@@ -47,17 +47,23 @@ std::map<int, std::array<double, 6>> state(Session &s)
 
 const char *RUN = "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\nthermo 1000000\n";
 
+// a sheared wet packing of n^3 fcc cells, then shaken so that some contacts open and their
+// bridges live on beyond contact
+void sheared_and_shaken(Session &s, int n, int steps)
+{
+  s.cmds(dense_box(n, n, n) + wet_coeffs() + RUN);
+  s.cmd(fmt::format("run {} post no", steps));
+  s.cmd("velocity all scale 2.0");
+  s.cmd("run 100 post no");
+}
+
 }    // namespace
 
 TEST(PairRestart, RunAfterReadRestartContinues)
 {
   const std::string file = fmt::format("/tmp/gw_restart_{}.bin", getpid());
   Session a;
-  a.cmds(dense_box(5, 5, 5) + wet_coeffs() + RUN);
-  a.cmd("run 300 post no");
-  // open some contacts so that bridges beyond contact are part of the restart
-  a.cmd("velocity all scale 2.0");
-  a.cmd("run 100 post no");
+  sheared_and_shaken(a, 5, 300);
   const Counts at_write = count_bridges(a);
   ASSERT_GT(at_write.open, 0) << "no bridge beyond contact: the test would not check their restart";
   a.cmd("write_restart " + file);
@@ -98,10 +104,7 @@ TEST(PairRestart, LosingBridgesWouldShow)
 {
   const std::string file = fmt::format("/tmp/gw_restart2_{}.bin", getpid());
   Session a;
-  a.cmds(dense_box(4, 4, 4) + wet_coeffs() + RUN);
-  a.cmd("run 200 post no");
-  a.cmd("velocity all scale 2.0");
-  a.cmd("run 100 post no");
+  sheared_and_shaken(a, 4, 200);
   a.cmd("write_data " + file + " nocoeff");
   const Counts with = count_bridges(a);
   Session b;

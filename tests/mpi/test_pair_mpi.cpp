@@ -11,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 using namespace gwtest;
@@ -88,7 +87,7 @@ TEST(PairMPI, WorldHasFourRanks)
 
 TEST(PairMPI, SameTotalsOn1_2_4RanksNewtonOnAndOff)
 {
-  const int nsteps = std::getenv("GW_MPI_STEPS") ? atoi(std::getenv("GW_MPI_STEPS")) : 150;
+  const int nsteps = 150;
   const auto ref = run_on(1, "on", nsteps);
   EXPECT_GT(ref[7], 0.0);
   EXPECT_GT(ref[8], 0.0) << "no bridge beyond contact in the scene";
