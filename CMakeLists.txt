@@ -77,8 +77,10 @@ target_compile_definitions(granularwetplugin PRIVATE
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>
   GRANULAR_WET_LAMMPS_VERSION=${LAMMPS_VERSION})
 target_link_libraries(granularwetplugin PRIVATE MPI::MPI_CXX PkgConfig::FFTW3)
-# no errno from sqrt: lets the compiler inline the square roots of the contact kernel (nothing here reads errno)
-target_compile_options(granularwetplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
+# no errno from sqrt (inlined square roots) and no floating-point traps (lets the compiler turn the
+# selects of contact_batch.h into SIMD blends): nothing here reads errno or enables FP exceptions
+set(GW_FP_FLAGS -fno-math-errno -fno-trapping-math)
+target_compile_options(granularwetplugin PRIVATE -Wall -Wextra -Wno-unused-parameter ${GW_FP_FLAGS})
 
 # ---------------------------------------------------------------- tests
 if(GRANULAR_WET_TESTS)

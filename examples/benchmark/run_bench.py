@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Pair-time benchmark (pair CPU seconds from `timer full`): runs in.bench_pair (all styles in one LAMMPS process, one script) and prints
 pair time per atom-step and the ratios asked for: dry <= 0.5 x granular, dry <= 0.8 x gran/hertz/history,
-wet <= 1.25 x dry.
+wet <= 1.25 x dry (median over the repetitions of the ratio within each repetition), and the same for the
+portable loop (pair_style ... simd no) for information.
 
     /usr/bin/python3 examples/benchmark/run_bench.py [--np 1] [--nsteps 1000] [--out DIR]
 (after `source build/env.sh`). Exit status 1 when a target is missed."""
@@ -67,28 +68,33 @@ def main():
             gamma = float(re.search(r"^BENCH sigma22 = \S+ gamma\(P\*=1\) = (\S+)", text, re.M).group(1))
         runs.append(parse(text))
     names = {"wetdry": "wet/hertz/mindlin, dry", "wetwet": "wet/hertz/mindlin, wet P*=1",
-             "granular": "granular hertz/material+mindlin_rescale+tsuji", "granhertz": "gran/hertz/history"}
+             "granular": "granular hertz/material+mindlin_rescale+tsuji", "granhertz": "gran/hertz/history",
+             "generic": "wet/hertz/mindlin, dry, simd no (SSE2 loop)"}
     # per style the fastest of the repetitions (least disturbed by other load), per atom-step
-    per = {}
     print(f"\n{'style':50s} {'pair cpu s':>12s} {'us/atom-step':>13s}")
-    for k in ("wetdry", "wetwet", "granular", "granhertz"):
-        best = min(runs, key=lambda r: r[k][0])[k]
-        pair, atoms, steps = best
-        per[k] = pair / (atoms * steps) * 1e6
-        print(f"{names[k]:50s} {pair:12.3f} {per[k]:13.4f}")
-    print("per repetition, dry/granular dry/granhertz wet/dry:")
+    for k in ("wetdry", "wetwet", "granular", "granhertz", "generic"):
+        pair, atoms, steps = min(runs, key=lambda r: r[k][0])[k]
+        print(f"{names[k]:50s} {pair:12.3f} {pair / (atoms * steps) * 1e6:13.4f}")
+    # the ratios are taken within each repetition (all styles in the same process, one after the
+    # other) and summarised by their median over the repetitions
+    ratios = [("dry / granular", "wetdry", "granular", 0.5),
+              ("dry / gran/hertz/history", "wetdry", "granhertz", 0.8),
+              ("wet / dry", "wetwet", "wetdry", 1.25),
+              ("simd no: dry / granular", "generic", "granular", 0.5),
+              ("simd no: dry / gran/hertz/history", "generic", "granhertz", 0.8)]
+    print("\nper repetition: " + ", ".join(name for name, *_ in ratios))
     for r in runs:
-        d = r["wetdry"][0]
-        print(f"   {d / r['granular'][0]:.3f} {d / r['granhertz'][0]:.3f} {r['wetwet'][0] / d:.3f}")
-    ratios = [("dry / granular", per["wetdry"] / per["granular"], 0.5),
-              ("dry / gran/hertz/history", per["wetdry"] / per["granhertz"], 0.8),
-              ("wet / dry", per["wetwet"] / per["wetdry"], 1.25)]
+        print("   " + " ".join(f"{r[a][0] / r[b][0]:.3f}" for _, a, b, _ in ratios))
     ok = True
     print()
-    for name, r, target in ratios:
-        good = r <= target
-        ok &= good
-        print(f"{name:28s} {r:6.3f}   target <= {target}   {'met' if good else 'MISSED'}")
+    for n, (name, a, b, target) in enumerate(ratios):
+        vals = sorted(r[a][0] / r[b][0] for r in runs)
+        med = vals[len(vals) // 2] if len(vals) % 2 else 0.5 * (vals[len(vals) // 2 - 1] + vals[len(vals) // 2])
+        good = med <= target
+        if n < 3:    # the targets are for the default build; the simd-no rows are for information
+            ok &= good
+        print(f"{name:34s} median {med:6.3f} (range {vals[0]:.3f}-{vals[-1]:.3f})   target <= {target}   "
+              f"{'met' if good else 'MISSED'}")
     return 0 if ok else 1
 
 

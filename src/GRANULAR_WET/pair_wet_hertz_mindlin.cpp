@@ -9,6 +9,7 @@
 
 #include "pair_wet_hertz_mindlin.h"
 
+#include "contact_batch.h"
 #include "contact_law.h"
 
 #include "atom.h"
@@ -58,6 +59,9 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   dt_fraction = 0.05;
   dt_warned = 0;
   freeze_group_bit = 0;
+  batch = new ContactBatch;
+  batch->reset();
+  use_avx2 = cpu_has_avx2() ? 1 : 0;
   neighprev = 0;
 
   // placeholder so that the history fix keeps its place in the fix list; replaced in init_style()
@@ -76,6 +80,7 @@ PairWetHertzMindlin::~PairWetHertzMindlin()
 {
   if (copymode) return;
   delete[] svector;
+  delete batch;
   if (!fix_history && modify->get_fix_by_id(history_id + "_DUMMY"))
     modify->delete_fix(history_id + "_DUMMY");
   else if (fix_history && modify->get_fix_by_id(history_id))
@@ -135,6 +140,9 @@ void PairWetHertzMindlin::allocate()
 
 void PairWetHertzMindlin::settings(int narg, char **arg)
 {
+  // a repeated pair_style command starts from the defaults
+  dt_fraction = 0.05;
+  use_avx2 = cpu_has_avx2() ? 1 : 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
@@ -143,8 +151,13 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
       if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
         error->all(FLERR, "Pair_style {} dt_fraction must be a positive number, got {}", STYLE, arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "simd") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin simd", error);
+      // yes: AVX2 + FMA where the CPU has them (default); no: the generic x86-64 / portable loop
+      use_avx2 = utils::logical(FLERR, arg[iarg + 1], false, lmp) && cpu_has_avx2();
+      iarg += 2;
     } else
-      error->all(FLERR, "Unknown pair_style {} keyword: {} (allowed: dt_fraction)", STYLE, arg[iarg]);
+      error->all(FLERR, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)", STYLE, arg[iarg]);
   }
 }
 
@@ -413,11 +426,14 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
 
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetHertzMindlin::eval()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
+  const int inum = list->inum;
+  if (inum == 0) return;
+  // per-atom vectors are contiguous n x 3 blocks: one base pointer each, no row pointer loads
+  const double *const x = atom->x[0];
+  const double *const v = atom->v[0];
+  const double *const omega = atom->omega[0];
+  double *const f = atom->f[0];
+  double *const torque = atom->torque[0];
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
   const int *type = atom->type;
@@ -426,179 +442,88 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
   const bool history_update = update->setupflag == 0;
   const int fbit = freeze_group_bit;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
 
-  double evdwl = 0.0;
+  // contacts are gathered into a batch (structure of arrays) across atoms, computed by one SIMD
+  // loop and scattered back: their square roots and divisions overlap
+  ContactBatch &b = *batch;
+  int nb = 0;
+  int b_i[BATCH], b_j[BATCH];
+  double *b_hist[BATCH];
+  using BatchFn = void (*)(ContactBatch &, double);
+  BatchFn run = history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1>
+                               : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0>;
+#ifdef GRANULAR_WET_AVX2
+  if (use_avx2)
+    run = history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1>
+                         : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0>;
+#endif
 
-  // queue of the contacts of one atom (flushed when full)
-  constexpr int NQ = 16;
-  int nq = 0, q_jj[NQ], q_j[NQ];
-  const Param *q_p[NQ];
-  double q_d[NQ][3], q_rsq[NQ], q_r[NQ], q_rinv[NQ], q_xfac[NQ], q_rstar[NQ], q_meff[NQ], q_h[NQ];
-  double q_ac[NQ], q_cd[NQ];
+  auto flush = [&]() {
+    run(b, dt);
+    for (int k = 0; k < nb; k++) {
+      const int i = b_i[k], j = b_j[k];
+      const bool jown = NEWTON || j < nlocal;
+      f[3 * i] += b.fx[k];
+      f[3 * i + 1] += b.fy[k];
+      f[3 * i + 2] += b.fz[k];
+      if (jown) {
+        f[3 * j] -= b.fx[k];
+        f[3 * j + 1] -= b.fy[k];
+        f[3 * j + 2] -= b.fz[k];
+      }
+      if (FRICTION) {
+        torque[3 * i] += b.tix[k];
+        torque[3 * i + 1] += b.tiy[k];
+        torque[3 * i + 2] += b.tiz[k];
+        if (jown) {
+          torque[3 * j] += b.tjx[k];
+          torque[3 * j + 1] += b.tjy[k];
+          torque[3 * j + 2] += b.tjz[k];
+        }
+        // force evaluations in set-up (start of every run) leave the history as it is, so that
+        // splitting a run or restarting it does not change the trajectory
+        if (history_update) {
+          double *hist = b_hist[k];
+          hist[0] = b.ux[k];
+          hist[1] = b.uy[k];
+          hist[2] = b.uz[k];
+          hist[3] = b.ac[k];
+        }
+      }
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k], b.fz[k],
+                     b.dx[k], b.dy[k], b.dz[k]);
+    }
+    nb = 0;
+  };
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+    const double vxi = v[3 * i], vyi = v[3 * i + 1], vzi = v[3 * i + 2];
     const double radi = radius[i];
+    const double mi = rmass[i];
+    const double wxi = radi * omega[3 * i], wyi = radi * omega[3 * i + 1], wzi = radi * omega[3 * i + 2];
+    const bool ifrozen = fbit && (mask[i] & fbit);
     const Param *prow = param[type[i]];
     int *touch = firsttouch[i];
     double *allhist = firsthist[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    // the contacts queued for atom i: geometry first (independent iterations), then forces
-    auto contacts = [&]() {
-      for (int k = 0; k < nq; k++) q_r[k] = sqrt(q_rsq[k]);
-      for (int k = 0; k < nq; k++) {
-        const int j = q_j[k];
-        const double radj = radius[j];
-        const double radsum = radi + radj;
-        const double r = q_r[k];
-        // one division for 1/r, R*, m* and 1/|u|^2 (the rotation of the tangential spring)
-        const double mi = DAMP ? rmass[i] : 1.0, mj = DAMP ? rmass[j] : 1.0;
-        const double msum = mi + mj;
-        double u2 = 1.0;
-        if (FRICTION) {
-          const double *hist = &allhist[NHIST * q_jj[k]];
-          const double w = hist[0] * hist[0] + hist[1] * hist[1] + hist[2] * hist[2];
-          if (w > 1e-150) u2 = w;
-        }
-        const double rr = r * radsum;
-        const double inv = 1.0 / (rr * msum * u2);
-        q_rinv[k] = radsum * msum * u2 * inv;
-        q_xfac[k] = rr * msum * inv;
-        q_rstar[k] = radi * radj * r * msum * u2 * inv;
-        q_meff[k] = mi * mj * rr * u2 * inv;
-        q_h[k] = radsum - r;
-      }
-      for (int k = 0; k < nq; k++) q_ac[k] = sqrt(q_rstar[k] * q_h[k]);
-      if (DAMP) {
-        for (int k = 0; k < nq; k++) {
-          double meff = q_meff[k];
-          if (fbit) {
-            if (mask[i] & fbit) meff = rmass[q_j[k]];
-            if (mask[q_j[k]] & fbit) meff = rmass[i];
-          }
-          q_cd[k] = damping_coefficient(q_p[k]->zeta, meff, hertz_stiffness(q_p[k]->kn, q_ac[k]));
-        }
-      }
-
-      for (int k = 0; k < nq; k++) {
-        const int j = q_j[k];
-        const Param &p = *q_p[k];
-        double *hist = &allhist[NHIST * q_jj[k]];
-        const double delx = q_d[k][0], dely = q_d[k][1], delz = q_d[k][2];
-        const double radj = radius[j];
-        const double rinv = q_rinv[k], h = q_h[k], rstar = q_rstar[k], a_c = q_ac[k];
-        const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
-        const double fel = hertz_force(p.kn, a_c, h);
-
-        const double vr0 = v[i][0] - v[j][0];
-        const double vr1 = v[i][1] - v[j][1];
-        const double vr2 = v[i][2] - v[j][2];
-        const double vnnr = vr0 * nx + vr1 * ny + vr2 * nz;
-
-        double fn = fel, cdamp = 0.0;
-        if (DAMP) {
-          cdamp = q_cd[k];
-          fn = normal_contact_force(fel, cdamp, vnnr);
-        }
-        double fntot = fn;
-        double f0 = 0.0;
-        if (WET) {
-          f0 = p.fcap * 2.0 * rstar;
-          fntot -= f0;
-        }
-
-        double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
-        double etan = 0.0;
-        if (FRICTION) {
-          const double vt[3] = {vr0 - vnnr * nx, vr1 - vnnr * ny, vr2 - vnnr * nz};
-          const double wr0 = radi * omega[i][0] + radj * omega[j][0];
-          const double wr1 = radi * omega[i][1] + radj * omega[j][1];
-          const double wr2 = radi * omega[i][2] + radj * omega[j][2];
-          const double vtr[3] = {vt[0] - (wr1 * nz - wr2 * ny), vt[1] - (wr2 * nx - wr0 * nz),
-                                 vt[2] - (wr0 * ny - wr1 * nx)};
-          const double n3[3] = {nx, ny, nz};
-          const double kt_eff = p.kt * a_c;
-          const double fcrit = p.mu * fn;
-          // work on a copy: force evaluations in setup (start of every run) leave the history as
-          // it is, so that splitting a run or restarting it does not change the trajectory
-          double u[3] = {hist[0], hist[1], hist[2]};
-          const double un0 = u[0] * nx + u[1] * ny + u[2] * nz;
-          const double x = un0 * un0 * q_xfac[k];    // (u.n)^2/|u|^2, unchanged by the rescale
-          mindlin_rescale_displacement(u, a_c, hist[3]);
-          if (history_update) {
-            rotate_into_plane_x(u, n3, u[0] * nx + u[1] * ny + u[2] * nz, x, kt_eff, fcrit);
-            u[0] += vtr[0] * dt;
-            u[1] += vtr[1] * dt;
-            u[2] += vtr[2] * dt;
-          }
-          const TangentialResult t = coulomb_tangential(u, vtr, kt_eff, p.xt * cdamp, fcrit);
-          if (history_update) {
-            hist[0] = u[0];
-            hist[1] = u[1];
-            hist[2] = u[2];
-            hist[3] = a_c;
-          }
-          fx += t.f[0];
-          fy += t.f[1];
-          fz += t.f[2];
-          // torque -(n x Ft) about each centre, lever arm to the contact plane
-          const double tx = -(ny * t.f[2] - nz * t.f[1]);
-          const double ty = -(nz * t.f[0] - nx * t.f[2]);
-          const double tz = -(nx * t.f[1] - ny * t.f[0]);
-          const double li = radi - 0.5 * h, lj = radj - 0.5 * h;
-          torque[i][0] += tx * li;
-          torque[i][1] += ty * li;
-          torque[i][2] += tz * li;
-          if (NEWTON || j < nlocal) {
-            torque[j][0] += tx * lj;
-            torque[j][1] += ty * lj;
-            torque[j][2] += tz * lj;
-          }
-          if (EVFLAG) etan = mindlin_energy(kt_eff, u);
-        }
-
-        f[i][0] += fx;
-        f[i][1] += fy;
-        f[i][2] += fz;
-        if (NEWTON || j < nlocal) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-        }
-
-        if (EVFLAG) {
-          if (eflag_either) {
-            evdwl = hertz_energy(p.kn, a_c, h);
-            if (FRICTION) evdwl += etan;
-            if (WET) {
-              double c, drupt;
-              bridge_geometry(p, 2.0 * rstar, c, drupt);
-              evdwl += capillary_energy(f0, c, -h, drupt);
-            }
-          }
-          ev_tally_xyz(i, j, nlocal, NEWTON, evdwl, 0.0, fx, fy, fz, delx, dely, delz);
-        }
-      }
-      nq = 0;
-    };
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
+      const double delx = xi - x[3 * j];
+      const double dely = yi - x[3 * j + 1];
+      const double delz = zi - x[3 * j + 2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       const double radj = radius[j];
       const double radsum = radi + radj;
-      const Param &p = prow[type[j]];
 
       if (rsq >= radsum * radsum) {
         if (!touch[jj]) continue;
@@ -606,6 +531,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
         // the tangential spring is gone once the grains separate
         hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
         if (WET) {
+          const Param &p = prow[type[j]];
           const double r = sqrt(rsq);
           const double d = r - radsum;
           const double rh = 2.0 * radi * radj / radsum;
@@ -614,18 +540,17 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
           if (d < drupt) {
             const double f0 = p.fcap * rh;
             const double fpair = -capillary_force(f0, c, d) / r;
-            f[i][0] += delx * fpair;
-            f[i][1] += dely * fpair;
-            f[i][2] += delz * fpair;
+            f[3 * i] += delx * fpair;
+            f[3 * i + 1] += dely * fpair;
+            f[3 * i + 2] += delz * fpair;
             if (NEWTON || j < nlocal) {
-              f[j][0] -= delx * fpair;
-              f[j][1] -= dely * fpair;
-              f[j][2] -= delz * fpair;
+              f[3 * j] -= delx * fpair;
+              f[3 * j + 1] -= dely * fpair;
+              f[3 * j + 2] -= delz * fpair;
             }
-            if (EVFLAG) {
-              if (eflag_either) evdwl = capillary_energy(f0, c, d, drupt);
-              ev_tally(i, j, nlocal, NEWTON, evdwl, 0.0, fpair, delx, dely, delz);
-            }
+            if (EVFLAG)
+              ev_tally(i, j, nlocal, NEWTON, eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0, 0.0,
+                       fpair, delx, dely, delz);
             continue;
           }
         }
@@ -633,20 +558,59 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
         continue;
       }
 
-      // in contact (a bridge forms, or stays, at contact): queued, so that the square roots and the
-      // division of several contacts overlap (they are the latency chain of the kernel)
+      // in contact (a bridge forms, or stays, at contact)
       touch[jj] = 1;
-      q_jj[nq] = jj;
-      q_j[nq] = j;
-      q_d[nq][0] = delx;
-      q_d[nq][1] = dely;
-      q_d[nq][2] = delz;
-      q_rsq[nq] = rsq;
-      q_p[nq] = &p;
-      if (++nq == NQ) contacts();
+      const Param &p = prow[type[j]];
+      const int k = nb;
+      b_i[k] = i;
+      b_j[k] = j;
+      b.dx[k] = delx;
+      b.dy[k] = dely;
+      b.dz[k] = delz;
+      b.rsq[k] = rsq;
+      b.radi[k] = radi;
+      b.radj[k] = radj;
+      b.vx[k] = vxi - v[3 * j];
+      b.vy[k] = vyi - v[3 * j + 1];
+      b.vz[k] = vzi - v[3 * j + 2];
+      b.kn[k] = p.kn;
+      if (DAMP) {
+        b.mi[k] = mi;
+        b.mj[k] = rmass[j];
+        b.zeta[k] = p.zeta;
+        double mfix = 0.0;
+        if (fbit) {
+          if (ifrozen) mfix = rmass[j];
+          if (mask[j] & fbit) mfix = mi;
+        }
+        b.mfix[k] = mfix;
+      }
+      if (FRICTION) {
+        double *hist = &allhist[NHIST * jj];
+        b_hist[k] = hist;
+        b.wx[k] = wxi + radj * omega[3 * j];
+        b.wy[k] = wyi + radj * omega[3 * j + 1];
+        b.wz[k] = wzi + radj * omega[3 * j + 2];
+        b.ux[k] = hist[0];
+        b.uy[k] = hist[1];
+        b.uz[k] = hist[2];
+        b.ac[k] = hist[3];
+        b.kt[k] = p.kt;
+        b.mu[k] = p.mu;
+        if (DAMP) b.xt[k] = p.xt;
+      }
+      if (WET) {
+        b.fcap[k] = p.fcap;
+        if (EVFLAG) {
+          b.cvol[k] = p.cvol;
+          b.dvol[k] = p.dvol;
+          b.ratio[k] = p.ratio;
+        }
+      }
+      if (++nb == BATCH) flush();
     }
-    if (nq) contacts();
   }
+  if (nb) flush();
 }
 
 /* ----------------------------------------------------------------------
@@ -754,7 +718,6 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   const double dx = atom->x[i][0] - atom->x[j][0];
   const double dy = atom->x[i][1] - atom->x[j][1];
   const double dz = atom->x[i][2] - atom->x[j][2];
-  const double nx = dx / r, ny = dy / r, nz = dz / r;
 
   if (r >= radsum) {
     if (wet && flag && r - radsum < drupt && p.fcap > 0.0) {
@@ -766,45 +729,57 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
     return 0.0;
   }
 
-  const double h = radsum - r;
-  const double a_c = sqrt(rstar * h);
-  const double fel = hertz_force(p.kn, a_c, h);
+  // the kernel's own contact law, for one contact, with the history as stored (rescaled and capped,
+  // not advanced)
+  ContactBatch &cb = *batch;
   double **v = atom->v;
   double **omega = atom->omega;
-  const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-  const double vnnr = vr[0] * nx + vr[1] * ny + vr[2] * nz;
-  double meff = atom->rmass[i] * atom->rmass[j] / (atom->rmass[i] + atom->rmass[j]);
+  cb.dx[0] = dx;
+  cb.dy[0] = dy;
+  cb.dz[0] = dz;
+  cb.rsq[0] = rsq;
+  cb.radi[0] = radi;
+  cb.radj[0] = radj;
+  cb.mi[0] = atom->rmass[i];
+  cb.mj[0] = atom->rmass[j];
+  cb.mfix[0] = 0.0;
   if (freeze_group_bit) {
-    if (atom->mask[i] & freeze_group_bit) meff = atom->rmass[j];
-    if (atom->mask[j] & freeze_group_bit) meff = atom->rmass[i];
+    if (atom->mask[i] & freeze_group_bit) cb.mfix[0] = atom->rmass[j];
+    if (atom->mask[j] & freeze_group_bit) cb.mfix[0] = atom->rmass[i];
   }
-  const double cdamp = damping_coefficient(p.zeta, meff, hertz_stiffness(p.kn, a_c));
-  const double fn = normal_contact_force(fel, cdamp, vnnr);
+  cb.vx[0] = v[i][0] - v[j][0];
+  cb.vy[0] = v[i][1] - v[j][1];
+  cb.vz[0] = v[i][2] - v[j][2];
+  cb.wx[0] = radi * omega[i][0] + radj * omega[j][0];
+  cb.wy[0] = radi * omega[i][1] + radj * omega[j][1];
+  cb.wz[0] = radi * omega[i][2] + radj * omega[j][2];
+  cb.kn[0] = p.kn;
+  cb.kt[0] = p.kt;
+  cb.mu[0] = p.mu;
+  cb.zeta[0] = p.zeta;
+  cb.xt[0] = p.xt;
+  cb.fcap[0] = p.fcap;
+  cb.cvol[0] = p.cvol;
+  cb.dvol[0] = p.dvol;
+  cb.ratio[0] = p.ratio;
+  cb.ux[0] = hist[0];
+  cb.uy[0] = hist[1];
+  cb.uz[0] = hist[2];
+  cb.ac[0] = hist[3];
+  contact_lane<1, 1, 1, 1, 0>(cb, 0, 0.0);
+
   svector[SV_CONTACT] = 1.0;
-  svector[SV_FN] = fn;
+  svector[SV_FN] = cb.fn[0];
   if (p.fcap > 0.0) {
     svector[SV_BRIDGE] = 1.0;
-    svector[SV_FCAP] = p.fcap * rh;
+    svector[SV_FCAP] = cb.f0[0];
   }
-
-  const double wr[3] = {radi * omega[i][0] + radj * omega[j][0], radi * omega[i][1] + radj * omega[j][1],
-                        radi * omega[i][2] + radj * omega[j][2]};
-  const double vtr[3] = {vr[0] - vnnr * nx - (wr[1] * nz - wr[2] * ny),
-                         vr[1] - vnnr * ny - (wr[2] * nx - wr[0] * nz),
-                         vr[2] - vnnr * nz - (wr[0] * ny - wr[1] * nx)};
-  mindlin_rescale_displacement(hist, a_c, hist[3]);
-  const double kt_eff = p.kt * a_c;
-  TangentialResult t{{0.0, 0.0, 0.0}, false};
-  if (p.mu > 0.0) t = coulomb_tangential(hist, vtr, kt_eff, p.xt * cdamp, p.mu * fn);
-  svector[SV_FTX] = t.f[0];
-  svector[SV_FTY] = t.f[1];
-  svector[SV_FTZ] = t.f[2];
-  svector[SV_FT] = sqrt(t.f[0] * t.f[0] + t.f[1] * t.f[1] + t.f[2] * t.f[2]);
-  fforce = (fn - svector[SV_FCAP]) / r;
-
-  double eng = hertz_energy(p.kn, a_c, h) + mindlin_energy(kt_eff, hist);
-  if (p.fcap > 0.0) eng += capillary_energy(p.fcap * rh, c, -h, drupt);
-  return eng;
+  svector[SV_FTX] = cb.ftx[0];
+  svector[SV_FTY] = cb.fty[0];
+  svector[SV_FTZ] = cb.ftz[0];
+  svector[SV_FT] = sqrt(cb.ftx[0] * cb.ftx[0] + cb.fty[0] * cb.fty[0] + cb.ftz[0] * cb.ftz[0]);
+  fforce = (cb.fn[0] - cb.f0[0]) / r;
+  return cb.eng[0];
 }
 
 /* ----------------------------------------------------------------------

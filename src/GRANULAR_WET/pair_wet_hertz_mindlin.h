@@ -7,6 +7,10 @@
 
 #include "pair.h"
 
+namespace GranularWet {
+struct ContactBatch;
+}
+
 namespace LAMMPS_NS {
 
 class FixDummy;
@@ -75,6 +79,8 @@ class PairWetHertzMindlin : public Pair {
   std::string history_id;
   int neighprev;
   double bridge_counts[3];
+  GranularWet::ContactBatch *batch;    // the kernel's gather/compute/scatter buffer
+  int use_avx2;                        // run the batch with AVX2 + FMA (simd yes and the CPU has them)
 
   using Kernel = void (PairWetHertzMindlin::*)();
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();

@@ -2,6 +2,8 @@
 #include "lmp_session.h"
 #include "scenes.h"
 
+#include "contact_batch.h"
+
 #include "atom.h"
 #include "modify.h"
 #include "compute.h"
@@ -188,6 +190,24 @@ TEST(Dense, NewtonOnOffIdenticalWet)
   EXPECT_EQ(on.eval("c_nb"), off.eval("c_nb"));
   for (const char *c : {"c_p[1]", "c_p[2]", "c_p[4]"})
     EXPECT_NEAR(on.eval(c), off.eval(c), 1e-12 * std::fabs(on.eval("c_p[1]"))) << c;
+}
+
+// the AVX2 + FMA batch loop and the portable one compute the same law (round-off apart), wet, with
+// friction, damping and tangential damping
+TEST(Dense, SimdAndPortableLoopsAgree)
+{
+  Session fast, portable;
+  fast.cmds(dense_box(6, 6, 6));
+  const std::string coeff = "pair_coeff * * 1e5 0.3 0.3 0.2 damp_t 0.5 gamma 1.0 volume 1e-3\n";
+  fast.cmds("pair_style wet/hertz/mindlin simd yes\n" + coeff + SHEAR);
+  portable.cmds(dense_box(6, 6, 6));
+  portable.cmds("pair_style wet/hertz/mindlin simd no\n" + coeff + SHEAR);
+  const Diff d = lockstep(fast, portable, 300);
+  EXPECT_LT(d.force, 1e-10);
+  EXPECT_LT(d.torque, 1e-10);
+  EXPECT_GT(d.fmax, 0.0);
+  // FMA rounds differently: bit-identical forces would mean that simd no did not take effect
+  if (GranularWet::cpu_has_avx2()) EXPECT_GT(d.force, 0.0);
 }
 
 // force = -dE/dx of the tallied energy (elastic + capillary, frozen history) at zero velocity,

@@ -1,0 +1,235 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
+
+   The contact force of pair wet/hertz/mindlin for a batch of contacts held
+   as structure of arrays, so that the compiler turns the loop over the
+   batch into SIMD code (square roots and divisions of several contacts at
+   once). The per-contact law is contact_lane(): branch-free (selects, not
+   jumps), the same composition of the laws of contact_law.h that the unit
+   tests check against them; single() of the pair calls it for one contact.
+   No LAMMPS includes.
+------------------------------------------------------------------------- */
+
+#ifndef GRANULAR_WET_CONTACT_BATCH_H
+#define GRANULAR_WET_CONTACT_BATCH_H
+
+#include "contact_law.h"
+
+#include <cmath>
+
+namespace GranularWet {
+
+constexpr int BATCH = 32;
+
+// Unused lanes keep the values of an earlier contact (or of the benign one set by reset()),
+// so that the whole batch can always be computed: no remainder loop, and a contact gets the
+// same arithmetic whatever its place in the batch.
+struct alignas(64) ContactBatch {
+  // geometry: rij = xi - xj and its square, radii, masses (mfix > 0: m* of a contact with a
+  // frozen grain, used instead of mi mj/(mi+mj))
+  double dx[BATCH], dy[BATCH], dz[BATCH], rsq[BATCH];
+  double radi[BATCH], radj[BATCH], mi[BATCH], mj[BATCH], mfix[BATCH];
+  // vi - vj and Ri wi + Rj wj
+  double vx[BATCH], vy[BATCH], vz[BATCH], wx[BATCH], wy[BATCH], wz[BATCH];
+  // type-pair parameters (PairWetHertzMindlin::Param)
+  double kn[BATCH], kt[BATCH], mu[BATCH], zeta[BATCH], xt[BATCH], fcap[BATCH];
+  double cvol[BATCH], dvol[BATCH], ratio[BATCH];
+  // in and out: tangential displacement and contact radius of the last step (the history)
+  double ux[BATCH], uy[BATCH], uz[BATCH], ac[BATCH];
+  // out: force on i, torques on i and j, normal force (contact part, >= 0), F0 of the
+  // bridge, tangential force, conservative energy (EVFLAG)
+  double fx[BATCH], fy[BATCH], fz[BATCH];
+  double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
+  double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
+
+  void reset()
+  {
+    for (int k = 0; k < BATCH; k++) {
+      dx[k] = 0.9;
+      dy[k] = dz[k] = 0.0;
+      rsq[k] = 0.81;
+      radi[k] = radj[k] = 0.5;
+      mi[k] = mj[k] = 1.0;
+      mfix[k] = 0.0;
+      vx[k] = vy[k] = vz[k] = wx[k] = wy[k] = wz[k] = 0.0;
+      kn[k] = kt[k] = 1.0;
+      mu[k] = zeta[k] = xt[k] = fcap[k] = 0.0;
+      cvol[k] = 1.0;
+      dvol[k] = ratio[k] = 0.0;
+      ux[k] = uy[k] = uz[k] = ac[k] = 0.0;
+    }
+  }
+};
+
+// One contact (rsq < (Ri+Rj)^2) of the batch. UPDATE: advance the history by one step
+// (rotation into the tangent plane, + vt dt); without it the history is only rescaled
+// and capped, as for the force evaluations of a run's set-up and for single().
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+__attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, double dt)
+{
+  const double radi = b.radi[k], radj = b.radj[k];
+  const double radsum = radi + radj;
+  const double r = std::sqrt(b.rsq[k]);
+  const double h = radsum - r;
+
+  // one division for 1/r, R*, m* and 1/|u|^2
+  const double mi = DAMP ? b.mi[k] : 1.0, mj = DAMP ? b.mj[k] : 1.0;
+  const double msum = mi + mj;
+  double u2 = 1.0, ux = 0.0, uy = 0.0, uz = 0.0;
+  if (FRICTION) {
+    ux = b.ux[k];
+    uy = b.uy[k];
+    uz = b.uz[k];
+    const double w = ux * ux + uy * uy + uz * uz;
+    u2 = w > 1e-150 ? w : 1.0;
+  }
+  const double rr = r * radsum;
+  const double inv = 1.0 / (rr * msum * u2);
+  const double rinv = radsum * msum * u2 * inv;
+  const double rstar = radi * radj * r * msum * u2 * inv;
+  const double nx = b.dx[k] * rinv, ny = b.dy[k] * rinv, nz = b.dz[k] * rinv;
+  const double a_c = std::sqrt(rstar * h);
+  const double kn = b.kn[k];
+  const double fel = hertz_force(kn, a_c, h);
+
+  const double vr0 = b.vx[k], vr1 = b.vy[k], vr2 = b.vz[k];
+  const double vnnr = vr0 * nx + vr1 * ny + vr2 * nz;
+  double fn = fel, cdamp = 0.0;
+  if (DAMP) {
+    const double mfix = b.mfix[k];
+    const double meff = mfix > 0.0 ? mfix : mi * mj * rr * u2 * inv;
+    cdamp = damping_coefficient(b.zeta[k], meff, hertz_stiffness(kn, a_c));
+    fn = normal_contact_force(fel, cdamp, vnnr);
+  }
+  double fntot = fn, f0 = 0.0;
+  if (WET) {
+    f0 = b.fcap[k] * 2.0 * rstar;
+    fntot -= f0;
+  }
+  double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
+  double ft0 = 0.0, ft1 = 0.0, ft2 = 0.0, etan = 0.0;
+
+  if (FRICTION) {
+    const double vt0 = vr0 - vnnr * nx, vt1 = vr1 - vnnr * ny, vt2 = vr2 - vnnr * nz;
+    const double wr0 = b.wx[k], wr1 = b.wy[k], wr2 = b.wz[k];
+    const double vtr0 = vt0 - (wr1 * nz - wr2 * ny);
+    const double vtr1 = vt1 - (wr2 * nx - wr0 * nz);
+    const double vtr2 = vt2 - (wr0 * ny - wr1 * nx);
+    const double kt_eff = b.kt[k] * a_c;
+    const double fcrit = b.mu[k] * fn;
+
+    // (u.n)^2/|u|^2 before the rescale (which does not change it)
+    const double un0 = ux * nx + uy * ny + uz * nz;
+    const double x = un0 * un0 * (rr * msum * inv);    // 1/|u|^2 from the shared division
+    // mindlin_rescale_displacement: shrink u when the contact unloads
+    const double aprev = b.ac[k];
+    const double srescale = a_c < aprev ? a_c / aprev : 1.0;
+    ux *= srescale;
+    uy *= srescale;
+    uz *= srescale;
+    if (UPDATE) {
+      // rotate_into_plane_x: u into the new tangent plane at its old length (skipped when the
+      // normal part is negligible, as LAMMPS does)
+      const double un = ux * nx + uy * ny + uz * nz;
+      const double sseries = 1.0 + x * (0.5 + x * (0.375 + x * 0.3125));
+      const double sexact = x < 1.0 ? 1.0 / std::sqrt(x < 1.0 ? 1.0 - x : 1.0) : 0.0;
+      const double srot = x < 1e-4 ? sseries : sexact;
+      const bool turn = std::fabs(un) * kt_eff > 1e-10 * fcrit;
+      const double rx = (ux - un * nx) * srot, ry = (uy - un * ny) * srot, rz = (uz - un * nz) * srot;
+      ux = (turn ? rx : ux) + vtr0 * dt;
+      uy = (turn ? ry : uy) + vtr1 * dt;
+      uz = (turn ? rz : uz) + vtr2 * dt;
+    }
+    // coulomb_tangential: spring + tangential damping, capped at mu Fn with u put back on the cone
+    const double cdt = b.xt[k] * cdamp;
+    ft0 = -kt_eff * ux - cdt * vtr0;
+    ft1 = -kt_eff * uy - cdt * vtr1;
+    ft2 = -kt_eff * uz - cdt * vtr2;
+    const double fsq = ft0 * ft0 + ft1 * ft1 + ft2 * ft2;
+    const bool slide = fsq > fcrit * fcrit;
+    const bool spring = ux * ux + uy * uy + uz * uz != 0.0;
+    const double s = fcrit / std::sqrt(slide ? fsq : 1.0);
+    const double sf = slide ? (spring ? s : 0.0) : 1.0;
+    ft0 *= sf;
+    ft1 *= sf;
+    ft2 *= sf;
+    const double g = kt_eff > 0.0 ? (s - 1.0) * cdt / kt_eff : 0.0;
+    const bool cone = slide && spring;
+    ux = cone ? s * ux + g * vtr0 : ux;
+    uy = cone ? s * uy + g * vtr1 : uy;
+    uz = cone ? s * uz + g * vtr2 : uz;
+    b.ux[k] = ux;
+    b.uy[k] = uy;
+    b.uz[k] = uz;
+    b.ac[k] = a_c;
+    fx += ft0;
+    fy += ft1;
+    fz += ft2;
+    // torque -(n x Ft) about each centre, lever arm to the contact plane
+    const double tx = -(ny * ft2 - nz * ft1);
+    const double ty = -(nz * ft0 - nx * ft2);
+    const double tz = -(nx * ft1 - ny * ft0);
+    const double li = radi - 0.5 * h, lj = radj - 0.5 * h;
+    b.tix[k] = tx * li;
+    b.tiy[k] = ty * li;
+    b.tiz[k] = tz * li;
+    b.tjx[k] = tx * lj;
+    b.tjy[k] = ty * lj;
+    b.tjz[k] = tz * lj;
+    if (EVFLAG) {
+      const double u[3] = {ux, uy, uz};
+      etan = mindlin_energy(kt_eff, u);
+    }
+  }
+  b.fx[k] = fx;
+  b.fy[k] = fy;
+  b.fz[k] = fz;
+  b.fn[k] = fn;
+  b.f0[k] = f0;
+  b.ftx[k] = ft0;
+  b.fty[k] = ft1;
+  b.ftz[k] = ft2;
+
+  if (EVFLAG) {
+    double e = hertz_energy(kn, a_c, h) + etan;
+    if (WET) {
+      // the bridge's potential inside overlap, with the bridge geometry of the pair (V or V/a_h^3)
+      const double rh = 2.0 * rstar;
+      const bool ratio = b.ratio[k] != 0.0;
+      const double c = ratio ? b.cvol[k] * rh * rh : b.cvol[k] / rh;
+      const double drupt = ratio ? b.dvol[k] * rh : b.dvol[k];
+      e += capillary_energy(f0, c, -h, drupt);
+    }
+    b.eng[k] = e;
+  }
+}
+
+// The whole batch (all BATCH lanes), one SIMD loop
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+void contact_batch(ContactBatch &b, double dt)
+{
+  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, k, dt);
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#define GRANULAR_WET_AVX2 1
+// the same loop compiled for AVX2 + FMA (4 contacts per instruction); the pair calls it when
+// the CPU has them (__builtin_cpu_supports), so that the plugin stays generic x86-64
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+__attribute__((target("avx2,fma"))) void contact_batch_avx2(ContactBatch &b, double dt)
+{
+  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, k, dt);
+}
+
+inline bool cpu_has_avx2()
+{
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+#else
+inline bool cpu_has_avx2() { return false; }
+#endif
+
+}    // namespace GranularWet
+
+#endif

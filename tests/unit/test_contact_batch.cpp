@@ -1,0 +1,248 @@
+// The SIMD batch of contact_batch.h against the scalar laws of contact_law.h composed step by
+// step, for random contacts (loading, unloading, sliding, sticking, new, frozen), and the
+// generic and AVX2 loops against each other.
+#include "contact_batch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace GranularWet;
+
+namespace {
+
+constexpr double DT = 1e-4;
+
+struct Contact {
+  double d[3], radi, radj, mi, mj, mfix, v[3], w[3], kn, kt, mu, zeta, xt, fcap, cvol, dvol, ratio;
+  double u[3], aprev;
+};
+
+Contact random_contact(std::mt19937 &gen, int n)
+{
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  auto sym = [&](double s) { return s * (2.0 * U(gen) - 1.0); };
+  Contact c{};
+  c.radi = 0.45 + 0.1 * U(gen);
+  c.radj = 0.45 + 0.1 * U(gen);
+  // overlap 1e-5 .. 1e-2 of the radius sum along a random direction
+  double dir[3] = {sym(1), sym(1), sym(1)};
+  const double nd = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  const double r = (c.radi + c.radj) * (1.0 - std::pow(10.0, -5.0 + 3.0 * U(gen)));
+  for (int k = 0; k < 3; k++) c.d[k] = r * dir[k] / nd;
+  c.mi = 0.5 + U(gen);
+  c.mj = 0.5 + U(gen);
+  c.mfix = (n % 7 == 3) ? c.mi : 0.0;
+  for (int k = 0; k < 3; k++) {
+    c.v[k] = sym(0.5);
+    c.w[k] = sym(0.5);
+  }
+  c.kn = 1e5 * (0.5 + U(gen));
+  c.kt = 2e5 * (0.5 + U(gen));
+  c.mu = (n % 5 == 0) ? 0.0 : 0.5 * U(gen);
+  c.zeta = (n % 4 == 0) ? 0.0 : 0.5 * U(gen);
+  c.xt = (n % 3 == 0) ? 0.5 * U(gen) : 0.0;
+  c.fcap = (n % 2) ? 2.0 * PI * U(gen) : 0.0;
+  c.ratio = (n % 6 == 1) ? 1.0 : 0.0;
+  c.cvol = c.ratio ? 16e-3 / PI : 2e-3 / PI;
+  c.dvol = c.ratio ? 0.2 : 0.1;
+  // history: none (new contact), small sticking spring, or a large one (slides); loading or unloading
+  const double umag = (n % 8 == 0) ? 0.0 : std::pow(10.0, -7.0 + 4.0 * U(gen));
+  for (int k = 0; k < 3; k++) c.u[k] = umag * sym(1);
+  c.aprev = (n % 8 == 0) ? 0.0 : std::sqrt(c.radi * c.radj / (c.radi + c.radj) * r * 1e-3) * (0.5 + U(gen));
+  return c;
+}
+
+void load(ContactBatch &b, int k, const Contact &c)
+{
+  b.dx[k] = c.d[0];
+  b.dy[k] = c.d[1];
+  b.dz[k] = c.d[2];
+  b.rsq[k] = c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2];
+  b.radi[k] = c.radi;
+  b.radj[k] = c.radj;
+  b.mi[k] = c.mi;
+  b.mj[k] = c.mj;
+  b.mfix[k] = c.mfix;
+  b.vx[k] = c.v[0];
+  b.vy[k] = c.v[1];
+  b.vz[k] = c.v[2];
+  b.wx[k] = c.w[0];
+  b.wy[k] = c.w[1];
+  b.wz[k] = c.w[2];
+  b.kn[k] = c.kn;
+  b.kt[k] = c.kt;
+  b.mu[k] = c.mu;
+  b.zeta[k] = c.zeta;
+  b.xt[k] = c.xt;
+  b.fcap[k] = c.fcap;
+  b.cvol[k] = c.cvol;
+  b.dvol[k] = c.dvol;
+  b.ratio[k] = c.ratio;
+  b.ux[k] = c.u[0];
+  b.uy[k] = c.u[1];
+  b.uz[k] = c.u[2];
+  b.ac[k] = c.aprev;
+}
+
+struct Result {
+  double f[3], ti[3], tj[3], fn, f0, ft[3], u[3], ac, eng;
+  bool sliding;
+};
+
+// the contact law written plainly with the functions of contact_law.h
+Result reference(const Contact &c, bool update)
+{
+  Result out{};
+  const double r = std::sqrt(c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2]);
+  const double n[3] = {c.d[0] / r, c.d[1] / r, c.d[2] / r};
+  const double radsum = c.radi + c.radj;
+  const double h = radsum - r;
+  const double rstar = c.radi * c.radj / radsum;
+  const double a_c = std::sqrt(rstar * h);
+  const double meff = c.mfix > 0.0 ? c.mfix : c.mi * c.mj / (c.mi + c.mj);
+  const double fel = hertz_force(c.kn, a_c, h);
+  const double vn = c.v[0] * n[0] + c.v[1] * n[1] + c.v[2] * n[2];
+  const double cdamp = damping_coefficient(c.zeta, meff, hertz_stiffness(c.kn, a_c));
+  const double fn = normal_contact_force(fel, cdamp, vn);
+  const double f0 = capillary_f0(c.fcap / (2.0 * PI), 2.0 * rstar);
+  const double wxn[3] = {c.w[1] * n[2] - c.w[2] * n[1], c.w[2] * n[0] - c.w[0] * n[2],
+                         c.w[0] * n[1] - c.w[1] * n[0]};
+  double vtr[3];
+  for (int k = 0; k < 3; k++) vtr[k] = c.v[k] - vn * n[k] - wxn[k];
+  const double kt_eff = c.kt * a_c;
+  const double fcrit = c.mu * fn;
+  double u[3] = {c.u[0], c.u[1], c.u[2]};
+  mindlin_rescale_displacement(u, a_c, c.aprev);
+  if (update) {
+    rotate_into_plane(u, n, kt_eff, fcrit);
+    for (int k = 0; k < 3; k++) u[k] += vtr[k] * DT;
+  }
+  const TangentialResult t = coulomb_tangential(u, vtr, kt_eff, c.xt * cdamp, fcrit);
+  const double tq[3] = {-(n[1] * t.f[2] - n[2] * t.f[1]), -(n[2] * t.f[0] - n[0] * t.f[2]),
+                        -(n[0] * t.f[1] - n[1] * t.f[0])};
+  for (int k = 0; k < 3; k++) {
+    out.f[k] = (fn - f0) * n[k] + t.f[k];
+    out.ft[k] = t.f[k];
+    out.ti[k] = tq[k] * (c.radi - 0.5 * h);
+    out.tj[k] = tq[k] * (c.radj - 0.5 * h);
+    out.u[k] = u[k];
+  }
+  out.fn = fn;
+  out.f0 = f0;
+  out.ac = a_c;
+  out.sliding = t.sliding;
+  const double rh = 2.0 * rstar;
+  const double cc = c.ratio ? c.cvol * rh * rh : c.cvol / rh;
+  const double drupt = c.ratio ? c.dvol * rh : c.dvol;
+  out.eng = hertz_energy(c.kn, a_c, h) + mindlin_energy(kt_eff, u) + capillary_energy(f0, cc, -h, drupt);
+  return out;
+}
+
+// relative to a scale of the quantity (forces: the normal force; torques: force x radius)
+void expect_close(double a, double b, double scale, const char *what, int n)
+{
+  EXPECT_LE(std::fabs(a - b), 1e-11 * scale + 1e-300) << what << " contact " << n << ": " << a << " vs " << b;
+}
+
+using BatchFn = void (*)(ContactBatch &, double);
+
+void check_against_reference(BatchFn run, bool update)
+{
+  std::mt19937 gen(12345);
+  ContactBatch b;
+  b.reset();
+  int sliding = 0, sticking = 0, unloading = 0, total = 0;
+  for (int round = 0; round < 40; round++) {
+    Contact c[BATCH];
+    for (int k = 0; k < BATCH; k++) {
+      c[k] = random_contact(gen, total + k);
+      load(b, k, c[k]);
+    }
+    run(b, DT);
+    for (int k = 0; k < BATCH; k++, total++) {
+      const Result ref = reference(c[k], update);
+      const double fscale = std::fabs(ref.fn) + std::fabs(ref.f0) + 1e-30;
+      const double tscale = fscale * (c[k].radi + c[k].radj);
+      for (int m = 0; m < 3; m++) {
+        expect_close(b.fx[k] * (m == 0) + b.fy[k] * (m == 1) + b.fz[k] * (m == 2), ref.f[m], fscale, "force", total);
+        expect_close(m == 0 ? b.ftx[k] : m == 1 ? b.fty[k] : b.ftz[k], ref.ft[m], fscale, "tangential", total);
+        expect_close(m == 0 ? b.tix[k] : m == 1 ? b.tiy[k] : b.tiz[k], ref.ti[m], tscale, "torque i", total);
+        expect_close(m == 0 ? b.tjx[k] : m == 1 ? b.tjy[k] : b.tjz[k], ref.tj[m], tscale, "torque j", total);
+        const double uscale = std::fabs(ref.u[0]) + std::fabs(ref.u[1]) + std::fabs(ref.u[2]) + 1e-30;
+        expect_close(m == 0 ? b.ux[k] : m == 1 ? b.uy[k] : b.uz[k], ref.u[m], uscale, "history u", total);
+      }
+      expect_close(b.fn[k], ref.fn, fscale, "normal force", total);
+      expect_close(b.f0[k], ref.f0, fscale, "F0", total);
+      expect_close(b.ac[k], ref.ac, ref.ac, "contact radius", total);
+      expect_close(b.eng[k], ref.eng, std::fabs(ref.eng) + 1e-30, "energy", total);
+      sliding += ref.sliding;
+      sticking += !ref.sliding && c[k].mu > 0.0 && ref.u[0] != 0.0;
+      unloading += ref.ac < c[k].aprev;
+    }
+  }
+  // the random set covers the branches of the law
+  EXPECT_GT(sliding, 100);
+  EXPECT_GT(sticking, 100);
+  EXPECT_GT(unloading, 100);
+}
+
+}    // namespace
+
+TEST(ContactBatch, GenericMatchesScalarLaws) { check_against_reference(&contact_batch<1, 1, 1, 1, 1>, true); }
+
+TEST(ContactBatch, GenericWithoutUpdateMatchesScalarLaws)
+{
+  check_against_reference(&contact_batch<1, 1, 1, 1, 0>, false);
+}
+
+#ifdef GRANULAR_WET_AVX2
+TEST(ContactBatch, Avx2MatchesScalarLaws)
+{
+  if (!cpu_has_avx2()) GTEST_SKIP() << "CPU without AVX2/FMA";
+  check_against_reference(&contact_batch_avx2<1, 1, 1, 1, 1>, true);
+}
+#endif
+
+TEST(ContactBatch, LaneResultDoesNotDependOnItsPlace)
+{
+  std::mt19937 gen(7);
+  const Contact c = random_contact(gen, 1);
+  ContactBatch a, b;
+  a.reset();
+  b.reset();
+  load(a, 0, c);
+  load(b, BATCH - 3, c);
+  contact_batch<1, 1, 1, 1, 1>(a, DT);
+  contact_batch<1, 1, 1, 1, 1>(b, DT);
+  EXPECT_EQ(a.fx[0], b.fx[BATCH - 3]);
+  EXPECT_EQ(a.tiz[0], b.tiz[BATCH - 3]);
+  EXPECT_EQ(a.ux[0], b.ux[BATCH - 3]);
+  EXPECT_EQ(a.eng[0], b.eng[BATCH - 3]);
+}
+
+TEST(ContactBatch, DrySpecialisationsAgreeWithFullLaw)
+{
+  // WET = 0 with fcap = 0, FRICTION = 0 with mu = 0, DAMP = 0 with zeta = 0: the same forces
+  std::mt19937 gen(99);
+  ContactBatch full, part;
+  full.reset();
+  part.reset();
+  for (int k = 0; k < BATCH; k++) {
+    Contact c = random_contact(gen, k);
+    c.fcap = 0.0;
+    c.mu = 0.0;
+    c.zeta = 0.0;
+    c.xt = 0.0;
+    load(full, k, c);
+    load(part, k, c);
+  }
+  contact_batch<1, 1, 1, 1, 1>(full, DT);
+  contact_batch<0, 0, 0, 1, 1>(part, DT);
+  for (int k = 0; k < BATCH; k++) {
+    EXPECT_NEAR(part.fx[k], full.fx[k], 1e-12 * std::fabs(full.fn[k]));
+    EXPECT_NEAR(part.fz[k], full.fz[k], 1e-12 * std::fabs(full.fn[k]));
+    EXPECT_NEAR(part.fn[k], full.fn[k], 1e-12 * std::fabs(full.fn[k]));
+  }
+}
