@@ -212,23 +212,42 @@ void contact_batch(ContactBatch &b, double dt)
 }
 
 #if defined(__GNUC__) && defined(__x86_64__)
-#define GRANULAR_WET_AVX2 1
-// the same loop compiled for AVX2 + FMA (4 contacts per instruction); the pair calls it when
-// the CPU has them (__builtin_cpu_supports), so that the plugin stays generic x86-64
+#define GRANULAR_WET_X86_SIMD 1
+// the same loop compiled for AVX2 + FMA (4 contacts per instruction) and for AVX-512 (8, with mask
+// registers for the selects); the pair picks one at run time (__builtin_cpu_supports), so that the
+// plugin itself stays generic x86-64
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
 __attribute__((target("avx2,fma"))) void contact_batch_avx2(ContactBatch &b, double dt)
 {
   for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, k, dt);
 }
 
-inline bool cpu_has_avx2()
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+__attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma"))) void contact_batch_avx512(ContactBatch &b, double dt)
 {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, k, dt);
 }
-#else
-inline bool cpu_has_avx2() { return false; }
 #endif
+
+// instruction sets of the batch loop
+enum class Simd { PORTABLE = 0, AVX2 = 1, AVX512 = 2 };
+
+inline bool cpu_has(Simd isa)
+{
+#ifdef GRANULAR_WET_X86_SIMD
+  __builtin_cpu_init();
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (isa == Simd::AVX2) return avx2;
+  if (isa == Simd::AVX512)
+    return avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+        __builtin_cpu_supports("avx512vl");
+#endif
+  return isa == Simd::PORTABLE;
+}
+
+// the default: AVX2 where the CPU has it. AVX-512 is only taken when asked for: on the benchmark
+// (doc/performance.rst) it was not faster than AVX2, and some CPUs lower their clock for it
+inline Simd default_simd() { return cpu_has(Simd::AVX2) ? Simd::AVX2 : Simd::PORTABLE; }
 
 }    // namespace GranularWet
 

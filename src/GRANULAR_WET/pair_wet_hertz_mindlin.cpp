@@ -61,7 +61,7 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   freeze_group_bit = 0;
   batch = new ContactBatch;
   batch->reset();
-  use_avx2 = cpu_has_avx2() ? 1 : 0;
+  simd = static_cast<int>(default_simd());
   neighprev = 0;
 
   // placeholder so that the history fix keeps its place in the fix list; replaced in init_style()
@@ -142,7 +142,7 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 {
   // a repeated pair_style command starts from the defaults
   dt_fraction = 0.05;
-  use_avx2 = cpu_has_avx2() ? 1 : 0;
+  simd = static_cast<int>(default_simd());
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
@@ -153,8 +153,19 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
       iarg += 2;
     } else if (strcmp(arg[iarg], "simd") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin simd", error);
-      // yes: AVX2 + FMA where the CPU has them (default); no: the generic x86-64 / portable loop
-      use_avx2 = utils::logical(FLERR, arg[iarg + 1], false, lmp) && cpu_has_avx2();
+      // yes: AVX2 where the CPU has it (default); no: the portable loop; avx2, avx512: that one
+      const std::string val = arg[iarg + 1];
+      if (val == "avx2" || val == "avx512") {
+        const Simd isa = val == "avx2" ? Simd::AVX2 : Simd::AVX512;
+        if (!cpu_has(isa))
+          error->all(FLERR, "Pair_style {} simd {}: this CPU (or build) has no {}; use simd yes or no", STYLE,
+                     val, val == "avx2" ? "AVX2/FMA" : "AVX-512");
+        simd = static_cast<int>(isa);
+      } else if (val == "yes" || val == "no") {
+        simd = static_cast<int>(val == "yes" ? default_simd() : Simd::PORTABLE);
+      } else {
+        error->all(FLERR, "Pair_style {} simd must be yes, no, avx2 or avx512, got {}", STYLE, val);
+      }
       iarg += 2;
     } else
       error->all(FLERR, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)", STYLE, arg[iarg]);
@@ -457,10 +468,13 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
   using BatchFn = void (*)(ContactBatch &, double);
   BatchFn run = history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1>
                                : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0>;
-#ifdef GRANULAR_WET_AVX2
-  if (use_avx2)
+#ifdef GRANULAR_WET_X86_SIMD
+  if (simd == static_cast<int>(Simd::AVX2))
     run = history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1>
                          : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0>;
+  else if (simd == static_cast<int>(Simd::AVX512))
+    run = history_update ? &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 1>
+                         : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0>;
 #endif
 
   auto flush = [&]() {
@@ -515,59 +529,83 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
     double *allhist = firsthist[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    if (2 * jnum > (int) scan.size()) scan.resize(2 * jnum);
+    int *const in_contact = scan.data();
+    int *const apart = scan.data() + jnum;
 
+    // sort the neighbours without branches (contact or not is random: a branch would mispredict):
+    // contacts, and pairs that were touching (or bridged) before but are apart now
+    int nc = 0, na = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double delx = xi - x[3 * j];
       const double dely = yi - x[3 * j + 1];
       const double delz = zi - x[3 * j + 2];
       const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radj = radius[j];
-      const double radsum = radi + radj;
+      const double radsum = radi + radius[j];
+      const int c = rsq < radsum * radsum;
+      in_contact[nc] = jj;
+      apart[na] = jj;
+      na += (c ^ 1) & (touch[jj] != 0);
+      nc += c;
+    }
 
-      if (rsq >= radsum * radsum) {
-        if (!touch[jj]) continue;
-        double *hist = &allhist[NHIST * jj];
-        // the tangential spring is gone once the grains separate
-        hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
-        if (WET) {
-          const Param &p = prow[type[j]];
-          const double r = sqrt(rsq);
-          const double d = r - radsum;
-          const double rh = 2.0 * radi * radj / radsum;
-          double c, drupt;
-          bridge_geometry(p, rh, c, drupt);
-          if (d < drupt) {
-            const double f0 = p.fcap * rh;
-            const double fpair = -capillary_force(f0, c, d) / r;
-            f[3 * i] += delx * fpair;
-            f[3 * i + 1] += dely * fpair;
-            f[3 * i + 2] += delz * fpair;
-            if (NEWTON || j < nlocal) {
-              f[3 * j] -= delx * fpair;
-              f[3 * j + 1] -= dely * fpair;
-              f[3 * j + 2] -= delz * fpair;
-            }
-            if (EVFLAG)
-              ev_tally(i, j, nlocal, NEWTON, eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0, 0.0,
-                       fpair, delx, dely, delz);
-            continue;
+    for (int m = 0; m < na; m++) {
+      const int jj = apart[m];
+      const int j = jlist[jj] & NEIGHMASK;
+      double *hist = &allhist[NHIST * jj];
+      // the tangential spring is gone once the grains separate
+      hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+      if (WET) {
+        const double delx = xi - x[3 * j];
+        const double dely = yi - x[3 * j + 1];
+        const double delz = zi - x[3 * j + 2];
+        const double rsq = delx * delx + dely * dely + delz * delz;
+        const double radj = radius[j];
+        const double radsum = radi + radj;
+        const Param &p = prow[type[j]];
+        const double r = sqrt(rsq);
+        const double d = r - radsum;
+        const double rh = 2.0 * radi * radj / radsum;
+        double c, drupt;
+        bridge_geometry(p, rh, c, drupt);
+        if (d < drupt) {
+          const double f0 = p.fcap * rh;
+          const double fpair = -capillary_force(f0, c, d) / r;
+          f[3 * i] += delx * fpair;
+          f[3 * i + 1] += dely * fpair;
+          f[3 * i + 2] += delz * fpair;
+          if (NEWTON || j < nlocal) {
+            f[3 * j] -= delx * fpair;
+            f[3 * j + 1] -= dely * fpair;
+            f[3 * j + 2] -= delz * fpair;
           }
+          if (EVFLAG)
+            ev_tally(i, j, nlocal, NEWTON, eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0, 0.0, fpair,
+                     delx, dely, delz);
+          continue;
         }
-        touch[jj] = 0;    // bridge ruptured (or dry pair separated)
-        continue;
       }
+      touch[jj] = 0;    // bridge ruptured (or dry pair separated)
+    }
 
-      // in contact (a bridge forms, or stays, at contact)
+    // in contact (a bridge forms, or stays, at contact): into the batch
+    for (int m = 0; m < nc; m++) {
+      const int jj = in_contact[m];
+      const int j = jlist[jj] & NEIGHMASK;
       touch[jj] = 1;
       const Param &p = prow[type[j]];
       const int k = nb;
       b_i[k] = i;
       b_j[k] = j;
+      const double delx = xi - x[3 * j];
+      const double dely = yi - x[3 * j + 1];
+      const double delz = zi - x[3 * j + 2];
       b.dx[k] = delx;
       b.dy[k] = dely;
       b.dz[k] = delz;
-      b.rsq[k] = rsq;
+      b.rsq[k] = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
       b.radi[k] = radi;
       b.radj[k] = radj;
       b.vx[k] = vxi - v[3 * j];

@@ -7,6 +7,8 @@
 
 #include "pair.h"
 
+#include <vector>
+
 namespace GranularWet {
 struct ContactBatch;
 }
@@ -80,7 +82,8 @@ class PairWetHertzMindlin : public Pair {
   int neighprev;
   double bridge_counts[3];
   GranularWet::ContactBatch *batch;    // the kernel's gather/compute/scatter buffer
-  int use_avx2;                        // run the batch with AVX2 + FMA (simd yes and the CPU has them)
+  std::vector<int> scan;               // per-atom neighbour sorting of the kernel
+  int simd;                            // GranularWet::Simd of the batch loop
 
   using Kernel = void (PairWetHertzMindlin::*)();
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();

@@ -192,22 +192,34 @@ TEST(Dense, NewtonOnOffIdenticalWet)
     EXPECT_NEAR(on.eval(c), off.eval(c), 1e-12 * std::fabs(on.eval("c_p[1]"))) << c;
 }
 
-// the AVX2 + FMA batch loop and the portable one compute the same law (round-off apart), wet, with
-// friction, damping and tangential damping
-TEST(Dense, SimdAndPortableLoopsAgree)
+// the AVX2 and AVX-512 batch loops and the portable one compute the same law (round-off apart), wet,
+// with friction, damping and tangential damping
+static void simd_against_portable(const char *isa)
 {
   Session fast, portable;
-  fast.cmds(dense_box(6, 6, 6));
   const std::string coeff = "pair_coeff * * 1e5 0.3 0.3 0.2 damp_t 0.5 gamma 1.0 volume 1e-3\n";
-  fast.cmds("pair_style wet/hertz/mindlin simd yes\n" + coeff + SHEAR);
+  fast.cmds(dense_box(6, 6, 6));
+  fast.cmds(fmt::format("pair_style wet/hertz/mindlin simd {}\n", isa) + coeff + SHEAR);
   portable.cmds(dense_box(6, 6, 6));
   portable.cmds("pair_style wet/hertz/mindlin simd no\n" + coeff + SHEAR);
   const Diff d = lockstep(fast, portable, 300);
   EXPECT_LT(d.force, 1e-10);
   EXPECT_LT(d.torque, 1e-10);
   EXPECT_GT(d.fmax, 0.0);
-  // FMA rounds differently: bit-identical forces would mean that simd no did not take effect
-  if (GranularWet::cpu_has_avx2()) EXPECT_GT(d.force, 0.0);
+  // FMA rounds differently: bit-identical forces would mean that the simd keyword did not take effect
+  EXPECT_GT(d.force, 0.0);
+}
+
+TEST(Dense, Avx2AndPortableLoopsAgree)
+{
+  if (!GranularWet::cpu_has(GranularWet::Simd::AVX2)) GTEST_SKIP() << "CPU without AVX2/FMA";
+  simd_against_portable("avx2");
+}
+
+TEST(Dense, Avx512AndPortableLoopsAgree)
+{
+  if (!GranularWet::cpu_has(GranularWet::Simd::AVX512)) GTEST_SKIP() << "CPU without AVX-512";
+  simd_against_portable("avx512");
 }
 
 // force = -dE/dx of the tallied energy (elastic + capillary, frozen history) at zero velocity,

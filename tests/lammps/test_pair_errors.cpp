@@ -93,7 +93,7 @@ TEST(PairErrors, UnknownKeywords)
   s.cmds(two_grains(0.999));
   EXPECT_LMP_ERROR(s, "pair_style wet/hertz/mindlin speed 2", "Unknown pair_style wet/hertz/mindlin keyword: speed");
   EXPECT_LMP_ERROR(s, "pair_style wet/hertz/mindlin dt_fraction -1", "dt_fraction must be a positive number");
-  EXPECT_LMP_ERROR(s, "pair_style wet/hertz/mindlin simd maybe", "Expected boolean parameter instead of 'maybe'");
+  EXPECT_LMP_ERROR(s, "pair_style wet/hertz/mindlin simd maybe", "simd must be yes, no, avx2 or avx512, got maybe");
   EXPECT_LMP_ERROR(s, "pair_style wet/hertz/mindlin simd", "[Mm]issing argument");
 }
 

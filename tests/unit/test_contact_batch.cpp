@@ -197,11 +197,17 @@ TEST(ContactBatch, GenericWithoutUpdateMatchesScalarLaws)
   check_against_reference(&contact_batch<1, 1, 1, 1, 0>, false);
 }
 
-#ifdef GRANULAR_WET_AVX2
+#ifdef GRANULAR_WET_X86_SIMD
 TEST(ContactBatch, Avx2MatchesScalarLaws)
 {
-  if (!cpu_has_avx2()) GTEST_SKIP() << "CPU without AVX2/FMA";
+  if (!cpu_has(Simd::AVX2)) GTEST_SKIP() << "CPU without AVX2/FMA";
   check_against_reference(&contact_batch_avx2<1, 1, 1, 1, 1>, true);
+}
+
+TEST(ContactBatch, Avx512MatchesScalarLaws)
+{
+  if (!cpu_has(Simd::AVX512)) GTEST_SKIP() << "CPU without AVX-512";
+  check_against_reference(&contact_batch_avx512<1, 1, 1, 1, 1>, true);
 }
 #endif
 
