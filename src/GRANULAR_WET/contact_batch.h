@@ -64,7 +64,10 @@ struct alignas(64) ContactBatch {
 // One contact (rsq < (Ri+Rj)^2) of the batch. UPDATE: advance the history by one step
 // (rotation into the tangent plane, + vt dt); without it the history is only rescaled
 // and capped, as for the force evaluations of a run's set-up and for single().
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+// EXACT = 0 may be used when no contact of the batch turns its spring by (u.n)^2/|u|^2 >= 1e-4
+// in this step (then the series of the rotation is exact to round-off); TDAMP = 0 when no
+// contact has tangential damping. Both save square roots and divisions of every lane.
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT = 1, int TDAMP = 1>
 __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, double dt)
 {
   const double radi = b.radi[k], radj = b.radj[k];
@@ -72,21 +75,23 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
   const double r = std::sqrt(b.rsq[k]);
   const double h = radsum - r;
 
-  // one division for 1/r, R*, m* and 1/|u|^2
+  // one division for 1/r, R*, m*, 1/|u|^2 and 1/a_prev
   const double mi = DAMP ? b.mi[k] : 1.0, mj = DAMP ? b.mj[k] : 1.0;
   const double msum = mi + mj;
-  double u2 = 1.0, ux = 0.0, uy = 0.0, uz = 0.0;
+  double u2 = 1.0, ux = 0.0, uy = 0.0, uz = 0.0, aprev = 0.0, ap = 1.0;
   if (FRICTION) {
     ux = b.ux[k];
     uy = b.uy[k];
     uz = b.uz[k];
     const double w = ux * ux + uy * uy + uz * uz;
     u2 = w > 1e-150 ? w : 1.0;
+    aprev = b.ac[k];
+    ap = aprev > 0.0 ? aprev : 1.0;
   }
   const double rr = r * radsum;
-  const double inv = 1.0 / (rr * msum * u2);
-  const double rinv = radsum * msum * u2 * inv;
-  const double rstar = radi * radj * r * msum * u2 * inv;
+  const double inv = 1.0 / (rr * msum * u2 * ap);
+  const double rinv = radsum * msum * u2 * ap * inv;
+  const double rstar = radi * radj * r * msum * u2 * ap * inv;
   const double nx = b.dx[k] * rinv, ny = b.dy[k] * rinv, nz = b.dz[k] * rinv;
   const double a_c = std::sqrt(rstar * h);
   const double kn = b.kn[k];
@@ -97,7 +102,7 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
   double fn = fel, cdamp = 0.0;
   if (DAMP) {
     const double mfix = b.mfix[k];
-    const double meff = mfix > 0.0 ? mfix : mi * mj * rr * u2 * inv;
+    const double meff = mfix > 0.0 ? mfix : mi * mj * rr * u2 * ap * inv;
     cdamp = damping_coefficient(b.zeta[k], meff, hertz_stiffness(kn, a_c));
     fn = normal_contact_force(fel, cdamp, vnnr);
   }
@@ -120,10 +125,9 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
 
     // (u.n)^2/|u|^2 before the rescale (which does not change it)
     const double un0 = ux * nx + uy * ny + uz * nz;
-    const double x = un0 * un0 * (rr * msum * inv);    // 1/|u|^2 from the shared division
+    const double x = un0 * un0 * (rr * msum * ap * inv);    // 1/|u|^2 from the shared division
     // mindlin_rescale_displacement: shrink u when the contact unloads
-    const double aprev = b.ac[k];
-    const double srescale = a_c < aprev ? a_c / aprev : 1.0;
+    const double srescale = a_c < aprev ? a_c * (rr * msum * u2 * inv) : 1.0;
     ux *= srescale;
     uy *= srescale;
     uz *= srescale;
@@ -132,8 +136,11 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
       // normal part is negligible, as LAMMPS does)
       const double un = ux * nx + uy * ny + uz * nz;
       const double sseries = 1.0 + x * (0.5 + x * (0.375 + x * 0.3125));
-      const double sexact = x < 1.0 ? 1.0 / std::sqrt(x < 1.0 ? 1.0 - x : 1.0) : 0.0;
-      const double srot = x < 1e-4 ? sseries : sexact;
+      double srot = sseries;
+      if (EXACT) {
+        const double sexact = x < 1.0 ? 1.0 / std::sqrt(x < 1.0 ? 1.0 - x : 1.0) : 0.0;
+        srot = x < 1e-4 ? sseries : sexact;
+      }
       const bool turn = std::fabs(un) * kt_eff > 1e-10 * fcrit;
       const double rx = (ux - un * nx) * srot, ry = (uy - un * ny) * srot, rz = (uz - un * nz) * srot;
       ux = (turn ? rx : ux) + vtr0 * dt;
@@ -141,7 +148,7 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
       uz = (turn ? rz : uz) + vtr2 * dt;
     }
     // coulomb_tangential: spring + tangential damping, capped at mu Fn with u put back on the cone
-    const double cdt = b.xt[k] * cdamp;
+    const double cdt = TDAMP ? b.xt[k] * cdamp : 0.0;
     ft0 = -kt_eff * ux - cdt * vtr0;
     ft1 = -kt_eff * uy - cdt * vtr1;
     ft2 = -kt_eff * uz - cdt * vtr2;
@@ -153,7 +160,7 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     ft0 *= sf;
     ft1 *= sf;
     ft2 *= sf;
-    const double g = kt_eff > 0.0 ? (s - 1.0) * cdt / kt_eff : 0.0;
+    const double g = TDAMP && kt_eff > 0.0 ? (s - 1.0) * cdt / kt_eff : 0.0;
     const bool cone = slide && spring;
     ux = cone ? s * ux + g * vtr0 : ux;
     uy = cone ? s * uy + g * vtr1 : uy;
@@ -204,11 +211,42 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
   }
 }
 
-// The whole batch (all BATCH lanes), one SIMD loop
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT, int TDAMP>
+__attribute__((always_inline)) inline void contact_loop(ContactBatch &b, double dt)
+{
+  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE, EXACT, TDAMP>(b, k, dt);
+}
+
+// the whole batch (all BATCH lanes) in one SIMD loop, the one without exact rotation or tangential
+// damping when no lane needs them (checked first: a few multiplications per lane)
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+__attribute__((always_inline)) inline void contact_batch_body(ContactBatch &b, double dt)
+{
+  if (!(FRICTION && UPDATE && DAMP)) {
+    contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1>(b, dt);
+    return;
+  }
+  int exact = 0, tdamp = 0;
+  for (int k = 0; k < BATCH; k++) {
+    // (u.n)^2/|u|^2 >= 1e-4 without the square root and division (with a margin against rounding)
+    const double ud = b.ux[k] * b.dx[k] + b.uy[k] * b.dy[k] + b.uz[k] * b.dz[k];
+    const double uu = b.ux[k] * b.ux[k] + b.uy[k] * b.uy[k] + b.uz[k] * b.uz[k];
+    exact |= ud * ud >= 0.5e-4 * uu * b.rsq[k];
+    tdamp |= b.xt[k] != 0.0;
+  }
+  if (exact) {
+    if (tdamp) contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1>(b, dt);
+    else contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 0>(b, dt);
+  } else {
+    if (tdamp) contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 1>(b, dt);
+    else contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 0>(b, dt);
+  }
+}
+
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
 void contact_batch(ContactBatch &b, double dt)
 {
-  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, k, dt);
+  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
 }
 
 #if defined(__GNUC__) && defined(__x86_64__)
@@ -219,13 +257,13 @@ void contact_batch(ContactBatch &b, double dt)
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
 __attribute__((target("avx2,fma"))) void contact_batch_avx2(ContactBatch &b, double dt)
 {
-  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, k, dt);
+  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
 }
 
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
 __attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma"))) void contact_batch_avx512(ContactBatch &b, double dt)
 {
-  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, k, dt);
+  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
 }
 #endif
 

@@ -477,6 +477,24 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
                          : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0>;
 #endif
 
+  // one atom type (the usual scene: polydispersity through the diameters): the parameters are the
+  // same for all lanes, set once here instead of per contact
+  const bool uniform = atom->ntypes == 1;
+  if (uniform) {
+    const Param &p = param[1][1];
+    for (int k = 0; k < BATCH; k++) {
+      b.kn[k] = p.kn;
+      b.kt[k] = p.kt;
+      b.mu[k] = p.mu;
+      b.zeta[k] = p.zeta;
+      b.xt[k] = p.xt;
+      b.fcap[k] = p.fcap;
+      b.cvol[k] = p.cvol;
+      b.dvol[k] = p.dvol;
+      b.ratio[k] = p.ratio;
+    }
+  }
+
   auto flush = [&]() {
     run(b, dt);
     for (int k = 0; k < nb; k++) {
@@ -594,7 +612,6 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
       const int jj = in_contact[m];
       const int j = jlist[jj] & NEIGHMASK;
       touch[jj] = 1;
-      const Param &p = prow[type[j]];
       const int k = nb;
       b_i[k] = i;
       b_j[k] = j;
@@ -611,11 +628,9 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
       b.vx[k] = vxi - v[3 * j];
       b.vy[k] = vyi - v[3 * j + 1];
       b.vz[k] = vzi - v[3 * j + 2];
-      b.kn[k] = p.kn;
       if (DAMP) {
         b.mi[k] = mi;
         b.mj[k] = rmass[j];
-        b.zeta[k] = p.zeta;
         double mfix = 0.0;
         if (fbit) {
           if (ifrozen) mfix = rmass[j];
@@ -633,16 +648,23 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
         b.uy[k] = hist[1];
         b.uz[k] = hist[2];
         b.ac[k] = hist[3];
-        b.kt[k] = p.kt;
-        b.mu[k] = p.mu;
-        if (DAMP) b.xt[k] = p.xt;
       }
-      if (WET) {
-        b.fcap[k] = p.fcap;
-        if (EVFLAG) {
-          b.cvol[k] = p.cvol;
-          b.dvol[k] = p.dvol;
-          b.ratio[k] = p.ratio;
+      if (!uniform) {
+        const Param &p = prow[type[j]];
+        b.kn[k] = p.kn;
+        if (DAMP) b.zeta[k] = p.zeta;
+        if (FRICTION) {
+          b.kt[k] = p.kt;
+          b.mu[k] = p.mu;
+          if (DAMP) b.xt[k] = p.xt;
+        }
+        if (WET) {
+          b.fcap[k] = p.fcap;
+          if (EVFLAG) {
+            b.cvol[k] = p.cvol;
+            b.dvol[k] = p.dvol;
+            b.ratio[k] = p.ratio;
+          }
         }
       }
       if (++nb == BATCH) flush();

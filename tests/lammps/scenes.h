@@ -28,9 +28,12 @@ timestep 1e-5
 // a dense polydisperse (d in [0.95, 1.05]) fcc packing in a triclinic periodic box,
 // nx*ny*nz*4 grains, overlaps of a few percent, random velocities, ready to be sheared
 // (diameters from the positions, not random() or IDs: the same packing on any number of ranks)
-// by `fix deform ... xy erate ... remap v`
-inline std::string dense_box(int nx, int ny, int nz, int seed = 4128)
+// by `fix deform ... xy erate ... remap v`; with ntypes = 2 about half the grains (again by
+// position) are of type 2
+inline std::string dense_box(int nx, int ny, int nz, int seed = 4128, int ntypes = 1)
 {
+  std::string types;
+  if (ntypes == 2) types = "variable t atom 1+(floor(1000*x)*13+floor(1000*y)*7+floor(1000*z)*3)%2\nset atom * type v_t\n";
   return fmt::format(R"(units lj
 atom_style sphere
 atom_modify map array sort 0 0
@@ -38,14 +41,14 @@ boundary p p p
 comm_modify vel yes
 lattice fcc 1.39
 region box prism 0 {} 0 {} 0 {} 0 0 0 units lattice
-create_box 1 box
+create_box {} box
 create_atoms 1 box
-variable d atom 0.95+0.1*((floor(1000*x)*{}+floor(1000*y)*31+floor(1000*z)*17)%997)/997
+{}variable d atom 0.95+0.1*((floor(1000*x)*{}+floor(1000*y)*31+floor(1000*z)*17)%997)/997
 set atom * diameter v_d
 set atom * density 1.0
 velocity all create 0.5 {} loop geom
 timestep 1e-4
-)", nx, ny, nz, seed, seed + 1);
+)", nx, ny, nz, ntypes, types, seed, seed + 1);
 }
 
 // 1000 grains (d in [0.9, 1.1]) on a perturbed simple cubic lattice of spacing 1.1 in a triclinic

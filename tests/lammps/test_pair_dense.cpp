@@ -157,6 +157,41 @@ TEST(Dense, DryLimitMatchesStockGranular)
   EXPECT_GT(sliding, 10) << "no sliding contact: the Coulomb limit was not exercised";
 }
 
+// two materials (per-type E, nu, mu): the kernel's per-contact parameters instead of the one-type
+// fast path. Stock granular mixes the Mindlin stiffness of unlike grains from the mixed E* and a
+// geometric-mean nu, ours with the exact two-material G*: stock gets the 1-2 pair explicitly, with
+// the E*, G* and mu that ours derives
+TEST(Dense, TwoMaterialsMatchStockGranular)
+{
+  const double e = 0.5, xt = 0.5;
+  const double E1 = 1e5, nu1 = 0.3, mu1 = 0.3, E2 = 3e5, nu2 = 0.2, mu2 = 0.5;
+  const double estar = 1.0 / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
+  const double gstar = 1.0 / (2 * (2 - nu1) * (1 + nu1) / E1 + 2 * (2 - nu2) * (1 + nu2) / E2);
+  const double nu12 = 0.25, E12 = 2 * (1 - nu12 * nu12) * estar;    // stock: E* = E/(2(1-nu^2))
+  Session stock, ours;
+  stock.cmds(dense_box(6, 6, 6, 4128, 2));
+  const char *tail = "damping tsuji limit_damping\n";
+  stock.cmds(fmt::format("pair_style granular\n"
+                         "pair_coeff 1 1 hertz/material {} {} {} tangential mindlin_rescale NULL {} {} {}"
+                         "pair_coeff 2 2 hertz/material {} {} {} tangential mindlin_rescale NULL {} {} {}"
+                         "pair_coeff 1 2 hertz/material {:.17g} {} {} tangential mindlin_rescale {:.17g} {} {:.17g} {}",
+                         E1, e, nu1, xt, mu1, tail, E2, e, nu2, xt, mu2, tail, E12, e, nu12, 8 * gstar, xt,
+                         std::sqrt(mu1 * mu2), tail));
+  stock.cmds(SHEAR);
+  ours.cmds(dense_box(6, 6, 6, 4128, 2));
+  const double zeta = tsuji(e) / std::sqrt(6.0);
+  ours.cmds(fmt::format("pair_style wet/hertz/mindlin\npair_coeff 1 1 {} {} {} {:.17g} damp_t {}\n"
+                        "pair_coeff 2 2 {} {} {} {:.17g} damp_t {}\n", E1, nu1, mu1, zeta, xt, E2, nu2, mu2, zeta, xt));
+  ours.cmds(SHEAR);
+  ours.cmd("group two type 2");
+  ASSERT_GT(ours.eval("count(two)"), 300.0);
+  ASSERT_LT(ours.eval("count(two)"), 564.0);
+  const Diff d = lockstep(stock, ours, 300);
+  EXPECT_LT(d.force, 1e-10);
+  EXPECT_LT(d.torque, 1e-10);
+  EXPECT_GT(d.fmax, 0.0);
+}
+
 // the contact-law-identical dry style with a liquid-free pair_coeff and damping off still agrees:
 // the dry/no-damping kernel against stock with damping none
 TEST(Dense, DryUndampedMatchesStock)
