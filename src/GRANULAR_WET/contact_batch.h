@@ -231,7 +231,7 @@ __attribute__((always_inline)) inline void contact_batch_body(ContactBatch &b, d
     // (u.n)^2/|u|^2 >= 1e-4 without the square root and division (with a margin against rounding)
     const double ud = b.ux[k] * b.dx[k] + b.uy[k] * b.dy[k] + b.uz[k] * b.dz[k];
     const double uu = b.ux[k] * b.ux[k] + b.uy[k] * b.uy[k] + b.uz[k] * b.uz[k];
-    exact |= ud * ud >= 0.5e-4 * uu * b.rsq[k];
+    exact |= ud * ud > 0.5e-4 * uu * b.rsq[k];
     tdamp |= b.xt[k] != 0.0;
   }
   if (exact) {

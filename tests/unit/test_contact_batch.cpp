@@ -148,7 +148,19 @@ void expect_close(double a, double b, double scale, const char *what, int n)
 
 using BatchFn = void (*)(ContactBatch &, double);
 
-void check_against_reference(BatchFn run, bool update)
+// springs in the tangent plane up to a small normal part (x = (u.n)^2/|u|^2 ~ 1e-8: the series of the
+// rotation) and no tangential damping: the loops the batch takes when no lane needs more
+Contact fast_path_contact(std::mt19937 &gen, int n)
+{
+  Contact c = random_contact(gen, n);
+  const double r2 = c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2];
+  const double ud = (c.u[0] * c.d[0] + c.u[1] * c.d[1] + c.u[2] * c.d[2]) / r2;
+  for (int k = 0; k < 3; k++) c.u[k] -= (1.0 - 1e-4) * ud * c.d[k];
+  c.xt = 0.0;
+  return c;
+}
+
+void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19937 &, int) = random_contact)
 {
   std::mt19937 gen(12345);
   ContactBatch b;
@@ -157,7 +169,7 @@ void check_against_reference(BatchFn run, bool update)
   for (int round = 0; round < 40; round++) {
     Contact c[BATCH];
     for (int k = 0; k < BATCH; k++) {
-      c[k] = random_contact(gen, total + k);
+      c[k] = make(gen, total + k);
       load(b, k, c[k]);
     }
     run(b, DT);
@@ -191,6 +203,15 @@ void check_against_reference(BatchFn run, bool update)
 }    // namespace
 
 TEST(ContactBatch, GenericMatchesScalarLaws) { check_against_reference(&contact_batch<1, 1, 1, 1, 1>, true); }
+
+TEST(ContactBatch, FastPathsMatchScalarLaws)
+{
+  check_against_reference(&contact_batch<1, 1, 1, 1, 1>, true, fast_path_contact);
+#ifdef GRANULAR_WET_X86_SIMD
+  if (cpu_has(Simd::AVX2)) check_against_reference(&contact_batch_avx2<1, 1, 1, 1, 1>, true, fast_path_contact);
+  if (cpu_has(Simd::AVX512)) check_against_reference(&contact_batch_avx512<1, 1, 1, 1, 1>, true, fast_path_contact);
+#endif
+}
 
 TEST(ContactBatch, GenericWithoutUpdateMatchesScalarLaws)
 {
