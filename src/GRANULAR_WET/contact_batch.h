@@ -36,8 +36,8 @@ struct alignas(64) ContactBatch {
   double cvol[BATCH], dvol[BATCH], ratio[BATCH];
   // in and out: tangential displacement and contact radius of the last step (the history)
   double ux[BATCH], uy[BATCH], uz[BATCH], ac[BATCH];
-  // out: force on i, torques on i and j, normal force (contact part, >= 0), F0 of the
-  // bridge, tangential force, conservative energy (EVFLAG)
+  // out: force on i, torques on i and j; with EVFLAG also the normal force (contact part, >= 0),
+  // F0 of the bridge, the tangential force and the conservative energy
   double fx[BATCH], fy[BATCH], fz[BATCH];
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
@@ -191,11 +191,13 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
   b.fx[k] = fx;
   b.fy[k] = fy;
   b.fz[k] = fz;
-  b.fn[k] = fn;
-  b.f0[k] = f0;
-  b.ftx[k] = ft0;
-  b.fty[k] = ft1;
-  b.ftz[k] = ft2;
+  if (EVFLAG) {    // the parts, for single() (the kernel does not need them)
+    b.fn[k] = fn;
+    b.f0[k] = f0;
+    b.ftx[k] = ft0;
+    b.fty[k] = ft1;
+    b.ftz[k] = ft2;
+  }
 
   if (EVFLAG) {
     double e = hertz_energy(kn, a_c, h) + etan;
