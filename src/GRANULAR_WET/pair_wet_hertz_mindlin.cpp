@@ -3,8 +3,9 @@
 
    Hertz normal contact, Mindlin tangential spring with Coulomb friction,
    normal viscous damping, and Maugis capillary bridges that form at contact
-   and break at D_rupt. The force laws live in contact_law.h; this file is
-   the LAMMPS glue and one kernel templated on what a scene uses.
+   and break at D_rupt. The force laws live in contact_law.h, their batched
+   SIMD form in contact_batch.h; this file is the LAMMPS glue and one kernel
+   (neighbour scan, gather, scatter) templated on what a scene uses.
 ------------------------------------------------------------------------- */
 
 #include "pair_wet_hertz_mindlin.h"
