@@ -89,9 +89,11 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     ap = aprev > 0.0 ? aprev : 1.0;
   }
   const double rr = r * radsum;
-  const double inv = 1.0 / (rr * msum * u2 * ap);
-  const double rinv = radsum * msum * u2 * ap * inv;
-  const double rstar = radi * radj * r * msum * u2 * ap * inv;
+  const double p1 = rr * msum, p2 = u2 * ap;
+  const double inv = 1.0 / (p1 * p2);
+  const double i1 = p1 * inv, i2 = p2 * inv;    // 1/(u2 ap), 1/(rr msum)
+  const double rinv = radsum * msum * i2;
+  const double rstar = radi * radj * r * msum * i2;
   const double nx = b.dx[k] * rinv, ny = b.dy[k] * rinv, nz = b.dz[k] * rinv;
   const double a_c = std::sqrt(rstar * h);
   const double kn = b.kn[k];
@@ -102,7 +104,7 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
   double fn = fel, cdamp = 0.0;
   if (DAMP) {
     const double mfix = b.mfix[k];
-    const double meff = mfix > 0.0 ? mfix : mi * mj * rr * u2 * ap * inv;
+    const double meff = mfix > 0.0 ? mfix : mi * mj * rr * i2;
     cdamp = damping_coefficient(b.zeta[k], meff, hertz_stiffness(kn, a_c));
     fn = normal_contact_force(fel, cdamp, vnnr);
   }
@@ -125,9 +127,9 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
 
     // (u.n)^2/|u|^2 before the rescale (which does not change it)
     const double un0 = ux * nx + uy * ny + uz * nz;
-    const double x = un0 * un0 * (rr * msum * ap * inv);    // 1/|u|^2 from the shared division
+    const double x = un0 * un0 * (ap * i1);    // 1/|u|^2 from the shared division
     // mindlin_rescale_displacement: shrink u when the contact unloads
-    const double srescale = a_c < aprev ? a_c * (rr * msum * u2 * inv) : 1.0;
+    const double srescale = a_c < aprev ? a_c * (u2 * i1) : 1.0;
     ux *= srescale;
     uy *= srescale;
     uz *= srescale;

@@ -192,6 +192,28 @@ TEST(Dense, TwoMaterialsMatchStockGranular)
   EXPECT_GT(d.fmax, 0.0);
 }
 
+// contacts with frozen grains (fix freeze): the damping uses the mass of the moving grain, as stock
+TEST(Dense, FrozenGrainsMatchStockGranular)
+{
+  const double e = 0.3;
+  const std::string freeze = "region low block INF INF INF 2.0 INF INF units box\ngroup low region low\n"
+                             "fix 0 low freeze\n";
+  Session stock, ours;
+  stock.cmds(dense_box(6, 6, 6));
+  stock.cmds(fmt::format("pair_style granular\npair_coeff * * hertz/material 1e5 {} 0.3 tangential "
+                         "mindlin_rescale NULL 0.0 0.3 damping tsuji limit_damping", e));
+  stock.cmds(freeze + SHEAR);
+  ours.cmds(dense_box(6, 6, 6));
+  ours.cmds(fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g}\n",
+                        tsuji(e) / std::sqrt(6.0)));
+  ours.cmds(freeze + SHEAR);
+  ASSERT_GT(ours.eval("count(low)"), 50.0);
+  const Diff d = lockstep(stock, ours, 200);
+  EXPECT_LT(d.force, 1e-10);
+  EXPECT_LT(d.torque, 1e-10);
+  EXPECT_GT(d.fmax, 0.0);
+}
+
 // the contact-law-identical dry style with a liquid-free pair_coeff and damping off still agrees:
 // the dry/no-damping kernel against stock with damping none
 TEST(Dense, DryUndampedMatchesStock)
