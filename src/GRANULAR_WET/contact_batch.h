@@ -21,6 +21,16 @@ namespace GranularWet {
 
 constexpr int BATCH = 32;
 
+// one contact given by plain values (for single() and the tests; the kernel fills the arrays itself)
+struct ContactInput {
+  double d[3];                      // xi - xj
+  double radi, radj, mi, mj, mfix;  // mfix > 0: m* of a contact with a frozen grain
+  double v[3];                      // vi - vj
+  double w[3];                      // Ri wi + Rj wj
+  double kn, kt, mu, zeta, xt, fcap, cvol, dvol, ratio;    // PairWetHertzMindlin::Param
+  double u[3], aprev;               // history
+};
+
 // Unused lanes keep the values of an earlier contact (or of the benign one set by reset()),
 // so that the whole batch can always be computed: no remainder loop, and a contact gets the
 // same arithmetic whatever its place in the batch.
@@ -41,6 +51,38 @@ struct alignas(64) ContactBatch {
   double fx[BATCH], fy[BATCH], fz[BATCH];
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
+
+  void set(int k, const ContactInput &c)
+  {
+    dx[k] = c.d[0];
+    dy[k] = c.d[1];
+    dz[k] = c.d[2];
+    rsq[k] = c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2];
+    radi[k] = c.radi;
+    radj[k] = c.radj;
+    mi[k] = c.mi;
+    mj[k] = c.mj;
+    mfix[k] = c.mfix;
+    vx[k] = c.v[0];
+    vy[k] = c.v[1];
+    vz[k] = c.v[2];
+    wx[k] = c.w[0];
+    wy[k] = c.w[1];
+    wz[k] = c.w[2];
+    kn[k] = c.kn;
+    kt[k] = c.kt;
+    mu[k] = c.mu;
+    zeta[k] = c.zeta;
+    xt[k] = c.xt;
+    fcap[k] = c.fcap;
+    cvol[k] = c.cvol;
+    dvol[k] = c.dvol;
+    ratio[k] = c.ratio;
+    ux[k] = c.u[0];
+    uy[k] = c.u[1];
+    uz[k] = c.u[2];
+    ac[k] = c.aprev;
+  }
 
   void reset()
   {

@@ -795,38 +795,35 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   ContactBatch &cb = *batch;
   double **v = atom->v;
   double **omega = atom->omega;
-  cb.dx[0] = dx;
-  cb.dy[0] = dy;
-  cb.dz[0] = dz;
-  cb.rsq[0] = rsq;
-  cb.radi[0] = radi;
-  cb.radj[0] = radj;
-  cb.mi[0] = atom->rmass[i];
-  cb.mj[0] = atom->rmass[j];
-  cb.mfix[0] = 0.0;
+  const double *rmass = atom->rmass;
+  ContactInput in{};
+  in.d[0] = dx;
+  in.d[1] = dy;
+  in.d[2] = dz;
+  in.radi = radi;
+  in.radj = radj;
+  in.mi = rmass[i];
+  in.mj = rmass[j];
   if (freeze_group_bit) {
-    if (atom->mask[i] & freeze_group_bit) cb.mfix[0] = atom->rmass[j];
-    if (atom->mask[j] & freeze_group_bit) cb.mfix[0] = atom->rmass[i];
+    if (atom->mask[i] & freeze_group_bit) in.mfix = rmass[j];
+    if (atom->mask[j] & freeze_group_bit) in.mfix = rmass[i];
   }
-  cb.vx[0] = v[i][0] - v[j][0];
-  cb.vy[0] = v[i][1] - v[j][1];
-  cb.vz[0] = v[i][2] - v[j][2];
-  cb.wx[0] = radi * omega[i][0] + radj * omega[j][0];
-  cb.wy[0] = radi * omega[i][1] + radj * omega[j][1];
-  cb.wz[0] = radi * omega[i][2] + radj * omega[j][2];
-  cb.kn[0] = p.kn;
-  cb.kt[0] = p.kt;
-  cb.mu[0] = p.mu;
-  cb.zeta[0] = p.zeta;
-  cb.xt[0] = p.xt;
-  cb.fcap[0] = p.fcap;
-  cb.cvol[0] = p.cvol;
-  cb.dvol[0] = p.dvol;
-  cb.ratio[0] = p.ratio;
-  cb.ux[0] = hist[0];
-  cb.uy[0] = hist[1];
-  cb.uz[0] = hist[2];
-  cb.ac[0] = hist[3];
+  for (int k = 0; k < 3; k++) {
+    in.v[k] = v[i][k] - v[j][k];
+    in.w[k] = radi * omega[i][k] + radj * omega[j][k];
+    in.u[k] = hist[k];
+  }
+  in.aprev = hist[3];
+  in.kn = p.kn;
+  in.kt = p.kt;
+  in.mu = p.mu;
+  in.zeta = p.zeta;
+  in.xt = p.xt;
+  in.fcap = p.fcap;
+  in.cvol = p.cvol;
+  in.dvol = p.dvol;
+  in.ratio = p.ratio;
+  cb.set(0, in);
   contact_lane<1, 1, 1, 1, 0>(cb, 0, 0.0);
 
   svector[SV_CONTACT] = 1.0;

@@ -124,6 +124,23 @@ std::vector<std::vector<double>> local_rows(Session &s, const std::string &id)
 
 const char *SHEAR = "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v\nthermo 1000000\n";
 
+// the same sheared scene in two sessions with different pair commands (then the extra commands),
+// stepped together: forces and torques must agree to 1e-10 relative
+Diff expect_same_forces(Session &a, Session &b, const std::string &scene, const std::string &pair_a,
+                        const std::string &pair_b, int nsteps, const std::string &extra = "")
+{
+  for (auto [s, pair] : {std::pair<Session *, const std::string *>{&a, &pair_a}, {&b, &pair_b}}) {
+    s->cmds(scene);
+    s->cmds(*pair);
+    s->cmds(extra + SHEAR);
+  }
+  const Diff d = lockstep(a, b, nsteps);
+  EXPECT_LT(d.force, 1e-10);
+  EXPECT_LT(d.torque, 1e-10);
+  EXPECT_GT(d.fmax, 0.0);
+  return d;
+}
+
 }    // namespace
 
 // the dry limit equals stock pair granular (hertz/material, mindlin_rescale, tsuji, limit_damping)
@@ -131,20 +148,13 @@ TEST(Dense, DryLimitMatchesStockGranular)
 {
   const double e = 0.5, xt = 0.5;
   Session stock, ours;
-  stock.cmds(dense_box(10, 10, 10));
-  stock.cmds(fmt::format("pair_style granular\npair_coeff * * hertz/material 1e5 {} 0.3 tangential mindlin_rescale "
-                        "NULL {} 0.3 damping tsuji limit_damping", e, xt));
-  stock.cmds(SHEAR);
-  ours.cmds(dense_box(10, 10, 10));
-  ours.cmds(fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g} damp_t {}\n",
-                        tsuji(e) / std::sqrt(6.0), xt));
-  ours.cmds(SHEAR);
+  expect_same_forces(stock, ours, dense_box(10, 10, 10),
+                     fmt::format("pair_style granular\npair_coeff * * hertz/material 1e5 {} 0.3 tangential "
+                                 "mindlin_rescale NULL {} 0.3 damping tsuji limit_damping", e, xt),
+                     fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g} damp_t {}\n",
+                                 tsuji(e) / std::sqrt(6.0), xt), 400);
   ASSERT_EQ(stock.lmp->atom->natoms, 4000);
   // count sliding contacts at the end to be sure the test exercised the Coulomb limit
-  const Diff d = lockstep(stock, ours, 400);
-  EXPECT_LT(d.force, 1e-10);
-  EXPECT_LT(d.torque, 1e-10);
-  EXPECT_GT(d.fmax, 0.0);
   ours.cmd("compute pl all pair/local p1 p3");
   ours.cmd("run 0 post no");
   int sliding = 0, contacts = 0;
@@ -169,27 +179,21 @@ TEST(Dense, TwoMaterialsMatchStockGranular)
   const double gstar = 1.0 / (2 * (2 - nu1) * (1 + nu1) / E1 + 2 * (2 - nu2) * (1 + nu2) / E2);
   const double nu12 = 0.25, E12 = 2 * (1 - nu12 * nu12) * estar;    // stock: E* = E/(2(1-nu^2))
   Session stock, ours;
-  stock.cmds(dense_box(6, 6, 6, 4128, 2));
   const char *tail = "damping tsuji limit_damping\n";
-  stock.cmds(fmt::format("pair_style granular\n"
-                         "pair_coeff 1 1 hertz/material {} {} {} tangential mindlin_rescale NULL {} {} {}"
-                         "pair_coeff 2 2 hertz/material {} {} {} tangential mindlin_rescale NULL {} {} {}"
-                         "pair_coeff 1 2 hertz/material {:.17g} {} {} tangential mindlin_rescale {:.17g} {} {:.17g} {}",
-                         E1, e, nu1, xt, mu1, tail, E2, e, nu2, xt, mu2, tail, E12, e, nu12, 8 * gstar, xt,
-                         std::sqrt(mu1 * mu2), tail));
-  stock.cmds(SHEAR);
-  ours.cmds(dense_box(6, 6, 6, 4128, 2));
   const double zeta = tsuji(e) / std::sqrt(6.0);
-  ours.cmds(fmt::format("pair_style wet/hertz/mindlin\npair_coeff 1 1 {} {} {} {:.17g} damp_t {}\n"
-                        "pair_coeff 2 2 {} {} {} {:.17g} damp_t {}\n", E1, nu1, mu1, zeta, xt, E2, nu2, mu2, zeta, xt));
-  ours.cmds(SHEAR);
-  ours.cmd("group two type 2");
-  ASSERT_GT(ours.eval("count(two)"), 300.0);
-  ASSERT_LT(ours.eval("count(two)"), 564.0);
-  const Diff d = lockstep(stock, ours, 300);
-  EXPECT_LT(d.force, 1e-10);
-  EXPECT_LT(d.torque, 1e-10);
-  EXPECT_GT(d.fmax, 0.0);
+  expect_same_forces(
+      stock, ours, dense_box(6, 6, 6, 4128, 2),
+      fmt::format("pair_style granular\n"
+                  "pair_coeff 1 1 hertz/material {} {} {} tangential mindlin_rescale NULL {} {} {}"
+                  "pair_coeff 2 2 hertz/material {} {} {} tangential mindlin_rescale NULL {} {} {}"
+                  "pair_coeff 1 2 hertz/material {:.17g} {} {} tangential mindlin_rescale {:.17g} {} {:.17g} {}",
+                  E1, e, nu1, xt, mu1, tail, E2, e, nu2, xt, mu2, tail, E12, e, nu12, 8 * gstar, xt,
+                  std::sqrt(mu1 * mu2), tail),
+      fmt::format("pair_style wet/hertz/mindlin\npair_coeff 1 1 {} {} {} {:.17g} damp_t {}\n"
+                  "pair_coeff 2 2 {} {} {} {:.17g} damp_t {}\n", E1, nu1, mu1, zeta, xt, E2, nu2, mu2, zeta, xt),
+      300, "group two type 2\n");
+  EXPECT_GT(ours.eval("count(two)"), 300.0);
+  EXPECT_LT(ours.eval("count(two)"), 564.0);
 }
 
 // contacts with frozen grains (fix freeze): the damping uses the mass of the moving grain, as stock
@@ -199,19 +203,12 @@ TEST(Dense, FrozenGrainsMatchStockGranular)
   const std::string freeze = "region low block INF INF INF 2.0 INF INF units box\ngroup low region low\n"
                              "fix 0 low freeze\n";
   Session stock, ours;
-  stock.cmds(dense_box(6, 6, 6));
-  stock.cmds(fmt::format("pair_style granular\npair_coeff * * hertz/material 1e5 {} 0.3 tangential "
-                         "mindlin_rescale NULL 0.0 0.3 damping tsuji limit_damping", e));
-  stock.cmds(freeze + SHEAR);
-  ours.cmds(dense_box(6, 6, 6));
-  ours.cmds(fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g}\n",
-                        tsuji(e) / std::sqrt(6.0)));
-  ours.cmds(freeze + SHEAR);
-  ASSERT_GT(ours.eval("count(low)"), 50.0);
-  const Diff d = lockstep(stock, ours, 200);
-  EXPECT_LT(d.force, 1e-10);
-  EXPECT_LT(d.torque, 1e-10);
-  EXPECT_GT(d.fmax, 0.0);
+  expect_same_forces(stock, ours, dense_box(6, 6, 6),
+                     fmt::format("pair_style granular\npair_coeff * * hertz/material 1e5 {} 0.3 tangential "
+                                 "mindlin_rescale NULL 0.0 0.3 damping tsuji limit_damping", e),
+                     fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g}\n",
+                                 tsuji(e) / std::sqrt(6.0)), 200, freeze);
+  EXPECT_GT(ours.eval("count(low)"), 50.0);
 }
 
 // the contact-law-identical dry style with a liquid-free pair_coeff and damping off still agrees:
@@ -219,16 +216,10 @@ TEST(Dense, FrozenGrainsMatchStockGranular)
 TEST(Dense, DryUndampedMatchesStock)
 {
   Session stock, ours;
-  stock.cmds(dense_box(6, 6, 6));
-  stock.cmds("pair_style granular\npair_coeff * * hertz/material 1e5 0.0 0.3 tangential mindlin_rescale NULL 0.0 "
-            "0.4 damping velocity");
-  stock.cmds(SHEAR);
-  ours.cmds(dense_box(6, 6, 6));
-  ours.cmds("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.4 0.0\n");
-  ours.cmds(SHEAR);
-  const Diff d = lockstep(stock, ours, 200);
-  EXPECT_LT(d.force, 1e-10);
-  EXPECT_LT(d.torque, 1e-10);
+  expect_same_forces(stock, ours, dense_box(6, 6, 6),
+                     "pair_style granular\npair_coeff * * hertz/material 1e5 0.0 0.3 tangential mindlin_rescale "
+                     "NULL 0.0 0.4 damping velocity",
+                     "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.4 0.0\n", 200);
 }
 
 TEST(Dense, NewtonOnOffIdenticalWet)
@@ -255,14 +246,9 @@ static void simd_against_portable(const char *isa)
 {
   Session fast, portable;
   const std::string coeff = "pair_coeff * * 1e5 0.3 0.3 0.2 damp_t 0.5 gamma 1.0 volume 1e-3\n";
-  fast.cmds(dense_box(6, 6, 6));
-  fast.cmds(fmt::format("pair_style wet/hertz/mindlin simd {}\n", isa) + coeff + SHEAR);
-  portable.cmds(dense_box(6, 6, 6));
-  portable.cmds("pair_style wet/hertz/mindlin simd no\n" + coeff + SHEAR);
-  const Diff d = lockstep(fast, portable, 300);
-  EXPECT_LT(d.force, 1e-10);
-  EXPECT_LT(d.torque, 1e-10);
-  EXPECT_GT(d.fmax, 0.0);
+  const Diff d = expect_same_forces(fast, portable, dense_box(6, 6, 6),
+                                    fmt::format("pair_style wet/hertz/mindlin simd {}\n", isa) + coeff,
+                                    "pair_style wet/hertz/mindlin simd no\n" + coeff, 300);
   // FMA rounds differently: bit-identical forces would mean that the simd keyword did not take effect
   EXPECT_GT(d.force, 0.0);
 }

@@ -14,10 +14,7 @@ namespace {
 
 constexpr double DT = 1e-4;
 
-struct Contact {
-  double d[3], radi, radj, mi, mj, mfix, v[3], w[3], kn, kt, mu, zeta, xt, fcap, cvol, dvol, ratio;
-  double u[3], aprev;
-};
+using Contact = ContactInput;
 
 Contact random_contact(std::mt19937 &gen, int n)
 {
@@ -52,38 +49,6 @@ Contact random_contact(std::mt19937 &gen, int n)
   for (int k = 0; k < 3; k++) c.u[k] = umag * sym(1);
   c.aprev = (n % 8 == 0) ? 0.0 : std::sqrt(c.radi * c.radj / (c.radi + c.radj) * r * 1e-3) * (0.5 + U(gen));
   return c;
-}
-
-void load(ContactBatch &b, int k, const Contact &c)
-{
-  b.dx[k] = c.d[0];
-  b.dy[k] = c.d[1];
-  b.dz[k] = c.d[2];
-  b.rsq[k] = c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2];
-  b.radi[k] = c.radi;
-  b.radj[k] = c.radj;
-  b.mi[k] = c.mi;
-  b.mj[k] = c.mj;
-  b.mfix[k] = c.mfix;
-  b.vx[k] = c.v[0];
-  b.vy[k] = c.v[1];
-  b.vz[k] = c.v[2];
-  b.wx[k] = c.w[0];
-  b.wy[k] = c.w[1];
-  b.wz[k] = c.w[2];
-  b.kn[k] = c.kn;
-  b.kt[k] = c.kt;
-  b.mu[k] = c.mu;
-  b.zeta[k] = c.zeta;
-  b.xt[k] = c.xt;
-  b.fcap[k] = c.fcap;
-  b.cvol[k] = c.cvol;
-  b.dvol[k] = c.dvol;
-  b.ratio[k] = c.ratio;
-  b.ux[k] = c.u[0];
-  b.uy[k] = c.u[1];
-  b.uz[k] = c.u[2];
-  b.ac[k] = c.aprev;
 }
 
 struct Result {
@@ -170,7 +135,7 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
     Contact c[BATCH];
     for (int k = 0; k < BATCH; k++) {
       c[k] = make(gen, total + k);
-      load(b, k, c[k]);
+      b.set(k, c[k]);
     }
     run(b, DT);
     for (int k = 0; k < BATCH; k++, total++) {
@@ -239,8 +204,8 @@ TEST(ContactBatch, LaneResultDoesNotDependOnItsPlace)
   ContactBatch a, b;
   a.reset();
   b.reset();
-  load(a, 0, c);
-  load(b, BATCH - 3, c);
+  a.set(0, c);
+  b.set(BATCH - 3, c);
   contact_batch<1, 1, 1, 1, 1>(a, DT);
   contact_batch<1, 1, 1, 1, 1>(b, DT);
   EXPECT_EQ(a.fx[0], b.fx[BATCH - 3]);
@@ -262,8 +227,8 @@ TEST(ContactBatch, DrySpecialisationsAgreeWithFullLaw)
     c.mu = 0.0;
     c.zeta = 0.0;
     c.xt = 0.0;
-    load(full, k, c);
-    load(part, k, c);
+    full.set(k, c);
+    part.set(k, c);
   }
   contact_batch<1, 1, 1, 1, 1>(full, DT);
   contact_batch<0, 0, 0, 1, 1>(part, DT);
