@@ -59,10 +59,16 @@ def block_levels(x, min_blocks=2):
     return levels
 
 
-def block_transform(x, min_blocks=32, z=3.0, min_following=2):
+def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
     """Flyvbjerg-Petersen block transform with a plateau test.
 
-    Plateau criterion: among the levels with at least min_blocks blocks (fewer blocks give error
+    rule="lee" (default, the rule of fix flow/stats, flow_stats.h): the plateau is the smallest level
+    with at least min_blocks (default 16) blocks and block size B = 2^k such that
+    B^3 > 2 n (v_k/v_0)^2 (Lee et al., Phys. Rev. E 83, 066706, 2011, as in pyblock), v_k the variance
+    of the mean at level k. Without such a level, plateau=False and the error is the largest estimate
+    over the usable levels (a lower bound). The same samples give the fix's error bar exactly.
+
+    rule="consistency" (min_blocks default 32): among the levels with at least min_blocks blocks (fewer blocks give error
     estimates too noisy to judge), the plateau starts at the first level k that has at least
     min_following later such levels (a plateau must be seen, not assumed from the last level) and
     whose estimate v_k agrees with every one of them: |v_j - v_k| <= z v_k sqrt(r_j^2 + r_k^2),
@@ -77,10 +83,26 @@ def block_transform(x, min_blocks=32, z=3.0, min_following=2):
     x = np.asarray(x, dtype=float)
     if x.size < 2:
         raise ValueError("need at least 2 samples")
+    if rule not in ("lee", "consistency"):
+        raise ValueError("rule must be 'lee' or 'consistency', got %r" % (rule,))
+    if min_blocks is None:
+        min_blocks = 16 if rule == "lee" else 32
+    min_blocks = max(int(min_blocks), 2)
     levels = block_levels(x)
     usable = [k for k, lv in enumerate(levels) if lv.n_blocks >= min_blocks]
     plateau_level = -1
-    for i, k in enumerate(usable):
+    if rule == "lee":
+        v0 = levels[0].var_mean
+        if not v0 > 0:    # constant series: zero error is exact
+            return BlockResult(float(x.mean()), 0.0, 0.0, True, 0, levels)
+        for k in usable:
+            if float(levels[k].block_size) ** 3 > 2.0 * x.size * (levels[k].var_mean / v0) ** 2:
+                plateau_level = k
+                break
+        usable_list = []    # skip the consistency scan below
+    else:
+        usable_list = usable
+    for i, k in enumerate(usable_list):
         later = usable[i + 1:]
         if len(later) < min_following:
             break
@@ -92,7 +114,11 @@ def block_transform(x, min_blocks=32, z=3.0, min_following=2):
     if plateau_level >= 0:
         lv = levels[plateau_level]
         return BlockResult(float(x.mean()), lv.error, lv.error_err, True, plateau_level, levels)
-    pool = usable if usable else list(range(len(levels)))
+    # no plateau: the largest estimate over the usable levels (lee: and the first level, as the fix)
+    if rule == "lee":
+        pool = sorted(set(usable) | {0})
+    else:
+        pool = usable if usable else list(range(len(levels)))
     k = max(pool, key=lambda j: levels[j].var_mean)
     return BlockResult(float(x.mean()), levels[k].error, levels[k].error_err, False, -1, levels)
 
@@ -178,11 +204,12 @@ class SeriesStats:
         return {prefix + k: v for k, v in asdict(self).items()}
 
 
-def summarize(x, discard_transient=True, start=None, min_blocks=32):
+def summarize(x, discard_transient=True, start=None, min_blocks=None, rule="lee"):
     """mean, error, tau_int, n_eff and plateau flag of a series.
 
     The transient is removed by detect_steady_state unless start is given (or
-    discard_transient=False). The error is the Flyvbjerg-Petersen plateau value.
+    discard_transient=False). The error is the Flyvbjerg-Petersen plateau value (block_transform,
+    rule "lee" as fix flow/stats by default).
     Non-finite samples (a nan printed by LAMMPS) are dropped first; start indexes what remains.
     """
     x = np.asarray(x, dtype=float)
@@ -194,7 +221,7 @@ def summarize(x, discard_transient=True, start=None, min_blocks=32):
     y = x[start:]
     if np.ptp(y) == 0:  # constant (e.g. a fixed box dimension): exact, and rounding must not fake noise
         return SeriesStats(float(y[0]), 0.0, 1.0, float(y.size), True, int(start), int(y.size), 0.0)
-    b = block_transform(y, min_blocks=min_blocks)
+    b = block_transform(y, min_blocks=min_blocks, rule=rule)
     t, _ = tau_int(y, return_window=True)
     sd = float(np.std(y, ddof=1)) if y.size > 1 else 0.0
     return SeriesStats(mean=float(y.mean()), error=b.error, tau_int=t, n_eff=float(y.size / t),

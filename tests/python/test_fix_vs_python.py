@@ -67,8 +67,10 @@ def test_fix_agrees_with_python(tmp_path, seed):
     assert tau_f == pytest.approx(py.tau_int, rel=1e-8)
     # and both near the truth: tau_int of a 20-sample moving average is 20
     assert tau_f == pytest.approx(20.0, rel=0.2)
-    # the two block-transform plateaus (Lee et al. in C++, a 3-sigma rule in python) pick their
-    # levels differently: they must agree within their own uncertainty, and with sigma sqrt(tau/n)
+    # the same plateau rule (Lee et al.) on the same samples: the same level, the same error bar
     assert plateau_f == 1.0 and py.plateau
-    assert err_f == pytest.approx(py.error, rel=0.25)
+    assert err_f == pytest.approx(py.error, rel=1e-10)
+    # the error bar agrees with sigma sqrt(tau/n), and the other plateau rule within its uncertainty
     assert err_f == pytest.approx(err_tau_f, rel=0.25)
+    other = stats.block_transform(steady, rule="consistency")
+    assert other.plateau and err_f == pytest.approx(other.error, rel=0.25)

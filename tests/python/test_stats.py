@@ -36,6 +36,23 @@ def test_ar1_tau_and_block_error():
     assert s.error_tau == pytest.approx(exact, rel=0.15)
 
 
+def test_both_plateau_rules_on_ar1():
+    phi, n = 0.8, 2 ** 15
+    x = ar1(phi, n, seed=77)
+    exact = np.sqrt(1 / (1 - phi ** 2)) * np.sqrt((1 + phi) / (1 - phi) / n)
+    lee = stats.block_transform(x)                     # the default, as fix flow/stats
+    con = stats.block_transform(x, rule="consistency")
+    assert lee.plateau and con.plateau
+    assert lee.error == pytest.approx(exact, rel=0.15) and con.error == pytest.approx(exact, rel=0.15)
+    # Lee's level is the smallest with B^3 > 2 n (v_B/v_1)^2 and >= 16 blocks
+    k = lee.plateau_level
+    lv = lee.levels
+    assert lv[k].block_size ** 3 > 2 * n * (lv[k].var_mean / lv[0].var_mean) ** 2 and lv[k].n_blocks >= 16
+    assert all(lv[j].block_size ** 3 <= 2 * n * (lv[j].var_mean / lv[0].var_mean) ** 2 for j in range(k))
+    with pytest.raises(ValueError, match="rule must be"):
+        stats.block_transform(x, rule="pyblock")
+
+
 def test_levels_follow_flyvbjerg_petersen():
     x = np.arange(8.0)
     lv = stats.block_levels(x)
