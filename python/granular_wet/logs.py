@@ -1,5 +1,6 @@
 # GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
-"""Readers for LAMMPS output: thermo blocks of log.lammps, fix ave/time and fix ave/chunk files.
+"""Readers for LAMMPS output: thermo blocks of log.lammps, fix ave/time and fix ave/chunk files, and the
+estimates and series files of fix flow/stats.
 
 Only the default "one"/"custom" thermo layout (one line per output step) is read; `thermo_style yaml`
 and `thermo_modify line multi` are not.
@@ -248,3 +249,81 @@ def read_ave_chunk_profile(path, value, coord="Coord1", skip_fraction=0.0):
     mean = np.nanmean(v, axis=0)
     err = np.where(n > 1, np.nanstd(v, axis=0, ddof=1) / np.sqrt(np.maximum(n, 1)), np.nan)
     return x, mean, err
+
+
+class FlowStatsFile:
+    """Content of a fix flow/stats *file*: header (step, wall, strain, samples, steady,
+    steady_from_step, nevery), one estimate per value (name -> dict with n, mean, error, rel_error,
+    tau_int, tau_error, plateau, error_error, error_tau, block_size) and the block transform of each
+    value (name -> list of dicts with level, block_size, nblocks, error, error_error)."""
+
+    def __init__(self, fix_id, header, estimates, levels):
+        self.fix_id = fix_id
+        self.header = header
+        self.estimates = estimates
+        self.levels = levels
+
+    def __getitem__(self, name):
+        return self.estimates[name]
+
+    def names(self):
+        return list(self.estimates)
+
+
+def _header_pairs(tokens, path):
+    if len(tokens) % 2:
+        raise ValueError("%s: bad header line %r" % (path, " ".join(tokens)))
+    return {tokens[i]: float(tokens[i + 1]) for i in range(0, len(tokens), 2)}
+
+
+def read_flow_stats(path):
+    """Read the estimates file of fix flow/stats (keyword *file*; written atomically by the fix)."""
+    with open(path, "r") as f:
+        lines = [l.split() for l in f.read().splitlines() if l.strip()]
+    if len(lines) < 3 or lines[0][:3] != ["#", "fix", "flow/stats"]:
+        raise ValueError("%s: not a fix flow/stats file" % path)
+    fix_id = lines[0][3].rstrip(":")
+    header = _header_pairs(lines[1][1:], path)
+    cols = lines[2][1:]
+    if cols[:2] != ["quantity", "n"]:
+        raise ValueError("%s: unexpected columns %r" % (path, " ".join(cols)))
+    estimates, levels, current = {}, {}, None
+    for t in lines[3:]:
+        if t[0] != "#":
+            vals = _floats(t[1:])
+            if vals is None or len(vals) != len(cols) - 1:
+                raise ValueError("%s: bad estimate line %r" % (path, " ".join(t)))
+            est = dict(zip(cols[1:], vals))
+            for k in ("n", "block_size"):
+                est[k] = int(est[k])
+            est["plateau"] = bool(est["plateau"])
+            estimates[t[0]] = est
+        elif t[1:4] == ["block", "transform", "of"]:
+            current = t[4].rstrip(":")
+            levels[current] = []
+        elif current is not None:
+            vals = _floats(t[1:])
+            if vals is None or len(vals) != 5:
+                raise ValueError("%s: bad block transform line %r" % (path, " ".join(t)))
+            levels[current].append({"level": int(vals[0]), "block_size": int(vals[1]), "nblocks": int(vals[2]),
+                                    "error": vals[3], "error_error": vals[4]})
+    return FlowStatsFile(fix_id, header, estimates, levels)
+
+
+def read_flow_series(path):
+    """Read the raw series file of fix flow/stats (keyword *series*): dict with step, strain,
+    steady (bool) and one array per value; values[steady] are the samples the fix used."""
+    with open(path, "r") as f:
+        text = f.read()
+    lines = text.splitlines()
+    if len(lines) < 2 or not lines[0].startswith("# fix flow/stats"):
+        raise ValueError("%s: not a fix flow/stats series file" % path)
+    cols = lines[1].split()[1:]
+    if cols[:3] != ["step", "strain", "steady"]:
+        raise ValueError("%s: unexpected columns %r" % (path, lines[1]))
+    arr = np.loadtxt(path, comments="#", ndmin=2)
+    if arr.shape[1] != len(cols):
+        raise ValueError("%s: %d columns, header names %d" % (path, arr.shape[1], len(cols)))
+    out = {c: arr[:, j] for j, c in enumerate(cols)}
+    out["steady"] = out["steady"] > 0.5
+    return out

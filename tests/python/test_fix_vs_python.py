@@ -6,10 +6,9 @@ import os
 import shutil
 import subprocess
 
-import numpy as np
 import pytest
 
-from granular_wet import stats
+from granular_wet import logs, stats
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -36,7 +35,7 @@ mass 1 1.0
 variable w equal normal(0.0,1.0,{seed})
 fix ma all ave/time 1 1 1 v_w ave window 20
 variable x equal 2.0+f_ma
-fix st all flow/stats 1 {n} v_x discard steps 40 series series.txt
+fix st all flow/stats 1 {n} v_x discard steps 40 series series.txt file stats.txt
 thermo_style custom step v_x
 thermo {n}
 run {n}
@@ -57,10 +56,17 @@ def test_fix_agrees_with_python(tmp_path, seed):
     line = [l for l in out.splitlines() if l.startswith("FIX ")][-1]
     mean_f, err_f, tau_f, plateau_f, err_tau_f = (float(v) for v in line.split()[1:])
 
-    data = np.loadtxt(tmp_path / "series.txt", comments="#")
-    steady = data[data[:, 2] > 0.5, 3]    # columns: step, strain, steady flag, value
-    assert steady.size > 30000
+    series = logs.read_flow_series(tmp_path / "series.txt")
+    steady = series["v_x"][series["steady"]]
+    assert steady.size > 30000 and not series["steady"][:40].any()
     py = stats.summarize(steady, discard_transient=False)
+    # the estimates file says what the fix printed
+    est = logs.read_flow_stats(tmp_path / "stats.txt")
+    assert est.fix_id == "st" and est.header["steady"] == steady.size and est.names() == ["v_x"]
+    assert est["v_x"]["mean"] == mean_f and est["v_x"]["error"] == err_f and est["v_x"]["plateau"]
+    b = stats.block_transform(steady)
+    assert [lv["error"] for lv in est.levels["v_x"]] == pytest.approx([lv.error for lv in b.levels], rel=1e-10)
+    assert est["v_x"]["block_size"] == b.levels[b.plateau_level].block_size
 
     # the same samples: the same mean; the same FFT autocorrelation with Sokal's window: the same tau
     assert mean_f == pytest.approx(py.mean, rel=1e-12, abs=1e-12)

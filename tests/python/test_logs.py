@@ -136,3 +136,46 @@ def test_log_of_the_project_example():
     result = [l for l in open(path) if l.startswith("RESULT")][-1].split()
     assert float(result[3]) == pytest.approx(r["v_mu"][-1], abs=1e-4)
     assert r.natoms == 1372
+
+
+FLOW_STATS = """# fix flow/stats st: steady-state estimates
+# step 8192 wall 0.03 strain 0.5 samples 8193 steady 8153 steady_from_step 40 nevery 1
+# quantity n mean error rel_error tau_int tau_error plateau error_error error_tau block_size
+v_x 8153 2.005 0.0100 0.005 15.2 2.9 1 0.0013 0.0096 256
+c_p[2] 8153 1.0 0.002 0.002 3.0 0.5 0 0.0002 0.0019 4
+# block transform of v_x: level block_size nblocks error error_error
+# 0 1 8153 0.0025 1.9e-05
+# 1 2 4076 0.0035 3.8e-05
+# block transform of c_p[2]: level block_size nblocks error error_error
+# 0 1 8153 0.0010 1.0e-05
+"""
+
+
+def test_read_flow_stats(tmp_path):
+    p = tmp_path / "stats.txt"
+    p.write_text(FLOW_STATS)
+    f = logs.read_flow_stats(p)
+    assert f.fix_id == "st" and f.names() == ["v_x", "c_p[2]"]
+    assert f.header["strain"] == 0.5 and f.header["steady_from_step"] == 40
+    assert f["v_x"]["mean"] == 2.005 and f["v_x"]["plateau"] and f["v_x"]["block_size"] == 256
+    assert not f["c_p[2]"]["plateau"] and f["c_p[2]"]["n"] == 8153
+    assert [lv["nblocks"] for lv in f.levels["v_x"]] == [8153, 4076] and len(f.levels["c_p[2]"]) == 1
+    # not such a file, or a damaged line: a clear error
+    p.write_text("# fix ave/time\n1 2\n")
+    with pytest.raises(ValueError, match="not a fix flow/stats file"):
+        logs.read_flow_stats(p)
+    p.write_text(FLOW_STATS.replace("v_x 8153 2.005", "v_x 8153 two"))
+    with pytest.raises(ValueError, match="bad estimate line"):
+        logs.read_flow_stats(p)
+
+
+def test_read_flow_series(tmp_path):
+    p = tmp_path / "series.txt"
+    p.write_text("# fix flow/stats st: raw series (steady = 0: discarded transient)\n# step strain steady v_x v_y\n"
+                 "0 0 0 1.5 0.9\n1 0.1 1 1.6 0.8\n2 0.2 1 1.7 0.7\n")
+    s = logs.read_flow_series(p)
+    assert list(s["steady"]) == [False, True, True]
+    assert list(s["v_y"][s["steady"]]) == [0.8, 0.7] and list(s["strain"]) == [0, 0.1, 0.2]
+    p.write_text("# something else\n# a b\n1 2\n")
+    with pytest.raises(ValueError, match="not a fix flow/stats series file"):
+        logs.read_flow_series(p)
