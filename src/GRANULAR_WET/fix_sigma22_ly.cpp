@@ -165,6 +165,10 @@ void FixSigma22Ly::init()
     if (ifix != this && (ifix->box_change & BOX_CHANGE_Y))
       error->all(FLERR, "Fix {} changes L_y, but fix {} (style {}) also changes L_y", STYLE, ifix->id,
                  ifix->style);
+    // a yz tilt would tie the z box vector to L_y: the affine y motion would shear z as well
+    if (ifix->box_change & BOX_CHANGE_YZ)
+      error->all(FLERR, "Fix {} requires the yz tilt to stay 0, but fix {} (style {}) changes yz", STYLE,
+                 ifix->id, ifix->style);
     if (utils::strmatch(ifix->style, "^deform")) {
       auto *def = dynamic_cast<FixDeform *>(ifix);
       if (def && def->remapflag != Domain::V_REMAP)
@@ -179,6 +183,9 @@ void FixSigma22Ly::init()
                "Fix {} requires a fix deform with remap v (e.g. fix ID all deform 1 xy variable ... remap v) "
                "so that LAMMPS shifts velocities across the y boundary",
                STYLE);
+  if (domain->triclinic && domain->yz != 0.0)
+    error->all(FLERR, "Fix {} requires a yz tilt of 0 (shear in the xy plane only), got yz = {}", STYLE,
+               domain->yz);
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix {} requires ghost velocities: use comm_modify vel yes", STYLE);
   if (!force->pair) error->all(FLERR, "Fix {} requires a pair style", STYLE);

@@ -403,5 +403,11 @@ TEST(FixSigma22Ly, Errors)
     auto np = fresh();
     EXPECT_LMP_ERROR(*np, "fix s all sigma22/ly 1.0\nfix d all deform 1 xy erate 0.1 remap v\nrun 0\n",
                      "requires a pair style");
+    s = fresh(pair);
+    EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 1.0\nfix d all deform 1 xy erate 0.1 yz erate 0.1 remap v\nrun 0\n",
+                     "requires the yz tilt to stay 0, but fix d \\(style deform\\) changes yz");
+    s = fresh(pair);
+    EXPECT_LMP_ERROR(*s, "change_box all yz final 0.5\nfix s all sigma22/ly 1.0\nfix d all deform 1 xy erate 0.1 remap v\n"
+                     "run 0\n", "requires a yz tilt of 0 \\(shear in the xy plane only\\), got yz = 0.5");
   }
 }
