@@ -186,10 +186,11 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
         srot = x < 1e-4 ? sseries : sexact;
       }
       const bool turn = std::fabs(un) * kt_eff > 1e-10 * fcrit;
-      const double rx = (ux - un * nx) * srot, ry = (uy - un * ny) * srot, rz = (uz - un * nz) * srot;
-      ux = (turn ? rx : ux) + vtr0 * dt;
-      uy = (turn ? ry : uy) + vtr1 * dt;
-      uz = (turn ? rz : uz) + vtr2 * dt;
+      // two selects per contact instead of one per component: u - 0 n and 1 u leave u as it is
+      const double tun = turn ? un : 0.0, ts = turn ? srot : 1.0;
+      ux = (ux - tun * nx) * ts + vtr0 * dt;
+      uy = (uy - tun * ny) * ts + vtr1 * dt;
+      uz = (uz - tun * nz) * ts + vtr2 * dt;
     }
     // coulomb_tangential: spring + tangential damping, capped at mu Fn with u put back on the cone
     const double cdt = TDAMP ? b.xt[k] * cdamp : 0.0;
@@ -204,11 +205,18 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     ft0 *= sf;
     ft1 *= sf;
     ft2 *= sf;
-    const double g = TDAMP && kt_eff > 0.0 ? (s - 1.0) * cdt / kt_eff : 0.0;
     const bool cone = slide && spring;
-    ux = cone ? s * ux + g * vtr0 : ux;
-    uy = cone ? s * uy + g * vtr1 : uy;
-    uz = cone ? s * uz + g * vtr2 : uz;
+    const double su = cone ? s : 1.0;
+    if (TDAMP) {
+      const double g = cone && kt_eff > 0.0 ? (s - 1.0) * cdt / kt_eff : 0.0;
+      ux = su * ux + g * vtr0;
+      uy = su * uy + g * vtr1;
+      uz = su * uz + g * vtr2;
+    } else {
+      ux *= su;
+      uy *= su;
+      uz *= su;
+    }
     b.ux[k] = ux;
     b.uy[k] = uy;
     b.uz[k] = uz;

@@ -108,11 +108,11 @@ TEST(PairErrors, MixingVolumeModes)
 }
 
 // the log of `run 0` in a fresh session with the given time step (warnings go to the log)
-std::string run0_log(double dt)
+std::string run0_log(double dt, const std::string &pair_cmds = PS)
 {
   const std::string path = fmt::format("/tmp/gw_dtwarn_{}.log", getpid());
   Session s;
-  s.cmds(two_grains(0.99) + std::string(PS) + "pair_coeff * * 1e5 0.3 0.3 0.1\n");
+  s.cmds(two_grains(0.99) + pair_cmds + "pair_coeff * * 1e5 0.3 0.3 0.1\n");
   s.cmd(fmt::format("timestep {}", dt));
   s.cmd("log " + path);
   s.cmd("run 0 post no");
@@ -129,4 +129,9 @@ TEST(PairErrors, TimestepWarning)
   // overlap 0.01: sqrt(m*/K_N) = 2.4e-3, so dt = 1e-3 is far above 1/20 of it, 1e-5 is not
   EXPECT_THAT(run0_log(1e-3), ::testing::ContainsRegex("timestep 0.001 exceeds 0.05 of the shortest contact time"));
   EXPECT_THAT(run0_log(1e-5), ::testing::Not(::testing::HasSubstr("exceeds")));
+  // dt_fraction sets the threshold; a repeated pair_style command without it returns to the default
+  EXPECT_THAT(run0_log(1e-5, "pair_style wet/hertz/mindlin dt_fraction 1e-4\n"),
+              ::testing::ContainsRegex("exceeds 0.0001 of the shortest contact time"));
+  EXPECT_THAT(run0_log(1e-5, "pair_style wet/hertz/mindlin dt_fraction 1e-4\npair_style wet/hertz/mindlin\n"),
+              ::testing::Not(::testing::HasSubstr("exceeds")));
 }
