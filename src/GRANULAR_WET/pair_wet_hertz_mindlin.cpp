@@ -28,6 +28,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace GranularWet;
@@ -535,142 +536,153 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
     nb = 0;
   };
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
-    const double vxi = v[3 * i], vyi = v[3 * i + 1], vzi = v[3 * i + 2];
-    const double radi = radius[i];
-    const double mi = rmass[i];
-    const double wxi = radi * omega[3 * i], wyi = radi * omega[3 * i + 1], wzi = radi * omega[3 * i + 2];
-    const bool ifrozen = fbit && (mask[i] & fbit);
-    const Param *prow = param[type[i]];
-    int *touch = firsttouch[i];
-    double *allhist = firsthist[i];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    if (2 * jnum > (int) scan.size()) scan.resize(2 * jnum);
-    int *const in_contact = scan.data();
-    int *const apart = scan.data() + jnum;
+  // contacts with frozen grains (fix freeze) take m* from the moving grain: a scene without them
+  // runs the scan without that test (FROZEN false) and with mfix = 0 in every lane
+  if (!fbit)
+    for (int k = 0; k < BATCH; k++) b.mfix[k] = 0.0;
+  auto scan_atoms = [&](auto frozen) {
+    constexpr bool FROZEN = decltype(frozen)::value;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+      const double vxi = v[3 * i], vyi = v[3 * i + 1], vzi = v[3 * i + 2];
+      const double radi = radius[i];
+      const double mi = rmass[i];
+      const double wxi = radi * omega[3 * i], wyi = radi * omega[3 * i + 1], wzi = radi * omega[3 * i + 2];
+      const bool ifrozen = FROZEN && (mask[i] & fbit);
+      const Param *prow = param[type[i]];
+      int *touch = firsttouch[i];
+      double *allhist = firsthist[i];
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      if (2 * jnum > (int) scan.size()) scan.resize(2 * jnum);
+      int *const in_contact = scan.data();
+      int *const apart = scan.data() + jnum;
 
-    // sort the neighbours without branches (contact or not is random: a branch would mispredict):
-    // contacts, and pairs that were touching (or bridged) before but are apart now
-    int nc = 0, na = 0;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xi - x[3 * j];
-      const double dely = yi - x[3 * j + 1];
-      const double delz = zi - x[3 * j + 2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radi + radius[j];
-      const int c = rsq < radsum * radsum;
-      in_contact[nc] = jj;
-      apart[na] = jj;
-      na += (c ^ 1) & (touch[jj] != 0);
-      nc += c;
-    }
-
-    for (int m = 0; m < na; m++) {
-      const int jj = apart[m];
-      const int j = jlist[jj] & NEIGHMASK;
-      double *hist = &allhist[NHIST * jj];
-      // the tangential spring is gone once the grains separate
-      hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
-      if (WET) {
+      // sort the neighbours without branches (contact or not is random: a branch would mispredict):
+      // contacts, and pairs that were touching (or bridged) before but are apart now
+      int nc = 0, na = 0;
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
         const double delx = xi - x[3 * j];
         const double dely = yi - x[3 * j + 1];
         const double delz = zi - x[3 * j + 2];
         const double rsq = delx * delx + dely * dely + delz * delz;
-        const double radj = radius[j];
-        const double radsum = radi + radj;
-        const Param &p = prow[type[j]];
-        const double r = sqrt(rsq);
-        const double d = r - radsum;
-        const double rh = 2.0 * radi * radj / radsum;
-        double c, drupt;
-        bridge_geometry(p, rh, c, drupt);
-        if (d < drupt) {
-          const double f0 = p.fcap * rh;
-          const double fpair = -capillary_force(f0, c, d) / r;
-          f[3 * i] += delx * fpair;
-          f[3 * i + 1] += dely * fpair;
-          f[3 * i + 2] += delz * fpair;
-          if (NEWTON || j < nlocal) {
-            f[3 * j] -= delx * fpair;
-            f[3 * j + 1] -= dely * fpair;
-            f[3 * j + 2] -= delz * fpair;
-          }
-          if (EVFLAG)
-            ev_tally(i, j, nlocal, NEWTON, eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0, 0.0, fpair,
-                     delx, dely, delz);
-          continue;
-        }
+        const double radsum = radi + radius[j];
+        const int c = rsq < radsum * radsum;
+        in_contact[nc] = jj;
+        apart[na] = jj;
+        na += (c ^ 1) & (touch[jj] != 0);
+        nc += c;
       }
-      touch[jj] = 0;    // bridge ruptured (or dry pair separated)
-    }
 
-    // in contact (a bridge forms, or stays, at contact): into the batch
-    for (int m = 0; m < nc; m++) {
-      const int jj = in_contact[m];
-      const int j = jlist[jj] & NEIGHMASK;
-      touch[jj] = 1;
-      const int k = nb;
-      b_i[k] = i;
-      b_j[k] = j;
-      const double delx = xi - x[3 * j];
-      const double dely = yi - x[3 * j + 1];
-      const double delz = zi - x[3 * j + 2];
-      b.dx[k] = delx;
-      b.dy[k] = dely;
-      b.dz[k] = delz;
-      b.rsq[k] = delx * delx + dely * dely + delz * delz;
-      const double radj = radius[j];
-      b.radi[k] = radi;
-      b.radj[k] = radj;
-      b.vx[k] = vxi - v[3 * j];
-      b.vy[k] = vyi - v[3 * j + 1];
-      b.vz[k] = vzi - v[3 * j + 2];
-      if (DAMP) {
-        b.mi[k] = mi;
-        b.mj[k] = rmass[j];
-        double mfix = 0.0;
-        if (fbit) {
-          if (ifrozen) mfix = rmass[j];
-          if (mask[j] & fbit) mfix = mi;
-        }
-        b.mfix[k] = mfix;
-      }
-      if (FRICTION) {
+      for (int m = 0; m < na; m++) {
+        const int jj = apart[m];
+        const int j = jlist[jj] & NEIGHMASK;
         double *hist = &allhist[NHIST * jj];
-        b_hist[k] = hist;
-        b.wx[k] = wxi + radj * omega[3 * j];
-        b.wy[k] = wyi + radj * omega[3 * j + 1];
-        b.wz[k] = wzi + radj * omega[3 * j + 2];
-        b.ux[k] = hist[0];
-        b.uy[k] = hist[1];
-        b.uz[k] = hist[2];
-        b.ac[k] = hist[3];
-      }
-      if (!uniform) {
-        const Param &p = prow[type[j]];
-        b.kn[k] = p.kn;
-        if (DAMP) b.zeta[k] = p.zeta;
-        if (FRICTION) {
-          b.kt[k] = p.kt;
-          b.mu[k] = p.mu;
-          if (DAMP) b.xt[k] = p.xt;
-        }
+        // the tangential spring is gone once the grains separate
+        hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
         if (WET) {
-          b.fcap[k] = p.fcap;
-          if (EVFLAG) {
-            b.cvol[k] = p.cvol;
-            b.dvol[k] = p.dvol;
-            b.ratio[k] = p.ratio;
+          const double delx = xi - x[3 * j];
+          const double dely = yi - x[3 * j + 1];
+          const double delz = zi - x[3 * j + 2];
+          const double rsq = delx * delx + dely * dely + delz * delz;
+          const double radj = radius[j];
+          const double radsum = radi + radj;
+          const Param &p = prow[type[j]];
+          const double r = sqrt(rsq);
+          const double d = r - radsum;
+          const double rh = 2.0 * radi * radj / radsum;
+          double c, drupt;
+          bridge_geometry(p, rh, c, drupt);
+          if (d < drupt) {
+            const double f0 = p.fcap * rh;
+            const double fpair = -capillary_force(f0, c, d) / r;
+            f[3 * i] += delx * fpair;
+            f[3 * i + 1] += dely * fpair;
+            f[3 * i + 2] += delz * fpair;
+            if (NEWTON || j < nlocal) {
+              f[3 * j] -= delx * fpair;
+              f[3 * j + 1] -= dely * fpair;
+              f[3 * j + 2] -= delz * fpair;
+            }
+            if (EVFLAG)
+              ev_tally(i, j, nlocal, NEWTON, eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0, 0.0, fpair,
+                       delx, dely, delz);
+            continue;
           }
         }
+        touch[jj] = 0;    // bridge ruptured (or dry pair separated)
       }
-      if (++nb == BATCH) flush();
+
+      // in contact (a bridge forms, or stays, at contact): into the batch
+      for (int m = 0; m < nc; m++) {
+        const int jj = in_contact[m];
+        const int j = jlist[jj] & NEIGHMASK;
+        touch[jj] = 1;
+        const int k = nb;
+        b_i[k] = i;
+        b_j[k] = j;
+        const double delx = xi - x[3 * j];
+        const double dely = yi - x[3 * j + 1];
+        const double delz = zi - x[3 * j + 2];
+        b.dx[k] = delx;
+        b.dy[k] = dely;
+        b.dz[k] = delz;
+        b.rsq[k] = delx * delx + dely * dely + delz * delz;
+        const double radj = radius[j];
+        b.radi[k] = radi;
+        b.radj[k] = radj;
+        b.vx[k] = vxi - v[3 * j];
+        b.vy[k] = vyi - v[3 * j + 1];
+        b.vz[k] = vzi - v[3 * j + 2];
+        if (DAMP) {
+          b.mi[k] = mi;
+          b.mj[k] = rmass[j];
+          if (FROZEN) {
+            double mfix = 0.0;
+            if (ifrozen) mfix = rmass[j];
+            if (mask[j] & fbit) mfix = mi;
+            b.mfix[k] = mfix;
+          }
+        }
+        if (FRICTION) {
+          double *hist = &allhist[NHIST * jj];
+          b_hist[k] = hist;
+          b.wx[k] = wxi + radj * omega[3 * j];
+          b.wy[k] = wyi + radj * omega[3 * j + 1];
+          b.wz[k] = wzi + radj * omega[3 * j + 2];
+          b.ux[k] = hist[0];
+          b.uy[k] = hist[1];
+          b.uz[k] = hist[2];
+          b.ac[k] = hist[3];
+        }
+        if (!uniform) {
+          const Param &p = prow[type[j]];
+          b.kn[k] = p.kn;
+          if (DAMP) b.zeta[k] = p.zeta;
+          if (FRICTION) {
+            b.kt[k] = p.kt;
+            b.mu[k] = p.mu;
+            if (DAMP) b.xt[k] = p.xt;
+          }
+          if (WET) {
+            b.fcap[k] = p.fcap;
+            if (EVFLAG) {
+              b.cvol[k] = p.cvol;
+              b.dvol[k] = p.dvol;
+              b.ratio[k] = p.ratio;
+            }
+          }
+        }
+        if (++nb == BATCH) flush();
+      }
     }
-  }
+  };
+  if (DAMP && fbit)
+    scan_atoms(std::true_type{});
+  else
+    scan_atoms(std::false_type{});
   if (nb) flush();
 }
 
