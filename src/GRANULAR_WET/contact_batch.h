@@ -176,15 +176,10 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     uy *= srescale;
     uz *= srescale;
     if (UPDATE) {
-      // rotate_into_plane_x: u into the new tangent plane at its old length (skipped when the
+      // rotate_into_plane: u into the new tangent plane at its old length (skipped when the
       // normal part is negligible, as LAMMPS does)
       const double un = ux * nx + uy * ny + uz * nz;
-      const double sseries = 1.0 + x * (0.5 + x * (0.375 + x * 0.3125));
-      double srot = sseries;
-      if (EXACT) {
-        const double sexact = x < 1.0 ? 1.0 / std::sqrt(x < 1.0 ? 1.0 - x : 1.0) : 0.0;
-        srot = x < 1e-4 ? sseries : sexact;
-      }
+      const double srot = EXACT ? rotation_factor(x) : rotation_series(x);
       const bool turn = std::fabs(un) * kt_eff > 1e-10 * fcrit;
       // two selects per contact instead of one per component: u - 0 n and 1 u leave u as it is
       const double tun = turn ? un : 0.0, ts = turn ? srot : 1.0;

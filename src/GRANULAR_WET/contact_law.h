@@ -95,32 +95,26 @@ inline void mindlin_rescale_displacement(double *u, double a_c, double a_prev)
   }
 }
 
-// Rotation of u into the tangent plane, keeping its length, given un = u.n and x = un^2/|u|^2
-// (the caller may get x from a division it shares with other quantities).
-inline void rotate_into_plane_x(double *u, const double *nx, double un, double x, double kt_eff, double fcrit)
+// Factor 1/sqrt(1-x) that restores the length of u after its normal part is removed, x = (u.n)^2/|u|^2.
+// The normal turns little in one step (x ~ 1e-8): there the series is exact to round-off and saves the
+// square root (the batch kernel takes the series alone when no contact of a batch needs more)
+inline double rotation_series(double x) { return 1.0 + x * (0.5 + x * (0.375 + x * 0.3125)); }
+
+inline double rotation_factor(double x)
 {
-  // skip negligible normal components, as LAMMPS does (keeps the dry limit close to it)
-  if (std::fabs(un) * kt_eff <= 1e-10 * fcrit) return;
-  u[0] -= un * nx[0];
-  u[1] -= un * nx[1];
-  u[2] -= un * nx[2];
-  // rescale to the old length: s = sqrt(1/(1-x)). The normal turns little in one step (x ~ 1e-8),
-  // where the series is exact to round-off and saves the square roots
-  double s;
-  if (x < 1e-4)
-    s = 1.0 + x * (0.5 + x * (0.375 + x * 0.3125));
-  else
-    s = x < 1.0 ? 1.0 / std::sqrt(1.0 - x) : 0.0;
-  u[0] *= s;
-  u[1] *= s;
-  u[2] *= s;
+  const double exact = x < 1.0 ? 1.0 / std::sqrt(x < 1.0 ? 1.0 - x : 1.0) : 0.0;
+  return x < 1e-4 ? rotation_series(x) : exact;
 }
 
+// Rotation of u into the tangent plane of the unit normal nx, keeping its length
 inline void rotate_into_plane(double *u, const double *nx, double kt_eff, double fcrit)
 {
   const double un = u[0] * nx[0] + u[1] * nx[1] + u[2] * nx[2];
+  // skip negligible normal components, as LAMMPS does (keeps the dry limit close to it)
+  if (std::fabs(un) * kt_eff <= 1e-10 * fcrit) return;
   const double mag2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-  rotate_into_plane_x(u, nx, un, mag2 > 0.0 ? un * un / mag2 : 1.0, kt_eff, fcrit);
+  const double s = rotation_factor(mag2 > 0.0 ? un * un / mag2 : 1.0);
+  for (int k = 0; k < 3; k++) u[k] = (u[k] - un * nx[k]) * s;
 }
 
 // force from the (already updated) displacement plus optional tangential damping,

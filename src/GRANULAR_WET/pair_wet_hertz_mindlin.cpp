@@ -615,7 +615,8 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
         touch[jj] = 0;    // bridge ruptured (or dry pair separated)
       }
 
-      // in contact (a bridge forms, or stays, at contact): into the batch
+      // in contact (a bridge forms, or stays, at contact): into the batch. rij is computed again
+      // here rather than stored for every neighbour by the sort above (most are not contacts)
       for (int m = 0; m < nc; m++) {
         const int jj = in_contact[m];
         const int j = jlist[jj] & NEIGHMASK;

@@ -9,20 +9,12 @@ import pytest
 
 from granular_wet import flowcurve, paperdata, plots
 
+from synthetic import ar1
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "data")
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
-
-
-def ar1(phi, n, seed):
-    rng = np.random.default_rng(seed)
-    e = rng.normal(size=n)
-    x = np.empty(n)
-    x[0] = e[0] / np.sqrt(1 - phi ** 2)
-    for t in range(1, n):
-        x[t] = phi * x[t - 1] + e[t]
-    return x
 
 
 def test_atomic_write_keeps_old_content_on_failure(tmp_path):
