@@ -332,8 +332,8 @@ inline bool cpu_has(Simd isa)
   return isa == Simd::PORTABLE;
 }
 
-// the default: AVX2 where the CPU has it. AVX-512 is only taken when asked for: on the benchmark
-// (doc/performance.rst) it was not faster than AVX2, and some CPUs lower their clock for it
+// the default: AVX2 where the CPU has it. AVX-512 is only taken when asked for (some CPUs lower
+// their clock for it; doc/performance.rst has its measured speed here)
 inline Simd default_simd() { return cpu_has(Simd::AVX2) ? Simd::AVX2 : Simd::PORTABLE; }
 
 }    // namespace GranularWet
