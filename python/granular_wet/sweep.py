@@ -1,26 +1,40 @@
 # GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
-"""Resumable sweep over (I, P*) points: one LAMMPS run per point, reduced to mu*, Phi with error bars.
+"""Resumable sweep over (I, P*) points: one LAMMPS job per point, reduced to mu*, Phi with error bars.
 
     python3 -m granular_wet.sweep --grid grid.json --input template.in --np 2 --out DIR \
-        [--lmp lmp] [--mpirun mpirun]
+        [--lmp lmp] [--mpirun mpirun] [--jobs K] [--budget 2:30:00] [--plugin file.so] [--nice 19]
 
 Each point runs in DIR/<tag>/ as  mpirun -np N lmp -in template.in -log log.lammps
 -var I <I> -var Pstar <P*> -var tag <tag> [-var name value for the grid's "vars"]  (--np 0: no mpirun).
 A point counts as done only when DIR/<tag>/result.json exists; it is written atomically after the
-run ended with status 0 and its log was reduced. A killed sweep, rerun with the same arguments,
-skips the done points and runs the others: every point is computed once. Failed points are
-recorded (DIR/<tag>/failed.json, DIR/failures.json), never given a result, retried on the next
-invocation; the exit status is then nonzero. At the end DIR/flowcurve.csv and DIR/flowcurve.png.
-See doc/python.rst for the grid file.
+job ended with status 0 and its output was reduced. Failed points are recorded (DIR/<tag>/failed.json,
+DIR/failures.json), never given a result, retried on the next invocation; the exit status is then
+nonzero. --jobs runs that many points at once. At the end DIR/flowcurve.csv and DIR/flowcurve.png.
+
+Two kinds of grid (doc/python.rst):
+- "mode": "log" (default): a point is one uninterrupted LAMMPS run, reduced from its log; a killed
+  point starts again from nothing on the next invocation.
+- "mode": "checkpoint": the input script checkpoints itself (restart file and statistics state) and
+  continues from its last checkpoint when started again in the same folder (examples/flow_curves/
+  in.flow_point). The runner passes -var walltime <s>, the time left of --budget, so that LAMMPS stops
+  with a checkpoint before the budget ends; it keeps one log per invocation (log.<k>.lammps) and the
+  CPU time of each in segments.json. A job that exits with status 0 has finished the point when it
+  wrote the grid's "done_file" (default done.txt); the result is then read from the fix flow/stats
+  estimates file ("stats_file", default stats.txt), otherwise the point is paused and resumes on the
+  next invocation, on this machine or any other that has the folder.
 """
 import argparse
+import datetime
 import fcntl
+import hashlib
 import itertools
 import json
 import os
 import re
 import shlex
+import shutil
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -29,6 +43,7 @@ from . import flowcurve, logs
 
 RESULT = "result.json"
 FAILED = "failed.json"
+SEGMENTS = "segments.json"
 
 
 class Interrupted(Exception):
@@ -42,14 +57,36 @@ def _num_str(v):
     return repr(float(v)) if isinstance(v, float) else str(v)
 
 
+def _tag_num(v):
+    # %.12g: the same number always gives the same tag (2 and 2.0 -> "2"); words (dry) stay words
+    try:
+        return "%.12g" % float(v)
+    except (TypeError, ValueError):
+        return str(v)
+
+
 def make_tag(point):
     if "tag" in point:
         tag = str(point["tag"])
     else:
-        # %.12g: the same number always gives the same tag (2 and 2.0 -> "2"), so a resumed sweep
-        # recognises its points whatever the spelling in the grid file
-        tag = "I%.12g_P%.12g" % (float(point["I"]), float(point["Pstar"]))
+        tag = "I%s_P%s" % (_tag_num(point["I"]), _tag_num(point["Pstar"]))
     return re.sub(r"[^A-Za-z0-9._+-]", "_", tag)
+
+
+def parse_duration(text):
+    """Seconds from '5400', '90m', '1.5h' or 'H:MM:SS'."""
+    t = str(text).strip()
+    try:
+        if ":" in t:
+            s = 0.0
+            for part in t.split(":"):
+                s = 60.0 * s + float(part)
+            return s
+        if t[-1:] in "smh" and t[:-1]:
+            return float(t[:-1]) * {"s": 1, "m": 60, "h": 3600}[t[-1]]
+        return float(t)
+    except ValueError:
+        raise ValueError("budget %r: give seconds, 90m, 1.5h or H:MM:SS" % text) from None
 
 
 def load_grid(path):
@@ -73,31 +110,42 @@ def load_grid(path):
     columns = g.get("columns", {"mu": "v_mu", "phi": "v_phi"})
     if not isinstance(columns, dict) or not columns:
         raise ValueError("%s: 'columns' must map names to thermo columns" % path)
+    mode = g.get("mode", "log")
+    if mode not in ("log", "checkpoint"):
+        raise ValueError("%s: mode must be 'log' or 'checkpoint', not %r" % (path, mode))
     opts = {
         "columns": columns,
         "vars": g.get("vars", {}),
         "run": g.get("run", "last"),
         "discard": g.get("discard", "auto"),
+        "mode": mode,
+        "done_file": g.get("done_file", "done.txt"),
+        "stats_file": g.get("stats_file", "stats.txt"),
     }
     return points, opts
 
 
-def build_command(point, opts, input_path, lmp, mpirun, np_):
+def build_command(point, opts, input_path, lmp, mpirun, np_, log="log.lammps", extra=None):
     cmd = []
     if np_ > 0:
         cmd += shlex.split(mpirun) + ["-np", str(np_)]
-    cmd += shlex.split(lmp) + ["-in", input_path, "-log", "log.lammps"]
+    cmd += shlex.split(lmp) + ["-in", input_path, "-log", log]
     lvars = {"I": point["I"], "Pstar": point["Pstar"], "tag": point["tag"]}
     lvars.update(opts["vars"])
     lvars.update({k: v for k, v in point.items() if k not in ("I", "Pstar", "tag")})
+    lvars.update(extra or {})
     for k, v in lvars.items():
         cmd += ["-var", k] + ([_num_str(x) for x in v] if isinstance(v, list) else [_num_str(v)])
     return cmd
 
 
 def _hms(s):
-    s = int(s)
+    s = int(max(s, 0))
     return "%d:%02d:%02d" % (s // 3600, s // 60 % 60, s % 60)
+
+
+def _now():
+    return datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 def _last_step(log_path):
@@ -117,9 +165,79 @@ def _last_step(log_path):
     return None
 
 
+def _proc_cpu(pid):
+    """CPU seconds (user + system) of a live process and its reaped children, from /proc."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        ticks = os.sysconf("SC_CLK_TCK")
+        return sum(float(fields[i]) for i in (11, 12, 13, 14)) / ticks
+    except (OSError, ValueError, IndexError):
+        return None
+
+
+def read_done_file(path):
+    """key value... lines of a point's done file (written by the input script at its end)."""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            t = line.split()
+            if not t:
+                continue
+            vals = []
+            for x in t[1:]:
+                try:
+                    vals.append(float(x))
+                except ValueError:
+                    vals.append(x)
+            out[t[0]] = vals[0] if len(vals) == 1 else vals
+    return out
+
+
+def reduce_checkpoint_point(d, point, opts):
+    """Result of a finished checkpointed point: fix flow/stats estimates, named as the grid's
+    columns ({name: value key}), the done file's entries, and the measured I and P*."""
+    st = logs.read_flow_stats(os.path.join(d, opts["stats_file"]))
+    done = read_done_file(os.path.join(d, opts["done_file"]))
+    names = {v: k for k, v in opts["columns"].items()}
+    red = {"strain": st.header.get("strain"), "n_samples": st.header.get("steady"),
+           "steady_from_step": st.header.get("steady_from_step"), "wall_lammps": st.header.get("wall")}
+    for key, e in st.estimates.items():
+        k = names.get(key, key)
+        red[k] = e["mean"]
+        red[k + "_err"] = e["error"]
+        red[k + "_tau"] = e["tau_int"]
+        red[k + "_plateau"] = e["plateau"]
+    for k, v in done.items():
+        if k not in ("tag",):
+            red[k] = v
+    if "met_tolerance" in red:
+        red["met_tolerance"] = bool(red["met_tolerance"])
+    sig = red.get(names.get("v_sig", "sig"))
+    if isinstance(sig, float) and sig > 0:
+        # the control holds the target sigma22 = 1 in these units; I and P* from the measured mean
+        red["I"] = float(point["I"]) / sig ** 0.5
+        try:
+            red["Pstar"] = float(point["Pstar"]) * sig
+        except (TypeError, ValueError):
+            pass
+    return red
+
+
+class Job:
+    def __init__(self, point, proc, log_path, t0, segment):
+        self.point = point
+        self.proc = proc
+        self.log_path = log_path
+        self.t0 = t0
+        self.segment = segment
+        self.rc = None
+        self.cpu = None
+
+
 class Sweep:
     def __init__(self, points, opts, input_path, out, lmp="lmp", mpirun="mpirun", np_=1,
-                 progress_interval=30.0, stream=sys.stdout):
+                 progress_interval=30.0, stream=sys.stdout, jobs=1, budget=None, nice=0, plugin=None):
         self.points = points
         self.opts = opts
         self.input = os.path.abspath(input_path)
@@ -129,10 +247,19 @@ class Sweep:
         self.np = np_
         self.progress_interval = progress_interval
         self.stream = stream
-        self.proc = None
+        self.jobs_max = max(1, int(jobs))
+        self.nice = nice
+        self.plugin = plugin
+        self.running = []
         self.t_start = time.time()
+        self.deadline = None if budget is None else self.t_start + budget
         self.done = 0
+        self.paused = set()
         self.failed = {}
+
+    @property
+    def checkpoint(self):
+        return self.opts["mode"] == "checkpoint"
 
     def say(self, msg):
         self.stream.write("[sweep %s] %s\n" % (_hms(time.time() - self.t_start), msg))
@@ -150,7 +277,13 @@ class Sweep:
         return r.get("tag") == p["tag"]
 
     def status(self):
-        return "%d/%d done, %d failed" % (self.done, len(self.points), len(self.failed))
+        s = "%d/%d done, %d failed" % (self.done, len(self.points), len(self.failed))
+        if self.paused:
+            s += ", %d paused" % len(self.paused)
+        return s
+
+    def time_left(self):
+        return None if self.deadline is None else self.deadline - time.time()
 
     def env(self):
         env = dict(os.environ)
@@ -160,53 +293,146 @@ class Sweep:
             env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
         return env
 
-    def run_point(self, p):
+    # ---------------------------------------------------------------- segments (checkpoint mode)
+    def segments(self, p):
+        try:
+            with open(os.path.join(self.point_dir(p), SEGMENTS)) as f:
+                return json.load(f)
+        except (OSError, ValueError):
+            return []
+
+    def save_segments(self, p, segs):
+        flowcurve.atomic_write_json(os.path.join(self.point_dir(p), SEGMENTS), segs)
+
+    def _close_stale_segments(self, p):
+        # a runner killed with its jobs leaves its segment "running": it ended at the last update
+        segs = self.segments(p)
+        changed = False
+        for s in segs:
+            if s.get("outcome") == "running":
+                s["outcome"] = "killed"
+                changed = True
+        if changed:
+            self.save_segments(p, segs)
+        return segs
+
+    # ---------------------------------------------------------------- one job
+    def start(self, p):
         d = self.point_dir(p)
         os.makedirs(d, exist_ok=True)
-        log_path = os.path.join(d, "log.lammps")
-        for stale in (log_path, os.path.join(d, FAILED)):
-            if os.path.exists(stale):
-                os.unlink(stale)  # left by a killed or failed attempt: never reduce it
-        cmd = build_command(p, self.opts, self.input, self.lmp, self.mpirun, self.np)
+        stale = [os.path.join(d, FAILED)]
+        extra, segment = {}, None
+        if self.checkpoint:
+            segs = self._close_stale_segments(p)
+            k = len(segs) + 1
+            log_name = "log.%d.lammps" % k
+            if self.deadline is not None:
+                extra["walltime"] = max(60, int(self.deadline - time.time()))
+            if self.plugin:
+                extra["plugin"] = self.plugin["path"]
+        else:
+            log_name = "log.lammps"
+            stale.append(os.path.join(d, log_name))  # left by a killed or failed attempt: never reduce it
+        for f in stale:
+            if os.path.exists(f):
+                os.unlink(f)
+        cmd = build_command(p, self.opts, self.input, self.lmp, self.mpirun, self.np, log=log_name, extra=extra)
+        out = open(os.path.join(d, "stdout.txt"), "a" if self.checkpoint else "w")
+        out.write("# " + " ".join(shlex.quote(c) for c in cmd) + "\n")
+        out.flush()
+        preexec = (lambda: os.nice(self.nice)) if self.nice else None
+        proc = subprocess.Popen(cmd, cwd=d, stdout=out, stderr=subprocess.STDOUT, env=self.env(),
+                                preexec_fn=preexec)
+        out.close()
         t0 = time.time()
-        with open(os.path.join(d, "stdout.txt"), "w") as out:
-            out.write("# " + " ".join(shlex.quote(c) for c in cmd) + "\n")
-            out.flush()
-            self.proc = subprocess.Popen(cmd, cwd=d, stdout=out, stderr=subprocess.STDOUT, env=self.env())
-            last = time.time()
-            while True:
-                try:
-                    rc = self.proc.wait(timeout=0.2)
-                    break
-                except subprocess.TimeoutExpired:
-                    pass
-                if time.time() - last >= self.progress_interval:
-                    last = time.time()
-                    self.say("%s | running %s for %s, step %s" % (
-                        self.status(), p["tag"], _hms(last - t0), _last_step(log_path)))
-            self.proc = None
-        elapsed = time.time() - t0
-        record = {"tag": p["tag"], "I": p["I"], "Pstar": p["Pstar"], "command": cmd,
-                  "elapsed": elapsed, "returncode": rc}
-        if rc != 0:
-            return self.fail(p, record, "exit status %d (see %s)" % (rc, os.path.join(d, "stdout.txt")))
+        if self.checkpoint:
+            segment = {"segment": k, "started": _now(), "host": socket.gethostname(), "command": cmd,
+                       "log": log_name, "wall_s": 0.0, "cpu_s": 0.0, "outcome": "running"}
+            if self.plugin:
+                segment["plugin_sha256"] = self.plugin["sha256"]
+                segment["source"] = self.plugin.get("source")
+            self.save_segments(p, segs + [segment])
+        self.running.append(Job(p, proc, os.path.join(d, log_name), t0, segment))
+        self.say("%s | started %s (I = %s, P* = %s)%s" % (
+            self.status(), p["tag"], p["I"], p["Pstar"],
+            ", segment %d" % segment["segment"] if segment else ""))
+
+    def reap(self):
+        """Reap finished jobs (with their CPU time, from wait4); returns the finished ones."""
+        finished = []
+        for j in list(self.running):
+            try:
+                pid, status, ru = os.wait4(j.proc.pid, os.WNOHANG)
+            except ChildProcessError:
+                pid, status, ru = j.proc.pid, 0, None
+            if pid == 0:
+                continue
+            j.rc = os.waitstatus_to_exitcode(status)
+            j.proc.returncode = j.rc
+            j.cpu = (ru.ru_utime + ru.ru_stime) if ru is not None else None
+            self.running.remove(j)
+            finished.append(j)
+        return finished
+
+    def update_segment(self, j, outcome=None):
+        if j.segment is None:
+            return
+        segs = self.segments(j.point)
+        for s in segs:
+            if s.get("segment") == j.segment["segment"]:
+                s["wall_s"] = round(time.time() - j.t0, 3)
+                cpu = j.cpu if j.cpu is not None else _proc_cpu(j.proc.pid)
+                if cpu is not None:
+                    s["cpu_s"] = round(cpu, 3)
+                if outcome:
+                    s["outcome"] = outcome
+                    s["ended"] = _now()
+                    s["returncode"] = j.rc
+        self.save_segments(j.point, segs)
+
+    def finish(self, j):
+        p, d = j.point, self.point_dir(j.point)
+        elapsed = time.time() - j.t0
+        record = {"tag": p["tag"], "I": p["I"], "Pstar": p["Pstar"], "command": j.proc.args,
+                  "elapsed": elapsed, "returncode": j.rc}
+        if j.rc != 0:
+            self.update_segment(j, "failed")
+            return self.fail(p, record, "exit status %d (see %s)" % (j.rc, os.path.join(d, "stdout.txt")))
         try:
-            runs = logs.read_log(log_path)
-            if not runs:
-                raise ValueError("no thermo output in log.lammps")
-            if runs[-1].partial:
-                raise ValueError("last run of log.lammps has no 'Loop time' line (incomplete)")
-            table, _ = flowcurve.select_runs(runs, self.opts["run"])
-            red = flowcurve.reduce_columns(table, self.opts["columns"], self.opts["discard"])
+            if self.checkpoint:
+                if not os.path.exists(os.path.join(d, self.opts["done_file"])):
+                    self.update_segment(j, "paused")
+                    self.paused.add(p["tag"])
+                    self.say("%s | paused %s after %s (checkpoint written; resumes on the next invocation)" % (
+                        self.status(), p["tag"], _hms(elapsed)))
+                    return False
+                self.update_segment(j, "done")
+                red = reduce_checkpoint_point(d, p, self.opts)
+                segs = self.segments(p)
+                red["cpu_s"] = sum(s.get("cpu_s", 0.0) for s in segs)
+                red["wall_s"] = sum(s.get("wall_s", 0.0) for s in segs)
+                red["segments"] = len(segs)
+            else:
+                runs = logs.read_log(j.log_path)
+                if not runs:
+                    raise ValueError("no thermo output in log.lammps")
+                if runs[-1].partial:
+                    raise ValueError("last run of log.lammps has no 'Loop time' line (incomplete)")
+                table, _ = flowcurve.select_runs(runs, self.opts["run"])
+                red = flowcurve.reduce_columns(table, self.opts["columns"], self.opts["discard"])
+                if j.cpu is not None:
+                    red["cpu_s"] = j.cpu
         except (OSError, ValueError, KeyError, IndexError) as e:
             return self.fail(p, record, "reduction failed: %s" % e)
         record["result"] = red
-        record["finished"] = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
+        record["finished"] = _now()
         flowcurve.atomic_write_json(os.path.join(d, RESULT), record)
         self.done += 1
         self.failed.pop(p["tag"], None)
+        self.paused.discard(p["tag"])
         self.say("%s | finished %s in %s: %s" % (self.status(), p["tag"], _hms(elapsed), ", ".join(
-            "%s = %.5g +- %.2g" % (k, red[k], red[k + "_err"]) for k in self.opts["columns"])))
+            "%s = %.5g +- %.2g" % (k, red[k], red[k + "_err"]) for k in self.opts["columns"]
+            if isinstance(red.get(k), float) and isinstance(red.get(k + "_err"), float))))
         return True
 
     def fail(self, p, record, reason):
@@ -216,36 +442,85 @@ class Sweep:
         self.say("%s | FAILED %s: %s" % (self.status(), p["tag"], reason))
         return False
 
-    def terminate_child(self):
-        proc = self.proc
-        if proc is None or proc.poll() is not None:
-            return
-        proc.terminate()  # mpirun forwards SIGTERM to its ranks
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+    def progress(self, j):
+        """One line on a running job: its time, and in checkpoint mode the strain and error bars so far."""
+        msg = "%s | running %s for %s" % (self.status(), j.point["tag"], _hms(time.time() - j.t0))
+        st = None
+        if self.checkpoint:
+            try:
+                st = logs.read_flow_stats(os.path.join(self.point_dir(j.point), self.opts["stats_file"]))
+            except (OSError, ValueError, KeyError, IndexError):
+                st = None
+        if st is None:
+            msg += ", step %s" % _last_step(j.log_path)
+        else:
+            msg += ", strain %.3f, %d steady samples" % (st.header.get("strain", 0.0), st.header.get("steady", 0))
+            for name, key in self.opts["columns"].items():
+                e = st.estimates.get(key)
+                if e is not None and list(self.opts["columns"]).index(name) < 2:
+                    msg += ", %s %.4f +- %.4f%s" % (name, e["mean"], e["error"], "" if e["plateau"] else " (no plateau)")
+        left = self.time_left()
+        if left is not None:
+            msg += "; budget left %s" % _hms(left)
+        self.say(msg)
+        self.update_segment(j)
+
+    def terminate_children(self):
+        for j in self.running:
+            if j.proc.poll() is None:
+                j.proc.terminate()  # mpirun forwards SIGTERM to its ranks
+        t0 = time.time()
+        while self.running and time.time() - t0 < 10:
+            self.reap()
+            time.sleep(0.1)
+        for j in self.running:
+            j.proc.kill()
+            j.proc.wait()
+
+    # backwards-compatible name
+    terminate_child = terminate_children
+
+    def can_start(self):
+        left = self.time_left()
+        # a fresh checkpointed point needs time for its preparation, or that work is lost
+        return left is None or left > (300 if self.checkpoint else 0)
 
     def run(self):
         todo = [p for p in self.points if not self.is_done(p)]
         self.done = len(self.points) - len(todo)
-        self.say("%d points, %d already done, %d to run (out: %s)" % (
-            len(self.points), self.done, len(todo), self.out))
-        for p in todo:
-            self.say("%s | starting %s (I = %s, P* = %s)" % (self.status(), p["tag"], p["I"], p["Pstar"]))
-            self.run_point(p)
+        self.say("%d points, %d already done, %d to run (out: %s%s)" % (
+            len(self.points), self.done, len(todo), self.out,
+            ", budget %s" % _hms(self.time_left()) if self.deadline is not None else ""))
+        queue = list(todo)
+        last = time.time()
+        while queue or self.running:
+            while queue and len(self.running) < self.jobs_max and self.can_start():
+                self.start(queue.pop(0))
+            if queue and not self.running and not self.can_start():
+                self.say("%s | budget spent: %d points not started" % (self.status(), len(queue)))
+                break
+            for j in self.reap():
+                self.finish(j)
+                self.write_table()
+            time.sleep(0.2)
+            if time.time() - last >= self.progress_interval:
+                last = time.time()
+                for j in self.running:
+                    self.progress(j)
+        self.write_table(plot=True)
+        self.say("%s | table %s" % (self.status(), os.path.join(self.out, "flowcurve.csv")))
+        return 0 if not self.failed and self.done == len(self.points) else 1
+
+    def write_table(self, plot=False):
         rows = self.collect()
         flowcurve.write_table(os.path.join(self.out, "flowcurve.csv"), rows)
         flowcurve.atomic_write_json(os.path.join(self.out, "failures.json"), self.failed)
-        if rows:
+        if rows and plot:
             try:
                 from . import plots
                 plots.plot_flow_curves(rows, os.path.join(self.out, "flowcurve.png"))
-            except ImportError as e:  # no matplotlib: the table is what matters
+            except Exception as e:  # the table is what matters; a plot problem must not lose it
                 self.say("no plot: %s" % e)
-        self.say("%s | table %s" % (self.status(), os.path.join(self.out, "flowcurve.csv")))
-        return 0 if not self.failed and self.done == len(self.points) else 1
 
     def collect(self):
         rows = []
@@ -268,6 +543,28 @@ class Sweep:
         return rows
 
 
+def freeze_plugin(path):
+    """Copy the plugin to a content-addressed file, so that rebuilding the project while points run
+    changes neither the running jobs nor the physics of the ones started later."""
+    with open(path, "rb") as f:
+        data = f.read()
+    sha = hashlib.sha256(data).hexdigest()
+    cache = os.path.join(os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "granular_wet", "plugins")
+    os.makedirs(cache, exist_ok=True)
+    dest = os.path.join(cache, "granularwet-%s-plugin.so" % sha[:16])
+    if not os.path.exists(dest):
+        tmp = dest + ".%d.tmp" % os.getpid()
+        shutil.copyfile(path, tmp)
+        os.replace(tmp, dest)
+    source = None
+    try:
+        source = subprocess.run(["git", "-C", os.path.dirname(os.path.abspath(__file__)), "describe", "--always",
+                                 "--dirty"], capture_output=True, text=True, timeout=10).stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return {"path": dest, "sha256": sha, "source": source}
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python3 -m granular_wet.sweep", description=__doc__.split("\n")[0])
     ap.add_argument("--grid", required=True, help="grid JSON file")
@@ -276,13 +573,33 @@ def main(argv=None):
     ap.add_argument("--np", type=int, default=1, help="MPI ranks per point; 0 runs lmp without mpirun")
     ap.add_argument("--lmp", default="lmp", help="LAMMPS executable (may include arguments)")
     ap.add_argument("--mpirun", default="mpirun", help="MPI launcher (may include arguments)")
+    ap.add_argument("--jobs", type=int, default=1, help="points run at the same time")
+    ap.add_argument("--budget", help="wall time for this invocation (seconds, 90m, 1.5h or H:MM:SS); "
+                    "checkpointed points stop with a checkpoint before it ends")
+    ap.add_argument("--plugin", help="plugin file, copied and passed as -var plugin (checkpoint mode)")
+    ap.add_argument("--nice", type=int, default=0, help="niceness added to the LAMMPS jobs")
     ap.add_argument("--progress-interval", type=float, default=30.0, help="seconds between progress lines")
     ap.add_argument("--dry-run", action="store_true", help="print the commands of the points to run")
     a = ap.parse_args(argv)
 
-    points, opts = load_grid(a.grid)
+    try:
+        points, opts = load_grid(a.grid)
+        budget = parse_duration(a.budget) if a.budget else None
+    except (OSError, ValueError) as e:
+        sys.stderr.write("sweep: %s\n" % e)
+        return 2
+    if a.jobs < 1:
+        sys.stderr.write("sweep: --jobs must be at least 1, got %d\n" % a.jobs)
+        return 2
+    plugin = None
+    if a.plugin:
+        if not os.path.isfile(a.plugin):
+            sys.stderr.write("sweep: --plugin %s: no such file (build the plugin first: bash tools/setup.sh)\n" % a.plugin)
+            return 2
+        plugin = freeze_plugin(a.plugin)
     os.makedirs(a.out, exist_ok=True)
-    sw = Sweep(points, opts, a.input, a.out, a.lmp, a.mpirun, a.np, a.progress_interval)
+    sw = Sweep(points, opts, a.input, a.out, a.lmp, a.mpirun, a.np, a.progress_interval,
+               jobs=a.jobs, budget=budget, nice=a.nice, plugin=plugin)
     if a.dry_run:
         for p in points:
             if not sw.is_done(p):
@@ -292,7 +609,7 @@ def main(argv=None):
     try:
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
-        sys.stderr.write("another sweep is running in %s\n" % a.out)
+        sys.stderr.write("sweep: another sweep is running in %s\n" % a.out)
         return 2
 
     def on_signal(signum, frame):
@@ -303,7 +620,7 @@ def main(argv=None):
     try:
         return sw.run()
     except Interrupted as e:
-        sw.terminate_child()
+        sw.terminate_children()
         sw.say("%s | interrupted by signal %d; rerun the same command to resume" % (sw.status(), e.signum))
         return 128 + e.signum
 

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Continue the flow-curve campaign for a wall-time budget (default 2h):
+#   bash examples/flow_curves/run_campaign.sh [budget] [jobs]      e.g. 1:30:00 2
+# Points run one rank each (--np 0), two at a time by default, niced, from a frozen copy of the plugin;
+# each checkpoints itself into examples/flow_curves/results/campaign/<tag>/ and resumes there on the next
+# invocation, on this machine or another. Progress every minute: points done, strain and error bars of the
+# running points, budget left. Then: python3 -m granular_wet.campaign report (tables and figures).
+set -euo pipefail
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+ROOT=$(cd "$HERE/../.." && pwd)
+[ -f "$ROOT/build/env.sh" ] || bash "$ROOT/tools/setup.sh"
+. "$ROOT/build/env.sh"
+exec /usr/bin/python3 -m granular_wet.sweep --grid "${GRID:-$HERE/campaign.json}" --input "$HERE/in.flow_point" \
+  --out "${OUT:-$HERE/results/campaign}" --np 0 --jobs "${2:-2}" --nice "${NICE:-19}" \
+  --plugin "$ROOT/build/granularwetplugin.so" --budget "${1:-2h}" --progress-interval "${PROGRESS:-60}"
