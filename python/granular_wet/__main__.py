@@ -10,60 +10,152 @@
   sweep       resumable (I, P*) sweep (same as python3 -m granular_wet.sweep)
 """
 import argparse
+import contextlib
 import json
+import os
 import sys
 
 import numpy as np
+
+from .logs import InputError
+
+#: Exit status of a command that failed on its input (argparse uses 2 for usage errors too).
+EXIT_INPUT = 2
+#: Exit status of an unexpected failure (a bug).
+EXIT_BUG = 3
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error (usage on --help only)."""
+
+    def error(self, message):
+        sys.stderr.write("%s: error: %s (see %s --help)\n" % (self.prog, message, self.prog))
+        sys.exit(EXIT_INPUT)
 
 
 def _pairs(items):
     out = {}
     for it in items:
         name, sep, col = it.partition("=")
+        if not name or (sep and not col):
+            raise argparse.ArgumentTypeError("bad column %r: give name=column or column" % it)
         out[name] = col if sep else name
     return out
+
+
+def _pairs1(item):
+    return _pairs([item])
 
 
 def _discard(s):
     if s == "auto":
         return s
-    return float(s) if "." in s else int(s)
+    try:
+        return float(s) if "." in s or "e" in s.lower() else int(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError("%r: give auto, a fraction (0.2) or a sample index (100)" % s) from None
+
+
+def _positive(s):
+    try:
+        v = float(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError("%r is not a number" % s) from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError("%s: must be > 0" % s)
+    return v
+
+
+def _number(s):
+    try:
+        return float(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError("%r is not a number" % s) from None
+
+
+def _at_least(k):
+    def conv(s):
+        try:
+            v = int(s)
+        except ValueError:
+            raise argparse.ArgumentTypeError("%r is not an integer" % s) from None
+        if v < k:
+            raise argparse.ArgumentTypeError("%d: must be at least %d" % (v, k))
+        return v
+    return conv
+
+
+@contextlib.contextmanager
+def _about(path):
+    """Prefix the InputErrors raised inside with the file they are about."""
+    try:
+        yield
+    except InputError as e:
+        msg = str(e)
+        if msg.startswith(str(path)):
+            raise
+        raise InputError("%s: %s" % (path, msg)) from None
 
 
 def _table(args):
     from . import flowcurve, logs
-    return flowcurve.select_runs(logs.read_log(args.log), args.run)
+    with _about(args.log):
+        return flowcurve.select_runs(logs.read_log(args.log), args.run)
+
+
+def _needs_longer(n, need):
+    return "run at least %.3g times longer for a plateau (>= %d steady samples, has %d)" % (need / n, need, n)
 
 
 def cmd_reduce(a):
     from . import flowcurve
     table, partial = _table(a)
-    res = flowcurve.reduce_columns(table, _pairs(a.columns), _discard(a.discard))
+    cols = a.columns
+    with _about(a.log):
+        res = flowcurve.reduce_columns(table, cols, a.discard)
     res["partial"] = partial
+    if res["n_nonfinite"]:
+        sys.stderr.write("note: %d thermo rows with nan/inf in %s left out\n"
+                         % (res["n_nonfinite"], ", ".join(cols.values())))
+    if partial:
+        sys.stderr.write("note: the last run of %s has no Loop time line (killed or crashed): "
+                         "its rows up to the last complete line are used\n" % a.log)
     if a.json:
         print(json.dumps(res, indent=2, default=float))
         return 0
-    print("samples used: %d (first %d discarded)%s" % (res["n_samples"], res["start"],
-                                                    ", LAST RUN PARTIAL" if partial else ""))
-    for k in _pairs(a.columns):
-        print("%-10s %.8g +- %.3g  tau_int %.3g  n_eff %.1f  %s" % (
-            k, res[k], res[k + "_err"], res[k + "_tau"], res[k + "_neff"],
-            "plateau" if res[k + "_plateau"] else "NO PLATEAU (too short or not stationary)"))
+    n = res["n_samples"]
+    print("samples used: %d (first %d discarded)%s" % (n, res["start"], ", LAST RUN PARTIAL" if partial else ""))
+    for k in cols:
+        tau = res[k + "_tau"]
+        tau_txt = "tau_int %.3g%s" % (tau, " (series too short to estimate it)" if res[k + "_tau_short"] else "")
+        neff = res[k + "_neff"]
+        neff_txt = ("n_eff <= %d" % n) if res[k + "_tau_short"] else "n_eff %.1f" % neff
+        if res[k + "_plateau"]:
+            verdict = "plateau"
+        else:
+            verdict = "NO PLATEAU (error is a lower bound): " + _needs_longer(n, res[k + "_samples_needed"])
+        print("%-10s %.8g +- %.3g  %s  %s  %s" % (k, res[k], res[k + "_err"], tau_txt, neff_txt, verdict))
     return 0
 
 
 def cmd_flowplot(a):
     from . import flowcurve, plots
-    print(plots.plot_flow_curves(flowcurve.read_table(a.table), a.out, paper=not a.no_paper))
+    with _about(a.table):
+        rows = flowcurve.read_table(a.table)
+        print(plots.plot_flow_curves(rows, a.out, paper=not a.no_paper))
     return 0
 
 
 def cmd_timeseries(a):
-    from . import plots
+    from . import logs, plots
     table, _ = _table(a)
-    cols = _pairs(a.columns)
-    strain = np.asarray(table[a.strain])
-    print(plots.plot_time_series(strain, {k: table[c] for k, c in cols.items()}, a.out))
+    cols = a.columns
+    with _about(a.log):
+        logs.require_columns(table, [a.strain] + list(cols.values()), "thermo columns")
+        strain = np.asarray(table[a.strain])
+        if strain.size < 2:
+            raise InputError("%d thermo rows in the selected run, a time series needs at least 2" % strain.size)
+        print(plots.plot_time_series(strain, {k: table[c] for k, c in cols.items()}, a.out))
     return 0
 
 
@@ -75,9 +167,14 @@ def cmd_profile(a):
 
 
 def cmd_errorcost(a):
-    from . import flowcurve, plots
+    from . import flowcurve, logs, plots
     table, _ = _table(a)
-    c, e, p = flowcurve.error_vs_cost(table[a.column], table[a.cost], n_points=a.points)
+    with _about(a.log):
+        logs.require_columns(table, [a.column, a.cost], "thermo columns")
+        try:
+            c, e, p = flowcurve.error_vs_cost(table[a.column], table[a.cost], n_points=a.points)
+        except InputError as err:
+            raise InputError("%s: %s" % (a.column, err)) from None
     print(plots.plot_error_vs_cost(c, e, a.out, plateau=p, xlabel=a.cost))
     return 0
 
@@ -91,12 +188,32 @@ def cmd_rheometer(a):
     return 0
 
 
+def _run(a, prog):
+    """Run a command; a failure ends in one line on stderr and a nonzero status."""
+    try:
+        return a.func(a)
+    except InputError as e:
+        sys.stderr.write("%s %s: error: %s\n" % (prog, a.cmd, e))
+        return EXIT_INPUT
+    except OSError as e:
+        where = e.filename if e.filename is not None else ""
+        sys.stderr.write("%s %s: error: %s%s%s: check the path\n"
+                         % (prog, a.cmd, where, ": " if where else "", e.strerror or e))
+        return EXIT_INPUT
+    except Exception as e:  # a bug: one line, the traceback on request
+        if os.environ.get("GRANULAR_WET_TRACEBACK"):
+            raise
+        sys.stderr.write("%s %s: internal error: %s: %s (a bug: please report it with the command; "
+                         "GRANULAR_WET_TRACEBACK=1 shows the traceback)\n" % (prog, a.cmd, type(e).__name__, e))
+        return EXIT_BUG
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv and argv[0] == "sweep":
         from . import sweep
         return sweep.main(argv[1:])
-    ap = argparse.ArgumentParser(prog="python3 -m granular_wet", description=__doc__,
+    ap = _Parser(prog="python3 -m granular_wet", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
 
@@ -106,8 +223,9 @@ def main(argv=None):
 
     p = sub.add_parser("reduce", help="time averages of thermo columns")
     logargs(p)
-    p.add_argument("--columns", nargs="+", required=True, help="name=column, e.g. mu=v_mu phi=v_phi")
-    p.add_argument("--discard", default="auto", help="auto, a fraction (0.2) or a sample index")
+    p.add_argument("--columns", nargs="+", required=True, type=_pairs1,
+                   help="name=column, e.g. mu=v_mu phi=v_phi")
+    p.add_argument("--discard", default="auto", type=_discard, help="auto, a fraction (0.2) or a sample index")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_reduce)
     p = sub.add_parser("flowplot", help="flow curves from a CSV table")
@@ -118,31 +236,36 @@ def main(argv=None):
     p = sub.add_parser("timeseries", help="stresses and Phi against strain")
     logargs(p)
     p.add_argument("--strain", required=True, help="thermo column of the strain")
-    p.add_argument("--columns", nargs="+", required=True, help="label=column; labels phi* go below")
+    p.add_argument("--columns", nargs="+", required=True, type=_pairs1,
+                   help="label=column; labels phi* go below")
     p.add_argument("--out", default="timeseries.png")
     p.set_defaults(func=cmd_timeseries)
     p = sub.add_parser("profile", help="velocity profile from fix ave/chunk")
     p.add_argument("file")
     p.add_argument("--value", default="vx")
     p.add_argument("--coord", default="Coord1")
-    p.add_argument("--skip", type=float, default=0.0, help="fraction of blocks to skip (transient)")
+    p.add_argument("--skip", type=_number, default=0.0, help="fraction of blocks to skip (transient)")
     p.add_argument("--out", default="profile.png")
     p.set_defaults(func=cmd_profile)
     p = sub.add_parser("errorcost", help="error bar against CPU time")
     logargs(p)
     p.add_argument("--column", required=True)
     p.add_argument("--cost", default="CPU", help="thermo column of the cumulative cost (CPU, Elapsed...)")
-    p.add_argument("--points", type=int, default=12)
+    p.add_argument("--points", type=_at_least(2), default=12)
     p.add_argument("--out", default="errorcost.png")
     p.set_defaults(func=cmd_errorcost)
     p = sub.add_parser("rheometer", help="annular cell reading to reduced numbers (SI units)")
     p.add_argument("--cell", default="A1", choices=["A1", "A2"])
-    for k in ("T", "Fn", "omega", "H", "a", "rho", "Gamma"):
-        p.add_argument("--" + k, type=float, required=True)
+    p.add_argument("--T", type=_number, required=True, help="torque, N m")
+    p.add_argument("--omega", type=_number, required=True, help="rotation rate, rad/s")
+    for k in ("Fn", "H", "a", "rho", "Gamma"):
+        p.add_argument("--" + k, type=_positive, required=True)
     p.add_argument("--rate", default="paper", choices=["paper", "torque", "area"])
     p.set_defaults(func=cmd_rheometer)
     a = ap.parse_args(argv)
-    return a.func(a)
+    if hasattr(a, "columns"):
+        a.columns = {k: v for d in a.columns for k, v in d.items()}
+    return _run(a, ap.prog)
 
 
 if __name__ == "__main__":

@@ -10,6 +10,27 @@ import re
 
 import numpy as np
 
+class InputError(ValueError):
+    """Input the package cannot use (file content, a column, an option); the message says what is
+    wrong and what to do. The command line prints it as one line and exits with status 2."""
+
+
+class ColumnError(InputError, KeyError):
+    """A column that the input does not have (also a KeyError, for dict-like lookups)."""
+
+    def __str__(self):
+        return ValueError.__str__(self)
+
+
+def require_columns(have, wanted, what="columns", where="the log"):
+    """Raise ColumnError naming the wanted names missing from have, and the names there are."""
+    missing = [c for c in wanted if c not in have]
+    if missing:
+        names = list(have)
+        shown = ", ".join(names[:30]) + (", ..." if len(names) > 30 else "")
+        raise ColumnError("%s not in %s: %s (it has: %s)" % (what, where, ", ".join(missing), shown or "none"))
+
+
 _LOOP_RE = re.compile(r"^Loop time of\s+(\S+)\s+on\s+(\d+)\s+procs\s+for\s+(\d+)\s+steps\s+with\s+(\d+)\s+atoms")
 
 
@@ -129,7 +150,7 @@ def concat_runs(runs, columns=None):
     """Join several runs into one table (a value per column); the duplicated first row of each
     following run (LAMMPS prints the step the previous run ended on) is dropped."""
     if not runs:
-        raise ValueError("no runs to concatenate")
+        raise InputError("no runs to concatenate")
     if columns is None:
         columns = [c for c in runs[0].columns if all(c in r for r in runs)]
     out = {c: [] for c in columns}
@@ -203,14 +224,14 @@ def read_ave_file(path):
         while i < len(body):
             head = _floats(body[i])
             if head is None or len(head) != len(bcols):
-                raise ValueError("%s: bad block header %r" % (path, " ".join(body[i])))
+                raise InputError("%s: bad block header %r" % (path, " ".join(body[i])))
             n = int(head[1])
             chunk = body[i + 1:i + 1 + n]
             if len(chunk) < n:
                 break  # file cut inside the last block: drop it
             vals = [_floats(t) for t in chunk]
             if any(v is None or len(v) != len(rcols) for v in vals):
-                raise ValueError("%s: bad row in block starting at %r" % (path, " ".join(body[i])))
+                raise InputError("%s: bad row in block starting at %r" % (path, " ".join(body[i])))
             bvals.append(head)
             rows.append(np.array(vals, dtype=float))
             i += 1 + n
@@ -222,8 +243,10 @@ def read_ave_file(path):
             cols = [r[:, j] for r in rows]
             data[c] = np.array(cols) if same and cols else cols
         return AveFile(title, rcols, data, bcols, blocks)
+    if not comments and not body:
+        raise InputError("%s: empty file" % path)
     if not comments:
-        raise ValueError("%s: no '#' header line" % path)
+        raise InputError("%s: no '#' header line: not a fix ave/time or ave/chunk file" % path)
     cols = comments[-1]
     vals = [v for v in (_floats(t) for t in body) if v is not None and len(v) == len(cols)]
     arr = np.array(vals, dtype=float).reshape(len(vals), len(cols))
@@ -237,8 +260,16 @@ def read_ave_chunk_profile(path, value, coord="Coord1", skip_fraction=0.0):
     block are ignored in that block (LAMMPS writes 0 there).
     """
     f = read_ave_file(path)
-    if not f.is_blocks or not isinstance(f.data[value], np.ndarray):
-        raise ValueError("%s: not a chunk file with a constant number of chunks" % path)
+    if not f.is_blocks:
+        raise InputError("%s: not a fix ave/chunk file (no Number-of-chunks header line)" % path)
+    require_columns(f.columns, [value, coord], "columns", path)
+    if len(f.blocks[f.block_columns[0]]) == 0:
+        raise InputError("%s: no complete block of chunks: run longer (or check the fix ave/chunk output)" % path)
+    if not isinstance(f.data[value], np.ndarray):
+        raise InputError("%s: the number of chunks changes between blocks; a profile needs a constant number"
+                         % path)
+    if not 0.0 <= skip_fraction < 1.0:
+        raise InputError("skip fraction %g: give a fraction in [0, 1)" % skip_fraction)
     start = int(math.floor(skip_fraction * f.data[value].shape[0]))
     v = f.data[value][start:]
     x = f.data[coord][start:].mean(axis=0)
@@ -271,8 +302,8 @@ class FlowStatsFile:
 
 
 def _header_pairs(tokens, path):
-    if len(tokens) % 2:
-        raise ValueError("%s: bad header line %r" % (path, " ".join(tokens)))
+    if len(tokens) % 2 or _floats(tokens[1::2]) is None:
+        raise InputError("%s: bad header line %r" % (path, " ".join(tokens)))
     return {tokens[i]: float(tokens[i + 1]) for i in range(0, len(tokens), 2)}
 
 
@@ -280,23 +311,26 @@ def read_flow_stats(path):
     """Read the estimates file of fix flow/stats (keyword *file*; written atomically by the fix)."""
     with open(path, "r") as f:
         lines = [l.split() for l in f.read().splitlines() if l.strip()]
-    if len(lines) < 3 or lines[0][:3] != ["#", "fix", "flow/stats"]:
-        raise ValueError("%s: not a fix flow/stats file" % path)
+    if len(lines) < 3 or lines[0][:3] != ["#", "fix", "flow/stats"] or len(lines[0]) < 4:
+        raise InputError("%s: not a fix flow/stats file (the estimates file, keyword file of the fix)" % path)
     fix_id = lines[0][3].rstrip(":")
     header = _header_pairs(lines[1][1:], path)
     cols = lines[2][1:]
     if cols[:2] != ["quantity", "n"]:
-        raise ValueError("%s: unexpected columns %r" % (path, " ".join(cols)))
+        raise InputError("%s: unexpected columns %r" % (path, " ".join(cols)))
     estimates, levels, current = {}, {}, None
     for t in lines[3:]:
         if t[0] != "#":
             vals = _floats(t[1:])
             if vals is None or len(vals) != len(cols) - 1:
-                raise ValueError("%s: bad estimate line %r" % (path, " ".join(t)))
+                raise InputError("%s: bad estimate line %r" % (path, " ".join(t)))
             est = dict(zip(cols[1:], vals))
-            for k in ("n", "block_size"):
-                est[k] = int(est[k])
-            est["plateau"] = bool(est["plateau"])
+            for k in ("n", "block_size", "samples_needed"):
+                if k in est:
+                    est[k] = int(est[k])
+            for k in ("plateau", "tau_short"):
+                if k in est:
+                    est[k] = bool(est[k])
             estimates[t[0]] = est
         elif t[1:4] == ["block", "transform", "of"]:
             current = t[4].rstrip(":")
@@ -304,7 +338,7 @@ def read_flow_stats(path):
         elif current is not None:
             vals = _floats(t[1:])
             if vals is None or len(vals) != 5:
-                raise ValueError("%s: bad block transform line %r" % (path, " ".join(t)))
+                raise InputError("%s: bad block transform line %r" % (path, " ".join(t)))
             levels[current].append({"level": int(vals[0]), "block_size": int(vals[1]), "nblocks": int(vals[2]),
                                     "error": vals[3], "error_error": vals[4]})
     return FlowStatsFile(fix_id, header, estimates, levels)
@@ -317,13 +351,18 @@ def read_flow_series(path):
         text = f.read()
     lines = text.splitlines()
     if len(lines) < 2 or not lines[0].startswith("# fix flow/stats"):
-        raise ValueError("%s: not a fix flow/stats series file" % path)
+        raise InputError("%s: not a fix flow/stats series file (keyword series of the fix)" % path)
     cols = lines[1].split()[1:]
     if cols[:3] != ["step", "strain", "steady"]:
-        raise ValueError("%s: unexpected columns %r" % (path, lines[1]))
-    arr = np.loadtxt(path, comments="#", ndmin=2)
-    if arr.shape[1] != len(cols):
-        raise ValueError("%s: %d columns, header names %d" % (path, arr.shape[1], len(cols)))
+        raise InputError("%s: unexpected columns %r" % (path, lines[1]))
+    rows = [l.split() for l in lines[2:] if l.strip() and not l.lstrip().startswith("#")]
+    if any(len(r) != len(cols) for r in rows):
+        bad = next(r for r in rows if len(r) != len(cols))
+        raise InputError("%s: a row of %d fields, the header names %d" % (path, len(bad), len(cols)))
+    vals = [_floats(r) for r in rows]
+    if any(v is None for v in vals):
+        raise InputError("%s: a row that is not all numbers" % path)
+    arr = np.array(vals, dtype=float).reshape(len(vals), len(cols))
     out = {c: arr[:, j] for j, c in enumerate(cols)}
     out["steady"] = out["steady"] > 0.5
     return out

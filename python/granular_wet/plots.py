@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 
-from . import paperdata
+from . import flowcurve, logs, paperdata
 
 
 def _plt():
@@ -27,33 +27,48 @@ def _save(fig, path):
 
 
 def _groups(rows):
-    # Series by target P* when the table has one: a measured P* scatters around it.
+    # Series by target P* when the table has one: a measured P* scatters around it. Dry points
+    # (P* "dry", or 0 / empty in older tables) form the series "dry", last.
     by = {}
     for r in rows:
-        p = r.get("Pstar_target", r.get("Pstar"))
-        if r.get("I") is None or p is None:
+        p = r["Pstar_target"] if "Pstar_target" in r else r.get("Pstar")
+        if r.get("I") is None:
             continue
-        by.setdefault(float(p), []).append(r)
-    return {p: sorted(v, key=lambda r: float(r["I"])) for p, v in sorted(by.items())}
+        by.setdefault(flowcurve.pstar_value(p), []).append(r)
+    return {p: sorted(by[p], key=lambda r: float(r["I"])) for p in sorted(by, key=flowcurve.pstar_sort_key)}
 
 
 def _col(rows, name):
-    return np.array([np.nan if r.get(name) is None else float(r[name]) for r in rows])
+    out = []
+    for r in rows:
+        v = r.get(name)
+        try:
+            out.append(np.nan if v is None else float(v))
+        except ValueError:
+            raise logs.InputError("column %s holds %r, not a number" % (name, v)) from None
+    return np.array(out)
 
 
 def plot_flow_curves(rows, path, paper=True, title=None):
     """mu*(I) and Phi(I), one series per P*, error bars from the table, the paper's points."""
+    groups = _groups(rows)
+    logs.require_columns(set().union(*[set(r) for r in rows]) if rows else set(), ["I", "mu"],
+                         "columns", "the flow-curve table")
+    npts = sum(np.sum(np.isfinite(_col(rs, "I")) & np.isfinite(_col(rs, "mu")) & (_col(rs, "I") > 0))
+               for rs in groups.values())
+    if npts == 0:
+        raise logs.InputError("the flow-curve table has no point with a value of I > 0 and of mu: nothing to plot")
     plt = _plt()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
-    groups = _groups(rows)
     colors = {}
     for k, (p, rs) in enumerate(groups.items()):
         I = _col(rs, "I")
+        label = flowcurve.pstar_label(p)
         line = ax1.errorbar(I, _col(rs, "mu"), yerr=_col(rs, "mu_err"), marker="o", capsize=3,
-                            label="P* = %g" % p)
+                            label=label)
         colors[p] = line[0].get_color()
         ax2.errorbar(I, _col(rs, "phi"), yerr=_col(rs, "phi_err"), marker="o", capsize=3,
-                     color=colors[p], label="P* = %g" % p)
+                     color=colors[p], label=label)
     if paper:
         ax1.axhline(paperdata.DRY_MU_QUASISTATIC, color="gray", ls=":", label="dry, quasistatic (paper)")
         for pt in paperdata.WET_POINTS:

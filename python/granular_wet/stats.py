@@ -8,7 +8,9 @@
 - summarize: all of the above for one series.
 
 Convention: tau_int = 1 + 2 sum_{t>=1} rho(t), so that var(mean) = var(x) tau_int / n and
-n_eff = n / tau_int (an AR(1) series x_t = phi x_{t-1} + noise has tau_int = (1+phi)/(1-phi)).
+n_eff = n / max(tau_int, 1) (an AR(1) series x_t = phi x_{t-1} + noise has tau_int = (1+phi)/(1-phi)).
+The rules shared with fix flow/stats (flow_stats.h) are n_eff, tau_too_short and samples_for_plateau;
+doc/fix_flow_stats.rst states them.
 """
 from dataclasses import dataclass, field, asdict
 
@@ -41,6 +43,39 @@ class BlockResult:
     plateau: bool            # False: no plateau, run too short or not stationary
     plateau_level: int       # index in levels, -1 without plateau
     levels: list = field(default_factory=list)
+    samples_needed: int = 0  # without plateau: fewest samples for one (samples_for_plateau), else 0
+
+
+#: A tau_int estimate needs at least this many times tau_int samples (see tau_too_short).
+TAU_MIN_RUN = 50
+
+
+def n_eff(n, tau):
+    """Effective number of independent samples, n / max(tau_int, 1): never above n (a tau_int
+    below 1, from an anti-correlated or a short noisy series, does not make samples count twice)."""
+    return float(n) / max(float(tau), 1.0)
+
+
+def tau_too_short(n, tau, window_reached):
+    """True when the series is too short for its tau_int estimate: Sokal's window condition was
+    not met before the end of the series, or n < TAU_MIN_RUN max(tau_int, 1)."""
+    return (not window_reached) or n < TAU_MIN_RUN * max(float(tau), 1.0)
+
+
+def samples_for_plateau(n, ratio, min_blocks=16):
+    """Fewest samples n' > n for which the plateau criterion of Lee et al. can be met if the
+    variance of the mean stays at ratio times the unblocked one (ratio: the largest v_k/v_0 of the
+    judged levels, a lower bound while the estimate still rises): the smallest n' > n such that a
+    block size B = 2^k has floor(n'/B) >= min_blocks blocks and B^3 > 2 n' ratio^2. A lower bound
+    on the samples needed (a drifting series may need more, or never reach a plateau)."""
+    r2 = max(float(ratio), 1.0) ** 2
+    m = max(int(min_blocks), 2)
+    b = 1
+    while True:
+        need = max(m * b, int(n) + 1)
+        if float(b) ** 3 > 2.0 * need * r2:
+            return need
+        b *= 2
 
 
 def block_levels(x, min_blocks=2):
@@ -120,7 +155,9 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
     else:
         pool = usable if usable else list(range(len(levels)))
     k = max(pool, key=lambda j: levels[j].var_mean)
-    return BlockResult(float(x.mean()), levels[k].error, levels[k].error_err, False, -1, levels)
+    need = samples_for_plateau(x.size, levels[k].var_mean / levels[0].var_mean if levels[0].var_mean > 0 else 1.0,
+                               min_blocks)
+    return BlockResult(float(x.mean()), levels[k].error, levels[k].error_err, False, -1, levels, need)
 
 
 def autocorrelation(x):
@@ -136,22 +173,30 @@ def autocorrelation(x):
     return acf / acf[0]
 
 
+def tau_window(x, c=5.0):
+    """(tau_int, window M, window_reached) with Sokal's automatic window (see tau_int)."""
+    rho = autocorrelation(x)
+    if rho.size < 2 or np.ptp(x) == 0:
+        return 1.0, 0, True  # constant: nothing to correlate, tau_int = 1 by convention
+    taus = 2.0 * np.cumsum(rho) - 1.0  # tau(M) for M = 0..n-1
+    m = np.arange(rho.size)
+    ok = np.nonzero(m >= c * taus)[0]
+    w = int(ok[0]) if ok.size else rho.size - 1
+    # an anti-correlated (or short, noisy) series can drive the sum to or below 0: keep it positive,
+    # at 1/n as the fix does
+    t = float(max(taus[w], 1.0 / rho.size))
+    return t, w, bool(ok.size)
+
+
 def tau_int(x, c=5.0, return_window=False):
     """Integrated autocorrelation time with Sokal's automatic window.
 
     tau(M) = 1 + 2 sum_{t=1}^{M} rho(t); the window is the smallest M with M >= c tau(M)
     (c ~ 5 keeps the truncation bias small for a nearly exponential decay while the noise of the
     sum, ~ sqrt(2(2M+1)/n) tau, stays moderate). If no such M < n exists the series is too short
-    for an estimate and the last tau(M) is returned (an underestimate).
+    for an estimate and the last tau(M) is returned (an underestimate; see tau_too_short).
     """
-    rho = autocorrelation(x)
-    if rho.size < 2 or np.ptp(x) == 0:
-        return (1.0, 0) if return_window else 1.0
-    taus = 2.0 * np.cumsum(rho) - 1.0  # tau(M) for M = 0..n-1
-    m = np.arange(rho.size)
-    ok = np.nonzero(m >= c * taus)[0]
-    w = int(ok[0]) if ok.size else rho.size - 1
-    t = float(max(taus[w], 1e-12))  # anti-correlated series can give tau < 1; keep it positive
+    t, w, _ = tau_window(x, c)
     return (t, w) if return_window else t
 
 
@@ -183,7 +228,7 @@ def detect_steady_state(x, n_candidates=100, max_fraction=0.75, c=5.0, max_sampl
         if np.ptp(y) == 0:
             return int(t0), 1.0, float(y.size)
         t = tau_int(y, c=c)
-        neff = y.size / t
+        neff = y.size / t  # uncapped, as detect_transient of fix flow/stats
         if neff > best[2]:
             best = (int(t0), t, neff)
     return best
@@ -194,11 +239,13 @@ class SeriesStats:
     mean: float
     error: float          # block-transform error (plateau value, or lower bound if no plateau)
     tau_int: float
-    n_eff: float
+    n_eff: float          # n / max(tau_int, 1), never above n
     plateau: bool
     start: int            # first sample used (transient discarded before it)
     n: int                # samples used
     error_tau: float      # error from tau_int: std sqrt(tau_int / n), a cross-check
+    tau_short: bool = False   # series too short for its tau_int estimate (tau_too_short)
+    samples_needed: int = 0   # without plateau: fewest samples for one (samples_for_plateau), else 0
 
     def as_dict(self, prefix=""):
         return {prefix + k: v for k, v in asdict(self).items()}
@@ -215,15 +262,19 @@ def summarize(x, discard_transient=True, start=None, min_blocks=None, rule="lee"
     x = np.asarray(x, dtype=float)
     x = x[np.isfinite(x)]
     if x.size < 2:
-        raise ValueError("series too short (%d finite samples)" % x.size)
+        raise ValueError("series too short: %d finite samples, need at least 2" % x.size)
     if start is None:
         start = detect_steady_state(x)[0] if discard_transient else 0
     y = x[start:]
+    if y.size < 2:
+        raise ValueError("series too short: %d samples after discarding the first %d of %d, need at least 2"
+                         % (y.size, start, x.size))
     if np.ptp(y) == 0:  # constant (e.g. a fixed box dimension): exact, and rounding must not fake noise
         return SeriesStats(float(y[0]), 0.0, 1.0, float(y.size), True, int(start), int(y.size), 0.0)
     b = block_transform(y, min_blocks=min_blocks, rule=rule)
-    t, _ = tau_int(y, return_window=True)
+    t, _, reached = tau_window(y)
     sd = float(np.std(y, ddof=1)) if y.size > 1 else 0.0
-    return SeriesStats(mean=float(y.mean()), error=b.error, tau_int=t, n_eff=float(y.size / t),
+    return SeriesStats(mean=float(y.mean()), error=b.error, tau_int=t, n_eff=n_eff(y.size, t),
                        plateau=b.plateau, start=int(start), n=int(y.size),
-                       error_tau=sd * float(np.sqrt(t / y.size)))
+                       error_tau=sd * float(np.sqrt(t / y.size)),
+                       tau_short=tau_too_short(y.size, t, reached), samples_needed=b.samples_needed)
