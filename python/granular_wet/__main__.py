@@ -262,7 +262,10 @@ def main(argv=None):
         p.add_argument("--" + k, type=_positive, required=True)
     p.add_argument("--rate", default="paper", choices=["paper", "torque", "area"])
     p.set_defaults(func=cmd_rheometer)
-    a = ap.parse_args(argv)
+    try:
+        a = ap.parse_args(argv)
+    except SystemExit as e:  # --help, or a usage error already printed in one line
+        return e.code
     if hasattr(a, "columns"):
         a.columns = {k: v for d in a.columns for k, v in d.items()}
     return _run(a, ap.prog)

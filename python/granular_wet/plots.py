@@ -49,6 +49,11 @@ def _col(rows, name):
     return np.array(out)
 
 
+def _err(rows, name):
+    e = _col(rows, name)
+    return e if np.isfinite(e).any() else None
+
+
 def plot_flow_curves(rows, path, paper=True, title=None):
     """mu*(I) and Phi(I), one series per P*, error bars from the table, the paper's points."""
     groups = _groups(rows)
@@ -64,11 +69,12 @@ def plot_flow_curves(rows, path, paper=True, title=None):
     for k, (p, rs) in enumerate(groups.items()):
         I = _col(rs, "I")
         label = flowcurve.pstar_label(p)
-        line = ax1.errorbar(I, _col(rs, "mu"), yerr=_col(rs, "mu_err"), marker="o", capsize=3,
+        line = ax1.errorbar(I, _col(rs, "mu"), yerr=_err(rs, "mu_err"), marker="o", capsize=3,
                             label=label)
         colors[p] = line[0].get_color()
-        ax2.errorbar(I, _col(rs, "phi"), yerr=_col(rs, "phi_err"), marker="o", capsize=3,
-                     color=colors[p], label=label)
+        phi = _col(rs, "phi")
+        if np.isfinite(phi).any():
+            ax2.errorbar(I, phi, yerr=_err(rs, "phi_err"), marker="o", capsize=3, color=colors[p], label=label)
     if paper:
         ax1.axhline(paperdata.DRY_MU_QUASISTATIC, color="gray", ls=":", label="dry, quasistatic (paper)")
         for pt in paperdata.WET_POINTS:

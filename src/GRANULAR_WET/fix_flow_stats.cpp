@@ -415,6 +415,8 @@ double FixFlowStats::compute_array(int i, int j)
     case C_PLATEAU: return e.plateau ? 1.0 : 0.0;
     case C_ERRERR: return e.error_error;
     case C_ERRTAU: return e.error_tau;
+    case C_TAUSHORT: return e.tau_short ? 1.0 : 0.0;
+    case C_NEEDED: return static_cast<double>(e.samples_needed);
   }
   return 0.0;
 }
@@ -452,12 +454,13 @@ void FixFlowStats::write_file() const
              "nevery {}\n", update->ntimestep, vec[V_WALL], strain, n, n - acc.cut(),
              static_cast<bigint>(vec[V_STEADYSTEP]), nsample);
   utils::print(fp, "# quantity n mean error rel_error tau_int tau_error plateau error_error "
-             "error_tau block_size\n");
+             "error_tau block_size tau_short samples_needed\n");
   for (int i = 0; i < nvalues; i++) {
     const FS::Estimate &e = est[i];
-    utils::print(fp, "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {}\n",
+    utils::print(fp, "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {} {} {}\n",
                values[i].key, e.n, e.mean, e.error, e.rel_error, e.tau, e.tau_error,
-               e.plateau ? 1 : 0, e.error_error, e.error_tau, e.block_size);
+               e.plateau ? 1 : 0, e.error_error, e.error_tau, e.block_size, e.tau_short ? 1 : 0,
+               e.samples_needed);
   }
   // the full block transform, so that an offline check can compare level by level
   for (int i = 0; i < nvalues; i++) {

@@ -35,7 +35,7 @@ class FixFlowStats : public Fix {
   double memory_usage() override;
 
   // array columns, 0-based
-  enum { C_MEAN, C_ERROR, C_RELERR, C_TAU, C_TAUERR, C_PLATEAU, C_ERRERR, C_ERRTAU, NCOLS };
+  enum { C_MEAN, C_ERROR, C_RELERR, C_TAU, C_TAUERR, C_PLATEAU, C_ERRERR, C_ERRTAU, C_TAUSHORT, C_NEEDED, NCOLS };
   // vector entries, 0-based
   enum { V_RELERR, V_NSTEADY, V_STEADYSTEP, V_WALL, V_STRAIN, V_NPLATEAU, V_NSAMPLES, NVEC };
 

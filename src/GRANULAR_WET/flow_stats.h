@@ -102,7 +102,24 @@ struct BlockResult {
   int level = -1;          // chosen level (plateau) or the level of the largest estimate
   double error = 0.0;      // error bar of the mean at that level (a lower bound without plateau)
   double error_error = 0.0;
+  std::size_t samples_needed = 0;    // without plateau: samples_for_plateau(), else 0
 };
+
+// Fewest samples n' > n for which the criterion of Lee et al. can be met if the variance of the
+// mean stays at ratio times the unblocked one (ratio: the largest s_k^2/s_0^2 of the judged levels,
+// a lower bound while the estimate still rises): the smallest n' > n such that a block size
+// B = 2^k has floor(n'/B) >= min_blocks blocks and B^3 > 2 n' ratio^2. A lower bound on the
+// samples a plateau needs (same rule as granular_wet.stats.samples_for_plateau).
+inline std::size_t samples_for_plateau(std::size_t n, double ratio, std::size_t min_blocks = 16)
+{
+  const double r2 = std::max(ratio, 1.0) * std::max(ratio, 1.0);
+  const std::size_t m = std::max<std::size_t>(min_blocks, 2);
+  for (std::size_t b = 1;; b *= 2) {
+    const std::size_t need = std::max(m * b, n + 1);
+    const double bd = static_cast<double>(b);
+    if (bd * bd * bd > 2.0 * static_cast<double>(need) * r2) return need;
+  }
+}
 
 // Lee et al. criterion: smallest level k with (2^k)^3 > 2 n (s_k^2/s_0^2)^2 and at least
 // min_blocks blocks. Without such a level the series is too short or not stationary: the
@@ -112,7 +129,10 @@ inline BlockResult block_transform(const double *x, std::size_t n, std::size_t m
   BlockResult r;
   r.mean = mean(x, n);
   r.levels = block_levels(x, n);
-  if (r.levels.empty()) return r;
+  if (r.levels.empty()) {
+    r.samples_needed = samples_for_plateau(n, 1.0, min_blocks);
+    return r;
+  }
   if (min_blocks < 2) min_blocks = 2;
   const double v0 = r.levels[0].var_mean;
   if (!(v0 > 0.0)) {    // constant series: no fluctuation, zero error is exact
@@ -144,6 +164,7 @@ inline BlockResult block_transform(const double *x, std::size_t n, std::size_t m
       r.error_error = L.error_error;
     }
   }
+  r.samples_needed = samples_for_plateau(n, r.levels[r.level].var_mean / v0, min_blocks);
   return r;
 }
 
@@ -184,6 +205,16 @@ inline std::vector<double> autocorrelation(const double *x, std::size_t n)
   fftw_free(buf);
   fftw_free(spec);
   return rho;
+}
+
+// A tau_int estimate needs at least this many times tau_int samples (see tau_too_short).
+constexpr double TAU_MIN_RUN = 50.0;
+
+// The series is too short for its tau_int estimate: Sokal's window condition was not met before
+// the end of the series, or n < TAU_MIN_RUN max(tau, 1) (same rule as granular_wet.stats.tau_too_short).
+inline bool tau_too_short(std::size_t n, double tau, bool window_reached)
+{
+  return !window_reached || static_cast<double>(n) < TAU_MIN_RUN * std::max(tau, 1.0);
 }
 
 struct TauResult {
@@ -289,6 +320,8 @@ struct Estimate {
   double tau = 1.0;             // tau_int, samples
   double tau_error = 0.0;
   bool tau_converged = false;
+  bool tau_short = true;        // series too short for its tau_int estimate (tau_too_short)
+  std::size_t samples_needed = 0;    // without plateau: fewest samples for one (samples_for_plateau)
   double error_tau = 0.0;       // sqrt(tau var(x) / n): the same error bar from tau_int
 };
 
@@ -319,6 +352,8 @@ inline Estimate estimate(const double *x, std::size_t n, std::size_t min_blocks 
   e.tau = t.tau;
   e.tau_error = t.tau_error;
   e.tau_converged = t.converged;
+  e.tau_short = tau_too_short(n, t.tau, t.converged);
+  e.samples_needed = b.samples_needed;
   if (n > 1) e.error_tau = std::sqrt(t.tau * variance0(x, n, e.mean) / static_cast<double>(n - 1));
   return e;
 }

@@ -121,3 +121,53 @@ def test_steady_state_long_series_is_scanned_in_blocks():
     assert s.start == t0 and s.plateau
     assert abs(s.mean - mean) < 3 * s.error
     assert s.tau_int == pytest.approx((1 + 0.3) / (1 - 0.3), rel=0.15)
+
+
+def test_samples_for_plateau_by_hand():
+    # the same numbers as the C++ unit test (tests/unit/test_flow_stats.cpp): one rule for both
+    assert stats.samples_for_plateau(20, 1.0) == 128   # B = 8, 16 blocks: 512 > 2*128, B = 4: 64 < 128
+    assert stats.samples_for_plateau(20, 10.0) == 1024  # B = 64: 64^3 > 2*1024*100, B = 32 fails
+    assert stats.samples_for_plateau(200, 1.0) == 201 and stats.samples_for_plateau(20, 0.1) == 128
+
+
+def test_samples_needed_is_where_the_plateau_appears():
+    # white noise: 20 samples ask for 128; at 128 samples the criterion is mostly met, at 127 rarely
+    rng = np.random.default_rng(11)
+    at_need = below = 0
+    for _ in range(200):
+        x = rng.normal(size=128)
+        b20 = stats.block_transform(x[:20])
+        assert not b20.plateau and b20.samples_needed == 128
+        at_need += stats.block_transform(x).plateau
+        below += stats.block_transform(x[:127]).plateau
+    assert at_need > 140 and below < 20
+    assert stats.block_transform(ar1(0.9, 2 ** 16, 9)).samples_needed == 0
+    # a correlated series asks for more than a white one of the same length
+    slow = stats.summarize(ar1(0.99, 2048, 3), discard_transient=False)
+    white = stats.summarize(rng.normal(size=2048)[:40], discard_transient=False)
+    assert not slow.plateau and slow.samples_needed > 2048 and slow.samples_needed > white.samples_needed
+
+
+def test_short_series_n_eff_capped_and_tau_flagged():
+    # 20 alternating samples: the tau_int estimate falls far below 1 (noise of the estimator on so
+    # few samples); n_eff stays at most n and the estimate is flagged
+    alt = np.array([(1.0 if i % 2 else -1.0) + 0.01 * (i % 3) for i in range(20)])
+    t, w, reached = stats.tau_window(alt)
+    assert t < 1 and reached
+    s = stats.summarize(alt, discard_transient=False)
+    assert s.n_eff <= s.n == 20 and s.tau_short and not s.plateau and s.samples_needed > 20
+    # the rule: window reached and at least 50 max(tau, 1) samples
+    assert stats.tau_too_short(10 ** 5, 2.0, False)
+    assert stats.tau_too_short(99, 2.0, True) and not stats.tau_too_short(100, 2.0, True)
+    assert not stats.tau_too_short(50, 0.3, True)
+    assert stats.n_eff(100, 0.5) == 100 and stats.n_eff(100, 4.0) == 25
+    long = stats.summarize(ar1(0.9, 2 ** 16, 9), discard_transient=False)
+    assert not long.tau_short and long.n_eff < long.n
+    assert stats.summarize(ar1(0.999, 4096, 9), discard_transient=False).tau_short
+
+
+def test_summarize_too_short_says_how_many():
+    with pytest.raises(ValueError, match="1 finite samples, need at least 2"):
+        stats.summarize([1.0, float("nan")])
+    with pytest.raises(ValueError, match="1 samples after discarding the first 9 of 10"):
+        stats.summarize(np.arange(10.0), start=9)

@@ -162,6 +162,70 @@ TEST(FlowStats, ConstantAndTinySeries)
   EXPECT_DOUBLE_EQ(relative_error(0.1, -2.0), 0.05);
 }
 
+TEST(FlowStats, SamplesForPlateauByHand)
+{
+  // ratio 1 (white noise): B = 8 with 16 blocks, 8^3 = 512 > 2 * 128; B = 4 fails (64 > 128 false)
+  EXPECT_EQ(samples_for_plateau(20, 1.0), 128u);
+  // ratio 10: B = 64 (64^3 = 262144 > 2 * 1024 * 100), B = 32 fails (32768 > 2 * 512 * 100 false)
+  EXPECT_EQ(samples_for_plateau(20, 10.0), 1024u);
+  // never at or below the samples there are; a ratio below 1 counts as 1
+  EXPECT_EQ(samples_for_plateau(200, 1.0), 201u);
+  EXPECT_EQ(samples_for_plateau(20, 0.1), 128u);
+}
+
+TEST(FlowStats, SamplesNeededIsWhereThePlateauAppears)
+{
+  // 20 samples of white noise: only level 0 is judged, ratio 1, so 128 samples are asked for;
+  // white noise of 127 samples (largest judged block 4) rarely meets the criterion, of 128 mostly
+  std::mt19937_64 gen(11);
+  std::normal_distribution<double> g;
+  int at_need = 0, below = 0;
+  const int trials = 200;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> x(128);
+    for (auto &v : x) v = g(gen);
+    const BlockResult b20 = block_transform(x.data(), 20);
+    ASSERT_FALSE(b20.plateau);
+    ASSERT_EQ(b20.samples_needed, 128u);
+    if (block_transform(x.data(), 128).plateau) at_need++;
+    if (block_transform(x.data(), 127).plateau) below++;
+  }
+  EXPECT_GT(at_need, trials * 7 / 10);
+  EXPECT_LT(below, trials / 10);
+  // with a plateau nothing more is needed
+  const auto fast = ar1(1 << 16, 0.9, 9);
+  EXPECT_EQ(block_transform(fast.data(), fast.size()).samples_needed, 0u);
+  // a slow process asks for more than it has, and for more than a fast one of the same length
+  const auto slow = ar1(1 << 12, 0.999, 9);
+  const std::size_t need_slow = estimate(slow.data(), slow.size()).samples_needed;
+  const auto short_fast = ar1(1 << 7, 0.5, 9);
+  EXPECT_GT(need_slow, slow.size());
+  EXPECT_GT(need_slow, estimate(short_fast.data(), short_fast.size()).samples_needed);
+}
+
+TEST(FlowStats, TauFlaggedWhenSeriesTooShort)
+{
+  // 20 alternating samples: tau(1) = 1 + 2 rho(1) is far below 1 and the window is reached at
+  // M = 1, yet 20 samples cannot support any tau_int: flagged
+  std::vector<double> alt(20);
+  for (std::size_t i = 0; i < alt.size(); ++i) alt[i] = (i % 2 ? 1.0 : -1.0) + 0.01 * double(i % 3);
+  const Estimate a = estimate(alt.data(), alt.size());
+  EXPECT_LT(a.tau, 1.0);
+  EXPECT_TRUE(a.tau_converged);
+  EXPECT_TRUE(a.tau_short);
+  // window not reached: flagged whatever the length
+  EXPECT_TRUE(tau_too_short(100000, 2.0, false));
+  // the rule: at least 50 max(tau, 1) samples
+  EXPECT_TRUE(tau_too_short(99, 2.0, true));
+  EXPECT_FALSE(tau_too_short(100, 2.0, true));
+  EXPECT_FALSE(tau_too_short(50, 0.3, true));
+  // a long AR(1) (tau_int 19) is not flagged, a slow one (tau_int 1999) of 4096 samples is
+  const auto fast = ar1(1 << 16, 0.9, 9);
+  EXPECT_FALSE(estimate(fast.data(), fast.size()).tau_short);
+  const auto slow = ar1(1 << 12, 0.999, 9);
+  EXPECT_TRUE(estimate(slow.data(), slow.size()).tau_short);
+}
+
 TEST(FlowStats, TransientDetected)
 {
   const std::size_t n = 40000;
