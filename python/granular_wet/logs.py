@@ -285,8 +285,8 @@ def read_ave_chunk_profile(path, value, coord="Coord1", skip_fraction=0.0):
 class FlowStatsFile:
     """Content of a fix flow/stats *file*: header (step, wall, strain, samples, steady,
     steady_from_step, nevery), one estimate per value (name -> dict with n, mean, error, rel_error,
-    tau_int, tau_error, plateau, error_error, error_tau, block_size) and the block transform of each
-    value (name -> list of dicts with level, block_size, nblocks, error, error_error)."""
+    tau_int, tau_error, plateau, error_error, error_tau, block_size, tau_short, samples_needed) and
+    the block transform of each value (name -> list of dicts with level, block_size, nblocks, error, error_error)."""
 
     def __init__(self, fix_id, header, estimates, levels):
         self.fix_id = fix_id
