@@ -188,23 +188,23 @@ def cmd_rheometer(a):
     return 0
 
 
-def _run(a, prog):
+def _run(func, prog, cmd, input_errors=(InputError,)):
     """Run a command; a failure ends in one line on stderr and a nonzero status."""
     try:
-        return a.func(a)
-    except InputError as e:
-        sys.stderr.write("%s %s: error: %s\n" % (prog, a.cmd, e))
+        return func()
+    except input_errors as e:
+        sys.stderr.write("%s %s: error: %s\n" % (prog, cmd, e))
         return EXIT_INPUT
     except OSError as e:
         where = e.filename if e.filename is not None else ""
         sys.stderr.write("%s %s: error: %s%s%s: check the path\n"
-                         % (prog, a.cmd, where, ": " if where else "", e.strerror or e))
+                         % (prog, cmd, where, ": " if where else "", e.strerror or e))
         return EXIT_INPUT
     except Exception as e:  # a bug: one line, the traceback on request
         if os.environ.get("GRANULAR_WET_TRACEBACK"):
             raise
         sys.stderr.write("%s %s: internal error: %s: %s (a bug: please report it with the command; "
-                         "GRANULAR_WET_TRACEBACK=1 shows the traceback)\n" % (prog, a.cmd, type(e).__name__, e))
+                         "GRANULAR_WET_TRACEBACK=1 shows the traceback)\n" % (prog, cmd, type(e).__name__, e))
         return EXIT_BUG
 
 
@@ -212,7 +212,8 @@ def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if argv and argv[0] == "sweep":
         from . import sweep
-        return sweep.main(argv[1:])
+        # the sweep reports a bad grid file as ValueError (json's errors are ValueErrors too)
+        return _run(lambda: sweep.main(argv[1:]), "python3 -m granular_wet", "sweep", (ValueError,))
     ap = _Parser(prog="python3 -m granular_wet", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -268,7 +269,7 @@ def main(argv=None):
         return e.code
     if hasattr(a, "columns"):
         a.columns = {k: v for d in a.columns for k, v in d.items()}
-    return _run(a, ap.prog)
+    return _run(lambda: a.func(a), ap.prog, a.cmd)
 
 
 if __name__ == "__main__":

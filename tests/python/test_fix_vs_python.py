@@ -80,3 +80,24 @@ def test_fix_agrees_with_python(tmp_path, seed):
     assert err_f == pytest.approx(err_tau_f, rel=0.25)
     other = stats.block_transform(steady, rule="consistency")
     assert other.plateau and err_f == pytest.approx(other.error, rel=0.25)
+    # the flags of the shared rules: nothing flagged on this long series
+    assert est["v_x"]["tau_short"] is False and py.tau_short is False
+    assert est["v_x"]["samples_needed"] == 0 == py.samples_needed
+
+
+@pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the built plugin")
+def test_fix_and_python_flag_a_short_series_alike(tmp_path):
+    # 300 samples (260 steady) of a process with tau_int 20: too short for tau_int and for a plateau
+    n = 300
+    (tmp_path / "in.x").write_text(INPUT.format(plugin=PLUGIN, seed=4242, n=n))
+    env = dict(os.environ)
+    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
+    env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    subprocess.run([LMP, "-in", "in.x", "-log", "none"], cwd=tmp_path, env=env, check=True, capture_output=True)
+    series = logs.read_flow_series(tmp_path / "series.txt")
+    py = stats.summarize(series["v_x"][series["steady"]], discard_transient=False)
+    est = logs.read_flow_stats(tmp_path / "stats.txt")["v_x"]
+    assert py.tau_short and est["tau_short"]
+    assert not py.plateau and not est["plateau"]
+    assert est["samples_needed"] == py.samples_needed > est["n"] == py.n
+    assert py.n_eff <= py.n
