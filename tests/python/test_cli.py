@@ -217,3 +217,10 @@ def test_dry_target_groups_measured_points(tmp_path, monkeypatch):
     assert legend_of(monkeypatch, rows, tmp_path) == ["P* = 2", "dry"]
     assert flowcurve.pstar_label(0.0) == "dry" and flowcurve.pstar_label("dry") == "dry"
     assert flowcurve.pstar_label(2.5) == "P* = 2.5"
+
+
+def test_sweep_bad_grid_is_one_line(tmp_path, capsys):
+    base = ["sweep", "--input", tmp_path / "in.x", "--out", tmp_path / "out", "--dry-run", "--grid"]
+    assert "No such file" in fails(capsys, *(base + [tmp_path / "none.json"]))
+    (tmp_path / "g.json").write_text('{"I": [0.001]}')
+    assert "needs 'points' or both 'I' and 'Pstar'" in fails(capsys, *(base + [tmp_path / "g.json"]))

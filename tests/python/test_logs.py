@@ -179,3 +179,31 @@ def test_read_flow_series(tmp_path):
     p.write_text("# something else\n# a b\n1 2\n")
     with pytest.raises(ValueError, match="not a fix flow/stats series file"):
         logs.read_flow_series(p)
+
+
+def test_readers_on_empty_and_cut_files(tmp_path):
+    # every reader names the file and what is wrong; all raise logs.InputError (a ValueError)
+    empty = tmp_path / "empty"
+    empty.write_text("")
+    assert logs.read_log(empty) == []
+    for reader, what in ((logs.read_ave_file, "empty file"),
+                         (logs.read_flow_stats, "not a fix flow/stats file"),
+                         (logs.read_flow_series, "not a fix flow/stats series file")):
+        with pytest.raises(logs.InputError, match=what):
+            reader(empty)
+    # a chunk file cut before its first block is complete: no profile, and it says so
+    with open(os.path.join(DATA, "vprofile.chunk")) as f:
+        head = f.read().splitlines()[:5]  # 3 comment lines, a block header of 4 rows, one row
+    cut = tmp_path / "cut.chunk"
+    cut.write_text("\n".join(head) + "\n")
+    with pytest.raises(logs.InputError, match="no complete block"):
+        logs.read_ave_chunk_profile(cut, "vx")
+    with pytest.raises(logs.ColumnError, match=r"not in .*vprofile.chunk: vy \(it has: Chunk, Coord1, Ncount, vx\)"):
+        logs.read_ave_chunk_profile(os.path.join(DATA, "vprofile.chunk"), "vy")
+    # a series file with a short row
+    s = tmp_path / "series.txt"
+    s.write_text("# fix flow/stats st: raw series\n# step strain steady v_x\n1 0 1 2.0\n2 0 1\n")
+    with pytest.raises(logs.InputError, match="a row of 3 fields, the header names 4"):
+        logs.read_flow_series(s)
+    s.write_text("# fix flow/stats st: raw series\n# step strain steady v_x\n")
+    assert logs.read_flow_series(s)["v_x"].size == 0
