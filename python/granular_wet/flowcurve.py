@@ -102,6 +102,13 @@ def table_columns(rows):
     return cols
 
 
+def _dry_field(row, col):
+    # Pstar: dry when 0, "dry" or missing; Pstar_target: an empty target is no target
+    if col == "Pstar":
+        return col in row and is_dry(row[col])
+    return col in PSTAR_COLUMNS and row.get(col) is not None and is_dry(row[col])
+
+
 def format_table(rows):
     """CSV text of the rows (dicts), sorted by (P*, I), dry last; missing values are empty fields
     and the P* of a dry point is written "dry"."""
@@ -111,7 +118,7 @@ def format_table(rows):
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(cols)
     for r in rows:
-        w.writerow([DRY if c in PSTAR_COLUMNS and c in r and is_dry(r[c]) else _fmt(r.get(c)) for c in cols])
+        w.writerow([DRY if _dry_field(r, c) else _fmt(r.get(c)) for c in cols])
     return buf.getvalue()
 
 
@@ -128,7 +135,8 @@ def write_table(path, rows):
 
 def read_table(path, required=("I", "Pstar")):
     """Rows of a flow-curve CSV as dicts; numeric fields as float, empty fields as None, and the
-    P* (Pstar, Pstar_target) of dry points as "dry" (also when written 0 or empty). Raises
+    P* (Pstar, Pstar_target) of dry points as "dry" (also when written 0, or an empty Pstar; an
+    empty Pstar_target stays None: the point had its P* set, not targeted). Raises
     InputError for an empty file, a missing required column, a row with more fields than the
     header, a non-numeric I or a P* that is neither a number nor "dry"."""
     with open(path, newline="") as f:
@@ -156,11 +164,12 @@ def read_table(path, required=("I", "Pstar")):
                 except ValueError:
                     d[k] = v
         for k in PSTAR_COLUMNS:
-            if k in d:
-                if not is_dry(d[k]) and isinstance(d[k], str):
-                    raise logs.InputError("%s: line %d: %s is %r, neither a number nor %r"
-                                          % (path, line, k, d[k], DRY))
-                d[k] = pstar_value(d[k])
+            if k not in d or (k != "Pstar" and d[k] is None):  # an empty target: none (P* was set)
+                continue
+            if not is_dry(d[k]) and isinstance(d[k], str):
+                raise logs.InputError("%s: line %d: %s is %r, neither a number nor %r"
+                                      % (path, line, k, d[k], DRY))
+            d[k] = pstar_value(d[k])
         if "I" in d and d["I"] is not None and isinstance(d["I"], str):
             raise logs.InputError("%s: line %d: I is %r, not a number" % (path, line, d["I"]))
         out.append(d)

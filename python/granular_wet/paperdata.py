@@ -27,5 +27,7 @@ INERTIAL_REMARK = ("I > 3e-3: experimental mu* above simulation by up to 30% (P*
 
 def points(Pstar=None, kind=None):
     """The wet points, optionally selected by P* and kind."""
+    if isinstance(Pstar, str):  # "dry": no wet point
+        return []
     return [p for p in WET_POINTS
             if (Pstar is None or abs(p["Pstar"] - Pstar) < 1e-9) and (kind is None or p["kind"] == kind)]

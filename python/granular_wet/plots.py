@@ -31,7 +31,9 @@ def _groups(rows):
     # (P* "dry", or 0 / empty in older tables) form the series "dry", last.
     by = {}
     for r in rows:
-        p = r["Pstar_target"] if "Pstar_target" in r else r.get("Pstar")
+        p = r.get("Pstar_target")
+        if p is None:
+            p = r.get("Pstar")
         if r.get("I") is None:
             continue
         by.setdefault(flowcurve.pstar_value(p), []).append(r)

@@ -224,3 +224,16 @@ def test_sweep_bad_grid_is_one_line(tmp_path, capsys):
     assert "No such file" in fails(capsys, *(base + [tmp_path / "none.json"]))
     (tmp_path / "g.json").write_text('{"I": [0.001]}')
     assert "needs 'points' or both 'I' and 'Pstar'" in fails(capsys, *(base + [tmp_path / "g.json"]))
+
+
+def test_mixed_table_targets(tmp_path, monkeypatch):
+    # a target column filled for stress-controlled points only: an empty target is no target, not dry
+    p = tmp_path / "fc.csv"
+    p.write_text("I,Pstar,mu,Pstar_target\n0.001,2.1,0.36,2\n0.01,2,0.38,\n0.001,0,0.25,dry\n")
+    rows = flowcurve.read_table(p)
+    assert [r["Pstar_target"] for r in rows] == [2.0, None, "dry"] and rows[2]["Pstar"] == "dry"
+    assert legend_of(monkeypatch, rows, tmp_path) == ["P* = 2", "dry"]
+    flowcurve.write_table(tmp_path / "back.csv", rows)
+    back = (tmp_path / "back.csv").read_text().splitlines()
+    assert back[0].split(",")[:2] == ["I", "Pstar"] and back[-1].startswith("0.001,dry,")
+    assert back[-1].endswith(",dry") and any(l.endswith(",") for l in back[1:])
