@@ -93,7 +93,10 @@ def load_grid(path):
     """Read a grid file; returns (points, options). Points: list of dicts with I, Pstar, tag and
     optional per-point LAMMPS variables."""
     with open(path) as f:
-        g = json.load(f)
+        try:
+            g = json.load(f)
+        except ValueError as e:
+            raise ValueError("%s: not a JSON grid file: %s" % (path, e)) from None
     if "points" in g:
         points = [dict(p) for p in g["points"]]
     elif "I" in g and "Pstar" in g:
@@ -160,9 +163,17 @@ def _last_step(log_path):
         return None
     for line in reversed(tail):
         t = line.split()
-        if t and t[0].isdigit():
+        if t and t[0].isdigit() and all(_is_number(x) for x in t):  # not "1000 settings made ..."
             return int(t[0])
     return None
+
+
+def _is_number(x):
+    try:
+        float(x)
+        return True
+    except ValueError:
+        return False
 
 
 def _proc_cpu(pid):
@@ -466,16 +477,20 @@ class Sweep:
         self.update_segment(j)
 
     def terminate_children(self):
-        for j in self.running:
-            if j.proc.poll() is None:
-                j.proc.terminate()  # mpirun forwards SIGTERM to its ranks
+        jobs = list(self.running)
+        for j in jobs:
+            j.proc.terminate()  # mpirun forwards SIGTERM to its ranks
         t0 = time.time()
         while self.running and time.time() - t0 < 10:
             self.reap()
             time.sleep(0.1)
         for j in self.running:
             j.proc.kill()
-            j.proc.wait()
+        while self.running:
+            self.reap()
+            time.sleep(0.05)
+        for j in jobs:
+            self.update_segment(j, "interrupted")  # it continues from its last checkpoint
 
     # backwards-compatible name
     terminate_child = terminate_children

@@ -1,0 +1,363 @@
+# GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
+"""The flow-curve campaign's summary, report tables and figures, regenerated from its results folder.
+
+    python3 -m granular_wet.campaign report [--grid examples/flow_curves/campaign.json]
+        [--points examples/flow_curves/results/campaign] [--csv examples/flow_curves/results/flow_curves.csv]
+        [--doc doc] [--print]
+
+Reads every point of the grid from POINTS/<tag>/ (result.json of finished points; the fix flow/stats
+file and segments.json of unfinished ones, for their progress), and writes CSV (one row per finished
+point), DOC/flow_curves_results.inc (the tables of doc/flow_curves.rst) and the PNG figures
+DOC/flow_curves_*.png. Nothing is computed here that the
+points did not measure: means and error bars are those of fix flow/stats.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+from . import flowcurve, logs, paperdata, sweep
+
+#: Leading columns of flow_curves.csv (the campaign's summary); the others follow.
+CSV_COLUMNS = ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain", "cpu_s", "met_tolerance"]
+EXTRA_COLUMNS = ["model", "kappa", "Pstar_target", "I_target", "Z_err", "sig", "sig_err", "muc", "muc_err",
+                 "nb", "nb_err", "open", "open_err", "s22c", "s12c", "s22cap", "s12cap", "lin_rms",
+                 "lin_flag", "mu_plateau", "phi_plateau", "wall_s", "segments", "tag"]
+DEFAULTS = {"N": 1000, "kappa": 1.0e4, "model": "ours"}
+
+
+def _variant_of(p):
+    parts = []
+    if p.get("model", "ours") != "ours":
+        parts.append(str(p["model"]))
+    if int(p.get("N", 1000)) != 1000:
+        parts.append("N %d" % int(p["N"]))
+    if float(p.get("kappa", 1e4)) != 1e4:
+        parts.append("kappa %g" % float(p["kappa"]))
+    for k in ("zeta", "dtfrac", "pair_extra"):
+        if k in p:
+            parts.append("%s %s" % (k, p[k]))
+    return ", ".join(parts)
+
+
+def load(grid_path, out):
+    """(finished rows, unfinished points with their progress) of the sweep of grid_path in out."""
+    points, opts = sweep.load_grid(grid_path)
+    rows, pending = [], []
+    for p in points:
+        d = os.path.join(out, p["tag"])
+        try:
+            with open(os.path.join(d, sweep.RESULT)) as f:
+                rec = json.load(f)
+        except (OSError, ValueError):
+            rec = None
+        if rec is None:
+            prog = {"tag": p["tag"], "I": p["I"], "Pstar": p["Pstar"], "variant": _variant_of(p)}
+            try:
+                st = logs.read_flow_stats(os.path.join(d, opts["stats_file"]))
+                prog["strain"] = st.header.get("strain")
+                for name in ("mu", "phi"):
+                    e = st.estimates.get(opts["columns"][name])
+                    if e:
+                        prog[name], prog[name + "_err"], prog[name + "_plateau"] = e["mean"], e["error"], e["plateau"]
+            except (OSError, ValueError, KeyError):
+                pass
+            segs = [s for s in _segments(d)]
+            prog["cpu_s"] = sum(s.get("cpu_s", 0.0) for s in segs)
+            prog["started"] = bool(segs)
+            pending.append(prog)
+            continue
+        red = rec["result"]
+        row = {k: red.get(k) for k in red}
+        row["Pstar_target"] = p["Pstar"]
+        row["I_target"] = p["I"]
+        row.setdefault("Pstar", p["Pstar"])
+        row["N"] = int(p.get("N", DEFAULTS["N"]))
+        row["kappa"] = float(p.get("kappa", DEFAULTS["kappa"]))
+        row["model"] = p.get("model", DEFAULTS["model"])
+        row["strain"] = red.get("steady_strain")
+        row["variant"] = _variant_of(p)
+        row["tag"] = p["tag"]
+        rows.append(row)
+    return rows, pending
+
+
+def _segments(d):
+    try:
+        with open(os.path.join(d, sweep.SEGMENTS)) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return []
+
+
+def write_csv(path, rows):
+    cols = CSV_COLUMNS + [c for c in EXTRA_COLUMNS if any(c in r for r in rows)] + ["variant"]
+    import csv
+    import io
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(cols)
+    for r in sorted(rows, key=lambda r: (r["variant"], flowcurve.pstar_sort_key(r["Pstar_target"]),
+                                         float(r["I_target"]))):
+        w.writerow([_csv(r.get(c)) for c in cols])
+    flowcurve.atomic_write_text(path, buf.getvalue())
+
+
+def _csv(v):
+    if v is None:
+        return ""
+    if isinstance(v, bool):
+        return "1" if v else "0"
+    if isinstance(v, float):
+        return "" if math.isnan(v) else "%.8g" % v
+    return str(v)
+
+
+def _pm(v, e, nd=3):
+    if v is None:
+        return "--"
+    if e is None:
+        return "%.*f" % (nd, v)
+    return "%.*f +- %.*f" % (nd, v, nd, e)
+
+
+def _paper(pstar, I, kind):
+    if flowcurve.is_dry(pstar):
+        return ("%.2f" % paperdata.DRY_MU_QUASISTATIC, "") if kind == "simulation" and abs(I - 1e-3) < 1e-12 else None
+    for pt in paperdata.points(float(pstar), kind):
+        if abs(pt["I"] - I) < 1e-12:
+            return ("%.3f" % pt["mu"], "%.3f" % pt["phi"])
+    return None
+
+
+def _rst_table(header, lines):
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *lines)]
+    sep = "  ".join("=" * w for w in widths)
+    fmt = lambda row: "  ".join(str(x).ljust(w) for x, w in zip(row, widths)).rstrip()
+    return "\n".join([sep, fmt(header), sep] + [fmt(l) for l in lines] + [sep]) + "\n"
+
+
+def tables(rows, pending):
+    """rst text: the finished points against the paper, the variants, the stock comparison, and
+    the points still running."""
+    out = []
+    main = [r for r in rows if not r["variant"]]
+    head = ["P*", "I", "mu*", "Phi", "Z", "strain", "CPU (s)", "tol", "paper sim mu*/Phi", "paper exp mu*/Phi"]
+    lines = []
+    for r in sorted(main, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar_target"]), float(r["I_target"]))):
+        ps, I = r["Pstar_target"], float(r["I_target"])
+        sim, exp = _paper(ps, I, "simulation"), _paper(ps, I, "experiment")
+        lines.append([flowcurve.pstar_label(ps).replace("P* = ", ""), "%.4g" % r["I"],
+                      _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
+                      _pm(r.get("Z"), None, 2), "%.2f" % (r.get("strain") or 0), "%.0f" % (r.get("cpu_s") or 0),
+                      "yes" if r.get("met_tolerance") else "no",
+                      " / ".join(x for x in sim if x) if sim else "", " / ".join(exp) if exp else ""])
+    out.append(".. rubric:: Finished points (N = 1000, kappa = 1e4)\n\n")
+    out.append(_rst_table(head, lines) if lines else "No point has finished yet.\n")
+    var = [r for r in rows if r["variant"]]
+    if var:
+        out.append("\n.. rubric:: Variants (N, stiffness, stock styles) beside the default point\n\n")
+        lines = []
+        for r in sorted(var, key=lambda r: (r["variant"], flowcurve.pstar_sort_key(r["Pstar_target"]),
+                                            float(r["I_target"]))):
+            ref = [m for m in main if m["Pstar_target"] == r["Pstar_target"] and m["I_target"] == r["I_target"]]
+            refmu = _pm(ref[0].get("mu"), ref[0].get("mu_err")) if ref else "--"
+            refphi = _pm(ref[0].get("phi"), ref[0].get("phi_err"), 4) if ref else "--"
+            refcpu = "%.0f" % ref[0]["cpu_s"] if ref and ref[0].get("cpu_s") else "--"
+            lines.append([r["variant"], flowcurve.pstar_label(r["Pstar_target"]).replace("P* = ", ""),
+                          "%.4g" % r["I"], _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
+                          "%.0f" % (r.get("cpu_s") or 0), refmu, refphi, refcpu])
+        out.append(_rst_table(["variant", "P*", "I", "mu*", "Phi", "CPU (s)", "default mu*", "default Phi",
+                               "default CPU (s)"], lines))
+    wet = [r for r in main if not flowcurve.is_dry(r["Pstar_target"]) and r.get("muc") is not None]
+    if wet:
+        out.append("\n.. rubric:: Contact part of the stress (Badetti et al. 2018): "
+                   "mu*_c = sigma12_c / sigma22_c against the dry mu*\n\n")
+        dry = {float(r["I_target"]): r for r in main if flowcurve.is_dry(r["Pstar_target"])}
+        lines = []
+        for r in sorted(wet, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar_target"]), float(r["I_target"]))):
+            d = dry.get(float(r["I_target"]))
+            lines.append(["%g" % float(r["Pstar_target"]), "%.4g" % r["I"], _pm(r.get("mu"), r.get("mu_err")),
+                          _pm(r.get("muc"), r.get("muc_err")), _pm(d.get("mu"), d.get("mu_err")) if d else "--",
+                          "%.3f" % r["s22c"] if r.get("s22c") is not None else "--",
+                          "%.3f" % r["s22cap"] if r.get("s22cap") is not None else "--",
+                          "%.2f" % r["nb"] if r.get("nb") is not None else "--",
+                          "%.2f" % r["open"] if r.get("open") is not None else "--"])
+        out.append(_rst_table(["P*", "I", "mu*", "mu*_c", "dry mu*", "sigma22_c", "sigma22_cap", "bridges/grain",
+                               "share open"], lines))
+    if pending:
+        out.append("\n.. rubric:: Points not finished yet (they continue from their checkpoints)\n\n")
+        lines = []
+        for p in pending:
+            lines.append([p["tag"], p["variant"] or "default",
+                          "%.2f" % p["strain"] if p.get("strain") is not None else "not started",
+                          _pm(p.get("mu"), p.get("mu_err")) if p.get("mu") is not None else "--",
+                          _pm(p.get("phi"), p.get("phi_err"), 4) if p.get("phi") is not None else "--",
+                          "%.0f" % p["cpu_s"]])
+        out.append(_rst_table(["point", "variant", "strain so far", "mu* so far", "Phi so far", "CPU so far (s)"],
+                              lines))
+    return "".join(out)
+
+
+def _plt():
+    from . import plots
+    return plots._plt()
+
+
+def figure_flow_curves(rows, path):
+    from . import plots
+    main = [dict(r, Pstar=r["Pstar_target"]) for r in rows if not r["variant"]]
+    if not main:
+        return None
+    return plots.plot_flow_curves(main, path, paper=True,
+                                  title="stress-controlled shear, N = 1000, kappa = 1e4 (error bars: block transform)")
+
+
+def figure_stock(rows, path):
+    ours = sorted([r for r in rows if not r["variant"] and flowcurve.is_dry(r["Pstar_target"])],
+                  key=lambda r: r["I"])
+    stock = sorted([r for r in rows if r.get("model") == "stock"], key=lambda r: r["I"])
+    if not ours and not stock:
+        return None
+    plt = _plt()
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    for rs, lab, m in ((ours, "wet/hertz/mindlin + fix sigma22/ly", "o"),
+                       (stock, "stock granular + fix deform/pressure", "s")):
+        if rs:
+            I = [r["I"] for r in rs]
+            a1.errorbar(I, [r["mu"] for r in rs], yerr=[r["mu_err"] for r in rs], marker=m, capsize=3, label=lab)
+            a2.errorbar(I, [r["phi"] for r in rs], yerr=[r["phi_err"] for r in rs], marker=m, capsize=3, label=lab)
+    a1.axhline(paperdata.DRY_MU_QUASISTATIC, color="gray", ls=":", label="paper, dry quasistatic")
+    for a, lab in ((a1, r"$\mu^*$"), (a2, r"$\Phi$")):
+        a.set_xscale("log")
+        a.set_xlabel("I")
+        a.set_ylabel(lab)
+        a.grid(True, which="both", alpha=0.3)
+    a1.legend(fontsize=8)
+    fig.suptitle("dry flow curve: this package against stock LAMMPS on the same scene")
+    fig.tight_layout()
+    from . import plots
+    return plots._save(fig, path)
+
+
+def figure_badetti(rows, path):
+    main = [r for r in rows if not r["variant"]]
+    wet = [r for r in main if not flowcurve.is_dry(r["Pstar_target"]) and r.get("muc") is not None]
+    dry = sorted([r for r in main if flowcurve.is_dry(r["Pstar_target"])], key=lambda r: r["I"])
+    if not wet:
+        return None
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    if dry:
+        ax.errorbar([r["I"] for r in dry], [r["mu"] for r in dry], yerr=[r["mu_err"] for r in dry], color="k",
+                    marker="o", capsize=3, label=r"dry $\mu^*$")
+    groups = {}
+    for r in wet:
+        groups.setdefault(float(r["Pstar_target"]), []).append(r)
+    for ps in sorted(groups):
+        rs = sorted(groups[ps], key=lambda r: r["I"])
+        ax.errorbar([r["I"] for r in rs], [r["muc"] for r in rs], yerr=[r["muc_err"] for r in rs], marker="s",
+                    capsize=3, ls="--", label=r"P* = %g: $\sigma_{12}^c/\sigma_{22}^c$" % ps)
+    ax.set_xscale("log")
+    ax.set_xlabel("I")
+    ax.set_ylabel("friction coefficient")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("contact part of the stress against the dry flow curve")
+    fig.tight_layout()
+    from . import plots
+    return plots._save(fig, path)
+
+
+def figure_time_series(point_dir, path, title):
+    from . import plots
+    s = logs.read_flow_series(os.path.join(point_dir, "series.txt"))
+    strain = s["strain"]
+    series = {r"$\sigma_{22}$": s["v_sig"], r"$\sigma_{12} = \mu^*\sigma_{22}$": s["v_mu"] * s["v_sig"],
+              "Phi": s["v_Phi"]}
+    return plots.plot_time_series(strain, series, path, title=title)
+
+
+def figure_profiles(point_dir, path, title, n_curves=6):
+    """Paper fig. 4: v_x(y), normalised by the affine profile's velocity difference, at several strains
+    (each a 0.1-strain average of fix ave/chunk)."""
+    f = logs.read_ave_file(os.path.join(point_dir, "profile.chunk"))
+    y, vx, count = f.data["Coord1"], f.data["vx"], f.data["Ncount"]
+    nb = len(y)
+    if nb == 0:
+        return None
+    picks = np.unique(np.linspace(0, nb - 1, n_curves).astype(int))
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    for k in picks:
+        yy, vv, cc = np.asarray(y[k]), np.asarray(vx[k]), np.asarray(count[k])
+        ok = cc > 0
+        # the affine profile has slope gamma_dot L_y in reduced y: fit it and show the deviation
+        slope = np.polyfit(yy[ok], vv[ok], 1)[0]
+        ax.plot((vv[ok] - np.mean(vv[ok])) / slope, yy[ok] - 0.5, "o-", ms=3, lw=0.8,
+                label="block %d (step %d)" % (k + 1, int(f.blocks[f.block_columns[0]][k])))
+    ys = np.linspace(-0.5, 0.5, 3)
+    ax.plot(ys, ys, "k:", label="affine")
+    ax.set_xlabel(r"$(v_x - \bar v_x)/(\dot\gamma L_y)$ (fitted slope)")
+    ax.set_ylabel(r"$y/L_y - 1/2$")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title(title)
+    fig.tight_layout()
+    from . import plots
+    return plots._save(fig, path)
+
+
+def report(grid, points_dir, csv_path, doc, stream=sys.stdout, show=False):
+    rows, pending = load(grid, points_dir)
+    write_csv(csv_path, rows)
+    stream.write("%s: %d finished points, %d not finished\n" % (csv_path, len(rows), len(pending)))
+    body = tables(rows, pending)
+    if show:
+        stream.write(body)
+    text = (".. This file is generated by python3 -m granular_wet.campaign report from the committed results;\n"
+            "   do not edit.\n\n") + body
+    flowcurve.atomic_write_text(os.path.join(doc, "flow_curves_results.inc"), text)
+    figs = [figure_flow_curves(rows, os.path.join(doc, "flow_curves.png")),
+            figure_stock(rows, os.path.join(doc, "flow_curves_stock.png")),
+            figure_badetti(rows, os.path.join(doc, "flow_curves_contact.png"))]
+    # time series and profiles of one point (the paper's fig. 4 and 5 are at I = 0.1, P* = 1)
+    for tag in ("I0.1_P1", "I0.1_P2"):
+        d = os.path.join(points_dir, tag)
+        if os.path.exists(os.path.join(d, "series.txt")):
+            figs.append(figure_time_series(d, os.path.join(doc, "flow_curves_timeseries.png"),
+                                           "time series, %s" % tag))
+            figs.append(figure_profiles(d, os.path.join(doc, "flow_curves_profiles.png"),
+                                        "velocity profiles, %s" % tag))
+            break
+    for f in figs:
+        if f:
+            stream.write("%s\n" % f)
+    return 0
+
+
+def main(argv=None):
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    ap = argparse.ArgumentParser(prog="python3 -m granular_wet.campaign", description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("report", help="CSV summary, rst tables and PNG figures from the results")
+    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+    results = os.path.join(root, "examples", "flow_curves", "results")
+    p.add_argument("--points", default=os.path.join(results, "campaign"), help="the sweep's output folder")
+    p.add_argument("--csv", default=os.path.join(results, "flow_curves.csv"), help="summary table to write")
+    p.add_argument("--doc", default=os.path.join(root, "doc"), help="folder of the rst tables and PNG figures")
+    p.add_argument("--print", action="store_true", help="print the tables")
+    a = ap.parse_args(argv)
+    try:
+        return report(a.grid, a.points, a.csv, a.doc, show=a.print)
+    except (OSError, ValueError) as e:
+        sys.stderr.write("python3 -m granular_wet.campaign: error: %s\n" % e)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,70 @@
+# GRANULAR_WET (GPL-2.0): the campaign report (granular_wet.campaign) on a made-up results folder:
+# the summary CSV has the documented columns, dry points say dry, variants are kept apart from the
+# default points, unfinished points are listed with their progress, the paper's values stand beside
+# the quasistatic points.
+import csv
+import json
+import os
+
+from granular_wet import campaign, flowcurve
+
+
+def write_point(out, tag, result=None, stats=None):
+    d = os.path.join(out, tag)
+    os.makedirs(d, exist_ok=True)
+    if result is not None:
+        flowcurve.atomic_write_json(os.path.join(d, "result.json"), {"tag": tag, "result": result})
+    if stats is not None:
+        with open(os.path.join(d, "stats.txt"), "w") as f:
+            f.write("# fix flow/stats st: steady-state estimates\n")
+            f.write("# step 1000 wall 5 strain %g samples 100 steady 50 steady_from_step 500 nevery 10\n" % stats)
+            f.write("# quantity n mean error rel_error tau_int tau_error plateau error_error error_tau block_size\n")
+            f.write("v_mu 50 0.31 0.02 0.06 2 1 0 0.001 0.02 1\nv_Phi 50 0.6 0.001 0.002 2 1 1 0.001 0.001 1\n")
+        flowcurve.atomic_write_json(os.path.join(d, "segments.json"), [{"segment": 1, "cpu_s": 12.5, "outcome": "paused"}])
+
+
+def result(mu, phi, sig=1.0, met=True, **kw):
+    r = {"mu": mu, "mu_err": 0.004, "phi": phi, "phi_err": 0.0005, "Z": 4.5, "sig": sig, "sig_err": 0.002,
+         "steady_strain": 2.0, "cpu_s": 100.0, "met_tolerance": met, "mu_plateau": True, "phi_plateau": True}
+    r.update(kw)
+    return r
+
+
+def test_report_tables_and_csv(tmp_path):
+    grid = {"mode": "checkpoint", "columns": {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig"},
+            "points": [{"I": 0.001, "Pstar": 2.0}, {"I": 0.001, "Pstar": "dry"}, {"I": 0.01, "Pstar": 2.0},
+                       {"I": 0.01, "Pstar": 2.0, "N": 4000, "tag": "I0.01_P2_N4000"},
+                       {"I": 0.001, "Pstar": 3.0}]}
+    g = tmp_path / "grid.json"
+    g.write_text(json.dumps(grid))
+    out = str(tmp_path / "points")
+    write_point(out, "I0.001_P2", result(0.38, 0.603, I=0.001 / 1.01 ** 0.5, Pstar=2.02, muc=0.27, muc_err=0.003,
+                                        s22c=1.5, s22cap=-0.5, nb=6.0, open=0.3))
+    write_point(out, "I0.001_Pdry", result(0.26, 0.59, met=False, I=0.001))
+    write_point(out, "I0.01_P2", result(0.40, 0.600, I=0.01))
+    write_point(out, "I0.01_P2_N4000", result(0.395, 0.6005, I=0.01))
+    write_point(out, "I0.001_P3", stats=1.3)  # running: progress only
+    doc = tmp_path / "doc"
+    doc.mkdir()
+    csv_path = str(tmp_path / "flow_curves.csv")
+    assert campaign.report(str(g), out, csv_path, str(doc), stream=open(os.devnull, "w")) == 0
+    with open(csv_path) as f:
+        rows = list(csv.DictReader(f))
+    header = list(rows[0])
+    assert header[:11] == ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain", "cpu_s",
+                           "met_tolerance"]
+    by = {r["tag"]: r for r in rows}
+    assert sorted(by) == ["I0.001_P2", "I0.001_Pdry", "I0.01_P2", "I0.01_P2_N4000"]  # finished only
+    assert by["I0.001_Pdry"]["Pstar"] == "dry" and by["I0.001_Pdry"]["met_tolerance"] == "0"
+    assert float(by["I0.001_P2"]["Pstar"]) == 2.02 and float(by["I0.001_P2"]["Pstar_target"]) == 2.0
+    assert by["I0.01_P2_N4000"]["N"] == "4000" and by["I0.01_P2_N4000"]["variant"] == "N 4000"
+    assert by["I0.01_P2"]["variant"] == "" and by["I0.01_P2"]["strain"] == "2"
+    text = (doc / "flow_curves_results.inc").read_text()
+    # the paper's quasistatic values beside ours, the dry one included
+    assert "0.380 +- 0.004" in text and "0.364 / 0.597" in text and "0.340 / 0.595" in text
+    assert "0.260 +- 0.004" in text and "0.25" in text
+    # the variant beside its default point, the contact friction beside the dry one, progress of P* = 3
+    assert "N 4000" in text and "0.395 +- 0.004" in text
+    assert "0.270 +- 0.003" in text
+    assert "I0.001_P3" in text and "1.30" in text and "0.310 +- 0.020" in text
+    assert (doc / "flow_curves.png").stat().st_size > 1000

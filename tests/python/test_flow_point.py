@@ -1,0 +1,127 @@
+# GRANULAR_WET (GPL-2.0): the campaign's point script (examples/flow_curves/in.flow_point) with the real
+# LAMMPS and plugin: a point killed with SIGKILL after a checkpoint continues from it and ends where the
+# uninterrupted point ends; through the sweep runner in checkpoint mode, a budget pauses a point and the
+# next invocation finishes it, with the CPU time of both segments recorded.
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from granular_wet import logs, sweep
+
+from test_fix_vs_python import LMP, PLUGIN, ROOT
+
+POINT = os.path.join(ROOT, "examples", "flow_curves", "in.flow_point")
+# 200 grains at I = 0.1: preparation 40 tau0 (2.5e5 steps), then 0.3 strain of transient and 0.6 of
+# steady shear; a checkpoint every 0.1 strain (100 samples of 1e-3 strain, 2e6 atom-steps)
+SMALL = ["-var", "Pstar", "2.0", "-var", "I", "0.1", "-var", "N", "200", "-var", "discard", "0.3",
+         "-var", "min_strain", "0.6", "-var", "max_strain", "0.6", "-var", "ckpt", "1.2e6"]
+
+needs_lammps = pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the plugin (build first)")
+
+
+def lmp(folder, *extra, log="log.1.lammps"):
+    return [LMP, "-in", POINT, "-log", log, "-var", "plugin", PLUGIN] + SMALL + list(extra)
+
+
+def env():
+    e = dict(os.environ)
+    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
+    if os.path.isdir(lib):
+        e["LD_LIBRARY_PATH"] = lib + os.pathsep + e.get("LD_LIBRARY_PATH", "")
+    e["PYTHONPATH"] = os.path.join(ROOT, "python")
+    return e
+
+
+def done(folder):
+    return sweep.read_done_file(os.path.join(folder, "done.txt"))
+
+
+@needs_lammps
+def test_killed_point_continues_from_its_checkpoint(tmp_path):
+    ref, cut = tmp_path / "ref", tmp_path / "cut"
+    ref.mkdir()
+    cut.mkdir()
+    r = subprocess.run(lmp(ref), cwd=ref, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
+    assert r.returncode == 0, r.stdout.decode()[-3000:]
+    # the same point, killed (no chance to clean up) once its second checkpoint is on disk
+    p = subprocess.Popen(lmp(cut), cwd=cut, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    t0 = time.time()
+    while time.time() - t0 < 600:
+        st = cut / "stats.txt"
+        if (cut / "point.restart").exists() and st.exists() and logs.read_flow_stats(str(st)).header["strain"] > 0.15:
+            break
+        assert p.poll() is None, "point ended before it could be killed"
+        time.sleep(0.05)
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    assert not (cut / "done.txt").exists()
+    r = subprocess.run(lmp(cut, log="log.2.lammps"), cwd=cut, env=env(), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, timeout=600)
+    assert r.returncode == 0, r.stdout.decode()[-3000:]
+    a, b = done(ref), done(cut)
+    # the stop rule is deterministic in strain: same steady window, same number of samples
+    assert a["steady_strain"] == pytest.approx(0.6, abs=0.11)
+    assert b["steady_strain"] == pytest.approx(a["steady_strain"], abs=1e-6)
+    sa = logs.read_flow_stats(str(ref / "stats.txt"))
+    sb = logs.read_flow_stats(str(cut / "stats.txt"))
+    assert sb.header["samples"] == sa.header["samples"] and sb.header["steady"] == sa.header["steady"]
+    assert sb.header["step"] == sa.header["step"]
+    # the series holds every sample once, steps strictly increasing across the kill
+    ser = logs.read_flow_series(str(cut / "series.txt"))
+    assert (ser["step"][1:] > ser["step"][:-1]).all()
+    # a restarted run recomputes the forces at its set-up (the damping with full-step velocities), so the
+    # trajectories part: the same physics within the error bars, not the same digits
+    for key in ("v_mu", "v_Phi"):
+        ea, eb = sa[key], sb[key]
+        assert abs(ea["mean"] - eb["mean"]) < 5 * max(ea["error"], eb["error"]) + 1e-4, key
+    # the continued point's bridges, stress parts and coordination are there and sane
+    assert 3.0 < sb["v_Z"]["mean"] < 7.0 and sb["v_nb"]["mean"] > sb["v_Z"]["mean"]
+    assert sb["v_s22c"]["mean"] > 1.0 > 0.0 > sb["v_s22cap"]["mean"]
+    assert "PAUSED" not in r.stdout.decode() and "DONE" in r.stdout.decode()
+
+
+@needs_lammps
+def test_sweep_budget_pauses_and_next_invocation_finishes(tmp_path):
+    grid = {"mode": "checkpoint", "columns": {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig"},
+            "vars": {"N": 200, "discard": 0.3, "min_strain": 0.6, "max_strain": 0.6, "ckpt": 1.2e6},
+            "points": [{"I": 0.1, "Pstar": 2.0}, {"I": 0.1, "Pstar": "dry"}]}
+    (tmp_path / "grid.json").write_text(json.dumps(grid))
+    base = [sys.executable, "-m", "granular_wet.sweep", "--grid", str(tmp_path / "grid.json"), "--input", POINT,
+            "--out", str(tmp_path / "out"), "--np", "0", "--lmp", LMP, "--plugin", PLUGIN, "--jobs", "2",
+            "--progress-interval", "2"]
+    # a budget far too short for a point: the runner starts nothing (a fresh point needs 300 s)
+    r = subprocess.run(base + ["--budget", "100"], env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=600)
+    assert r.returncode == 1 and "budget spent: 2 points not started" in r.stdout.decode(), r.stdout.decode()
+    # first invocation: both points at once; the dry one is stopped by SIGTERM to the runner after its
+    # first checkpoint and shows as paused work on the next invocation
+    p = subprocess.Popen(base, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    dry = tmp_path / "out" / "I0.1_Pdry"
+    t0 = time.time()
+    while not (dry / "point.restart").exists():
+        assert time.time() - t0 < 600 and p.poll() is None
+        time.sleep(0.05)
+    p.send_signal(signal.SIGTERM)
+    text = p.communicate(timeout=120)[0].decode()
+    assert p.returncode == 128 + signal.SIGTERM, text
+    assert "interrupted by signal 15" in text
+    r = subprocess.run(base, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=900)
+    text = r.stdout.decode()
+    assert r.returncode == 0, text
+    assert "2 points, 0 already done, 2 to run" in text
+    res = json.loads((dry / "result.json").read_text())["result"]
+    segs = json.loads((dry / "segments.json").read_text())
+    assert [s["outcome"] for s in segs] == ["interrupted", "done"]
+    assert segs[0]["cpu_s"] > 0 and segs[1]["cpu_s"] > 0
+    assert res["cpu_s"] == pytest.approx(sum(s["cpu_s"] for s in segs))
+    assert res["steady_strain"] == pytest.approx(0.6, abs=0.11)
+    assert 0.55 < res["phi"] < 0.65 and res["mu_err"] > 0
+    # measured I from the measured sigma22 (target 1)
+    assert res["I"] == pytest.approx(0.1 / res["sig"] ** 0.5)
+    csv = (tmp_path / "out" / "flowcurve.csv").read_text()
+    assert "I0.1_Pdry" in csv and "I0.1_P2" in csv
