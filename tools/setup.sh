@@ -29,7 +29,8 @@ as_root() { if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; t
 # ---------------------------------------------------------------- 1. Debian packages
 PKGS=(build-essential cmake pkg-config xz-utils ca-certificates
       libopenmpi-dev openmpi-bin libfftw3-dev libgtest-dev libgmock-dev
-      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest)
+      python3 python3-numpy python3-scipy python3-matplotlib python3-pytest
+      python3-venv python3-pip python3-setuptools)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
