@@ -70,7 +70,11 @@ def load(grid_path, out):
             prog["started"] = bool(segs)
             pending.append(prog)
             continue
-        red = rec["result"]
+        # the numbers from the point's own files (fix flow/stats estimates, done file), the cost from
+        # the runner's record: a result.json of an older runner is read the same way
+        red = dict(rec["result"])
+        if opts["mode"] == "checkpoint":
+            red.update(sweep.reduce_checkpoint_point(d, p, opts))
         row = {k: red.get(k) for k in red}
         row["Pstar_target"] = p["Pstar"]
         row["I_target"] = p["I"]

@@ -220,8 +220,7 @@ def reduce_checkpoint_point(d, point, opts):
         red[k + "_tau"] = e["tau_int"]
         red[k + "_plateau"] = e["plateau"]
     for k, v in done.items():
-        if k not in ("tag",):
-            red[k] = v
+        red.setdefault(k, v)  # the estimates file has the full digits of what the done file repeats
     if "met_tolerance" in red:
         red["met_tolerance"] = bool(red["met_tolerance"])
     sig = red.get(names.get("v_sig", "sig"))
@@ -466,7 +465,7 @@ class Sweep:
             msg += ", step %s" % _last_step(j.log_path)
         else:
             msg += ", strain %.3f, %d steady samples" % (st.header.get("strain", 0.0), st.header.get("steady", 0))
-            for name, key in self.opts["columns"].items():
+            for name, key in (self.opts["columns"].items() if st.header.get("steady", 0) > 1 else ()):
                 e = st.estimates.get(key)
                 if e is not None and list(self.opts["columns"]).index(name) < 2:
                     msg += ", %s %.4f +- %.4f%s" % (name, e["mean"], e["error"], "" if e["plateau"] else " (no plateau)")

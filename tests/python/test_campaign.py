@@ -6,43 +6,62 @@ import csv
 import json
 import os
 
+import pytest
+
 from granular_wet import campaign, flowcurve
 
 
-def write_point(out, tag, result=None, stats=None):
+HEAD = ("# quantity n mean error rel_error tau_int tau_error plateau error_error error_tau block_size\n")
+
+
+def stats_text(strain, values, plateau=1):
+    """A fix flow/stats estimates file with the given {key: (mean, error)}."""
+    lines = ["# fix flow/stats st: steady-state estimates\n",
+             "# step 1000 wall 5 strain %g samples 100 steady 50 steady_from_step 500 nevery 10\n" % strain, HEAD]
+    for k, (m, e) in values.items():
+        lines.append("%s 50 %r %r 0.01 2 1 %d 0.001 %r 1\n" % (k, m, e, plateau, e))
+    return "".join(lines)
+
+
+def write_point(out, tag, values=None, met=True, stats=None):
+    """A finished point (values: estimates, with its done file and the runner's record) or, with
+    stats = strain, one still running."""
     d = os.path.join(out, tag)
     os.makedirs(d, exist_ok=True)
-    if result is not None:
-        flowcurve.atomic_write_json(os.path.join(d, "result.json"), {"tag": tag, "result": result})
+    if values is not None:
+        with open(os.path.join(d, "stats.txt"), "w") as f:
+            f.write(stats_text(3.0, values))
+        with open(os.path.join(d, "done.txt"), "w") as f:
+            f.write("tag x\nmet_tolerance %d\nsteady_strain 2.0\nmu %r 0.004\nlin_rms 0.03 0.001\n"
+                    % (met, values["v_mu"][0]))
+        flowcurve.atomic_write_json(os.path.join(d, "result.json"),
+                                    {"tag": tag, "result": {"cpu_s": 100.0, "wall_s": 120.0, "segments": 2}})
     if stats is not None:
         with open(os.path.join(d, "stats.txt"), "w") as f:
-            f.write("# fix flow/stats st: steady-state estimates\n")
-            f.write("# step 1000 wall 5 strain %g samples 100 steady 50 steady_from_step 500 nevery 10\n" % stats)
-            f.write("# quantity n mean error rel_error tau_int tau_error plateau error_error error_tau block_size\n")
-            f.write("v_mu 50 0.31 0.02 0.06 2 1 0 0.001 0.02 1\nv_Phi 50 0.6 0.001 0.002 2 1 1 0.001 0.001 1\n")
+            f.write(stats_text(stats, {"v_mu": (0.31, 0.02), "v_Phi": (0.6, 0.001)}, plateau=0))
         flowcurve.atomic_write_json(os.path.join(d, "segments.json"), [{"segment": 1, "cpu_s": 12.5, "outcome": "paused"}])
 
 
-def result(mu, phi, sig=1.0, met=True, **kw):
-    r = {"mu": mu, "mu_err": 0.004, "phi": phi, "phi_err": 0.0005, "Z": 4.5, "sig": sig, "sig_err": 0.002,
-         "steady_strain": 2.0, "cpu_s": 100.0, "met_tolerance": met, "mu_plateau": True, "phi_plateau": True}
-    r.update(kw)
-    return r
+def vals(mu, phi, sig=1.0, **kw):
+    v = {"v_mu": (mu, 0.004), "v_Phi": (phi, 0.0005), "v_Z": (4.5, 0.01), "v_sig": (sig, 0.002)}
+    v.update({"v_" + k: x for k, x in kw.items()})
+    return v
 
 
 def test_report_tables_and_csv(tmp_path):
-    grid = {"mode": "checkpoint", "columns": {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig"},
+    grid = {"mode": "checkpoint", "columns": {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig", "Z": "v_Z", "muc": "v_muc",
+                                              "s22c": "v_s22c", "s22cap": "v_s22cap", "nb": "v_nb", "open": "v_open"},
             "points": [{"I": 0.001, "Pstar": 2.0}, {"I": 0.001, "Pstar": "dry"}, {"I": 0.01, "Pstar": 2.0},
                        {"I": 0.01, "Pstar": 2.0, "N": 4000, "tag": "I0.01_P2_N4000"},
                        {"I": 0.001, "Pstar": 3.0}]}
     g = tmp_path / "grid.json"
     g.write_text(json.dumps(grid))
     out = str(tmp_path / "points")
-    write_point(out, "I0.001_P2", result(0.38, 0.603, I=0.001 / 1.01 ** 0.5, Pstar=2.02, muc=0.27, muc_err=0.003,
-                                        s22c=1.5, s22cap=-0.5, nb=6.0, open=0.3))
-    write_point(out, "I0.001_Pdry", result(0.26, 0.59, met=False, I=0.001))
-    write_point(out, "I0.01_P2", result(0.40, 0.600, I=0.01))
-    write_point(out, "I0.01_P2_N4000", result(0.395, 0.6005, I=0.01))
+    write_point(out, "I0.001_P2", vals(0.38, 0.603, sig=1.01, muc=(0.27, 0.003), s22c=(1.5, 0.01),
+                                       s22cap=(-0.5, 0.01), nb=(6.0, 0.1), open=(0.3, 0.01)))
+    write_point(out, "I0.001_Pdry", vals(0.26, 0.59), met=False)
+    write_point(out, "I0.01_P2", vals(0.40, 0.600))
+    write_point(out, "I0.01_P2_N4000", vals(0.395, 0.6005))
     write_point(out, "I0.001_P3", stats=1.3)  # running: progress only
     doc = tmp_path / "doc"
     doc.mkdir()
@@ -56,7 +75,10 @@ def test_report_tables_and_csv(tmp_path):
     by = {r["tag"]: r for r in rows}
     assert sorted(by) == ["I0.001_P2", "I0.001_Pdry", "I0.01_P2", "I0.01_P2_N4000"]  # finished only
     assert by["I0.001_Pdry"]["Pstar"] == "dry" and by["I0.001_Pdry"]["met_tolerance"] == "0"
-    assert float(by["I0.001_P2"]["Pstar"]) == 2.02 and float(by["I0.001_P2"]["Pstar_target"]) == 2.0
+    # measured P* and I from the measured sigma22 (target 1)
+    assert float(by["I0.001_P2"]["I"]) == pytest.approx(0.001 / 1.01 ** 0.5)
+    assert float(by["I0.001_P2"]["cpu_s"]) == 100.0 and float(by["I0.001_P2"]["mu"]) == 0.38
+    assert float(by["I0.001_P2"]["Pstar"]) == pytest.approx(2.02) and float(by["I0.001_P2"]["Pstar_target"]) == 2.0
     assert by["I0.01_P2_N4000"]["N"] == "4000" and by["I0.01_P2_N4000"]["variant"] == "N 4000"
     assert by["I0.01_P2"]["variant"] == "" and by["I0.01_P2"]["strain"] == "2"
     text = (doc / "flow_curves_results.inc").read_text()
