@@ -2,8 +2,7 @@
 """Numbers of the paper to compare with.
 
 Source: "Rheology of wet granular materials in shear flow: experiments and discrete simulations",
-E3S Web of Conferences 9, 14008 (2016) (UNSAT 2016), section 4; all at I = 1e-3
-(summarised in paper/README.md, section 4, of the project's shared notes).
+E3S Web of Conferences 9, 14008 (2016) (UNSAT 2016), section 4; all at I = 1e-3.
 """
 
 SOURCE = "E3S Web of Conferences 9, 14008 (2016), section 4"

@@ -49,7 +49,7 @@ inline double hertz_overlap(double kn, double rstar, double F)
 }
 
 // characteristic contact time sqrt(m*/K_N) at the overlap carrying F (the duration
-// scale 0.6 kappa^-1/2 tau0 of REFERENCE.md for F = sigma22 a^2)
+// scale 0.6 kappa^-1/2 tau0 for F = sigma22 a^2, from the Hertz law with kappa = (E~/sigma22)^(2/3))
 inline double hertz_contact_time(double kn, double rstar, double meff, double F)
 {
   const double h = hertz_overlap(kn, rstar, F);

@@ -99,7 +99,7 @@ TEST(TwoGrains, MindlinLoadingUnloadingSliding)
   }
 }
 
-// capillary force vs the table of REFERENCE.md (V = 1e-3 a^3, D_rupt = 0.1 a)
+// capillary force vs the Maugis table of doc/validation.rst (eq. 5 of the paper, V = 1e-3 a^3, D_rupt = 0.1 a)
 TEST(TwoGrains, CapillaryForceCurveAndHysteresis)
 {
   Session s;
@@ -152,7 +152,7 @@ TEST(TwoGrains, EnergyLostOverOneBridgeCycle)
   s.cmds(two_grains(1.0 - 1e-9) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3\n");
   s.cmds("fix 1 all nve/sphere\ncompute pe all pe\nthermo_style custom step pe ke\nthermo 100000\n");
   s.cmd("run 0 post no");
-  const double W = 0.0295 * PI;    // REFERENCE.md
+  const double W = 0.0295 * PI;    // work of eq. 5 from contact to rupture, 0.0295 F0 a (doc/validation.rst)
   EXPECT_NEAR(s.eval("pe*atoms"), -W, 5e-5 * PI);
   // relative speed v: kinetic energy of the relative motion m*/2 v^2 with m* = m/2 = pi/12
   const double v = 1.0, ke0 = 0.5 * (PI / 12.0) * v * v;

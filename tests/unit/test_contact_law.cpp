@@ -24,7 +24,7 @@ TEST(Capillary, F0IsPiGammaA) { EXPECT_NEAR(capillary_f0(GAMMA, RH), PI * GAMMA 
 
 TEST(Capillary, MatchesReferenceTable)
 {
-  // REFERENCE.md section 1 (from the paper's eq. 5)
+  // F/F0 of the paper's eq. 5 (Maugis) for V = 1e-3 a^3, to the 4 digits of the table in doc/validation.rst
   EXPECT_NEAR(f_over_f0(1e-4), 0.9972, 5e-5);
   EXPECT_NEAR(f_over_f0(1e-3), 0.9720, 5e-5);
   EXPECT_NEAR(f_over_f0(1e-2), 0.7301, 5e-5);
@@ -112,7 +112,7 @@ TEST(Hertz, StiffnessAndEnergyAreDerivatives)
 
 TEST(Hertz, ContactTimeScale)
 {
-  // REFERENCE.md: sqrt(m*/K_N) under F = sigma22 a^2 is 0.6 kappa^(-1/2) tau0, kappa = (E~/sigma22)^(2/3)
+  // Hertz: sqrt(m*/K_N) under F = sigma22 a^2 is 0.6 kappa^(-1/2) tau0, kappa = (E~/sigma22)^(2/3)
   const double a = 1.0, rho = 1.0, sigma = 1.0, Et = 1e6;    // kappa = 1e4
   const double nu = 0.0, E = Et * (1 - nu * nu);
   const double kn = 4.0 / 3.0 * effective_youngs(E, nu, E, nu);
