@@ -251,6 +251,11 @@ class Sweep:
         self.points = points
         self.opts = opts
         self.input = os.path.abspath(input_path)
+        self.input_sha = None
+        if opts.get("mode") == "checkpoint" and os.path.isfile(self.input):
+            # LAMMPS reads its input as it goes (and again at every jump): a script edited while a
+            # job runs would be read half old, half new. Jobs run a frozen copy.
+            self.input, self.input_sha = frozen_copy(self.input, "inputs", "%%s-%s" % os.path.basename(self.input))
         self.out = os.path.abspath(out)
         self.lmp = lmp
         self.mpirun = mpirun
@@ -358,6 +363,8 @@ class Sweep:
         if self.checkpoint:
             segment = {"segment": k, "started": _now(), "host": socket.gethostname(), "command": cmd,
                        "log": log_name, "wall_s": 0.0, "cpu_s": 0.0, "outcome": "running"}
+            if self.input_sha:
+                segment["input_sha256"] = self.input_sha
             if self.plugin:
                 segment["plugin_sha256"] = self.plugin["sha256"]
                 segment["source"] = self.plugin.get("source")
@@ -557,19 +564,26 @@ class Sweep:
         return rows
 
 
-def freeze_plugin(path):
-    """Copy the plugin to a content-addressed file, so that rebuilding the project while points run
-    changes neither the running jobs nor the physics of the ones started later."""
+def frozen_copy(path, kind, name):
+    """A content-addressed copy of path in the cache (kind: plugins or inputs): (copy, sha256)."""
     with open(path, "rb") as f:
         data = f.read()
     sha = hashlib.sha256(data).hexdigest()
-    cache = os.path.join(os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "granular_wet", "plugins")
+    cache = os.path.join(os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "granular_wet", kind)
     os.makedirs(cache, exist_ok=True)
-    dest = os.path.join(cache, "granularwet-%s-plugin.so" % sha[:16])
+    dest = os.path.join(cache, name % sha[:16])
     if not os.path.exists(dest):
         tmp = dest + ".%d.tmp" % os.getpid()
-        shutil.copyfile(path, tmp)
+        with open(tmp, "wb") as f:
+            f.write(data)
         os.replace(tmp, dest)
+    return dest, sha
+
+
+def freeze_plugin(path):
+    """Copy the plugin to a content-addressed file, so that rebuilding the project while points run
+    changes neither the running jobs nor the physics of the ones started later."""
+    dest, sha = frozen_copy(path, "plugins", "granularwet-%s-plugin.so")
     source = None
     try:
         source = subprocess.run(["git", "-C", os.path.dirname(os.path.abspath(__file__)), "describe", "--always",
