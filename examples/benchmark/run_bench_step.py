@@ -32,12 +32,13 @@ POINT = os.path.join(ROOT, "examples", "flow_curves", "in.flow_point")
 PARTS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
 VARIANTS = {"ours_dry": ["-var", "Pstar", "dry"], "stock_dry": ["-var", "Pstar", "dry", "-var", "model", "stock"],
             "ours_wet": ["-var", "Pstar", "2.0"]}
+# (IDs other than the restart's: a fix deform of the same ID would be checked against its restart state)
 BARE = """plugin load {plugin}
 read_restart {restart}
 comm_modify vel yes
 neighbor 0.2 bin
-fix nve all nve/sphere
-fix def all deform 1 xy erate {I} remap v flip yes
+fix bnve all nve/sphere
+fix bdef all deform 1 xy erate {I} remap v flip yes
 thermo {nsteps}
 timer full
 run {nsteps}
@@ -53,9 +54,10 @@ def parse_timing(log):
         if m:
             out = {"loop": float(m.group(1)), "steps": int(m.group(2)), "atoms": int(m.group(3))}
             continue
-        m = re.match(r"(\w+)\s+\|\s*(\S+)\s*\|\s*(\S+)\s*\|", line)
-        if m and m.group(1) in PARTS and "loop" in out:
-            out[m.group(1)] = float(m.group(3))
+        cells = [c.strip() for c in line.split("|")]
+        if len(cells) >= 3 and cells[0] in PARTS and "loop" in out:
+            # "Pair | min | avg | max | ..."; "Other |  | avg | ..." has no min and max
+            out[cells[0]] = float(cells[2])
             continue
         m = re.match(r"Ave neighs/atom = (\S+)", line)
         if m and "loop" in out:

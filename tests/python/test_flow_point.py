@@ -18,7 +18,7 @@ from test_fix_vs_python import LMP, PLUGIN, ROOT
 POINT = os.path.join(ROOT, "examples", "flow_curves", "in.flow_point")
 # 200 grains at I = 0.1: preparation 40 tau0 (2.5e5 steps), then 0.3 strain of transient and 0.6 of
 # steady shear; a checkpoint every 0.1 strain (100 samples of 1e-3 strain, 2e6 atom-steps)
-SMALL = ["-var", "Pstar", "2.0", "-var", "I", "0.1", "-var", "N", "200", "-var", "discard", "0.3",
+SMALL = ["-var", "I", "0.1", "-var", "N", "200", "-var", "discard", "0.3",
          "-var", "min_strain", "0.6", "-var", "max_strain", "0.6", "-var", "ckpt", "1.2e6"]
 
 needs_lammps = pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the plugin (build first)")
@@ -42,14 +42,18 @@ def done(folder):
 
 
 @needs_lammps
-def test_killed_point_continues_from_its_checkpoint(tmp_path):
+@pytest.mark.parametrize("model", ["ours", "stock"])
+def test_killed_point_continues_from_its_checkpoint(tmp_path, model):
+    # wet with our styles; dry with stock pair granular + fix deform/pressure, whose restart needs care
+    # (its cutoff is not in the restart file: a continued point without contacts would show here)
+    extra = ["-var", "Pstar", "2.0"] if model == "ours" else ["-var", "Pstar", "dry", "-var", "model", "stock"]
     ref, cut = tmp_path / "ref", tmp_path / "cut"
     ref.mkdir()
     cut.mkdir()
-    r = subprocess.run(lmp(ref), cwd=ref, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
+    r = subprocess.run(lmp(ref, *extra), cwd=ref, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
     assert r.returncode == 0, r.stdout.decode()[-3000:]
     # the same point, killed (no chance to clean up) once its second checkpoint is on disk
-    p = subprocess.Popen(lmp(cut), cwd=cut, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    p = subprocess.Popen(lmp(cut, *extra), cwd=cut, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
     t0 = time.time()
     while time.time() - t0 < 600:
         st = cut / "stats.txt"
@@ -60,7 +64,7 @@ def test_killed_point_continues_from_its_checkpoint(tmp_path):
     p.send_signal(signal.SIGKILL)
     p.wait()
     assert not (cut / "done.txt").exists()
-    r = subprocess.run(lmp(cut, log="log.2.lammps"), cwd=cut, env=env(), stdout=subprocess.PIPE,
+    r = subprocess.run(lmp(cut, *extra, log="log.2.lammps"), cwd=cut, env=env(), stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, timeout=600)
     assert r.returncode == 0, r.stdout.decode()[-3000:]
     a, b = done(ref), done(cut)
@@ -79,9 +83,13 @@ def test_killed_point_continues_from_its_checkpoint(tmp_path):
     for key in ("v_mu", "v_Phi"):
         ea, eb = sa[key], sb[key]
         assert abs(ea["mean"] - eb["mean"]) < 5 * max(ea["error"], eb["error"]) + 1e-4, key
-    # the continued point's bridges, stress parts and coordination are there and sane
-    assert 3.0 < sb["v_Z"]["mean"] < 7.0 and sb["v_nb"]["mean"] > sb["v_Z"]["mean"]
-    assert sb["v_s22c"]["mean"] > 1.0 > 0.0 > sb["v_s22cap"]["mean"]
+    # the continued point's contacts (and bridges, stress parts) are there and sane, also in the samples
+    # taken after the kill
+    assert 3.0 < sb["v_Z"]["mean"] < 7.0
+    assert ser["v_Z"][-1] > 3.0 and ser["v_sig"][-1] > 0.5
+    if model == "ours":
+        assert sb["v_nb"]["mean"] > sb["v_Z"]["mean"]
+        assert sb["v_s22c"]["mean"] > 1.0 > 0.0 > sb["v_s22cap"]["mean"]
     assert "PAUSED" not in r.stdout.decode() and "DONE" in r.stdout.decode()
 
 
