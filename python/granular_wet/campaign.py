@@ -343,6 +343,41 @@ def report(grid, points_dir, csv_path, doc, stream=sys.stdout, show=False):
     return 0
 
 
+SENS_COLUMNS = ["Pstar", "I", "N", "zeta", "kappa", "dt", "variant", "mu", "mu_err", "phi", "phi_err", "Z", "cpu_s",
+                "Z_err", "open", "open_err", "nb", "met_tolerance", "strain", "tag"]
+
+
+def sensitivity_rows(grid, points_dir, base_grid, base_dir):
+    """The one-factor-at-a-time study: its points, and the campaign's default points at the same
+    (P*, I) as the reference ('default')."""
+    rows, _ = load(grid, points_dir)
+    keys = {(str(r["Pstar_target"]), float(r["I_target"])) for r in rows}
+    base, _ = load(base_grid, base_dir)
+    rows += [dict(b, variant="default") for b in base if not b["variant"]
+             and (str(b["Pstar_target"]), float(b["I_target"])) in keys]
+    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
+    for r in rows:
+        p = points.get(r["tag"], {})
+        r["zeta"] = float(p.get("zeta", 0.2))
+        r["dt"] = float(p.get("dtfrac", 0.0267)) * 0.6 / math.sqrt(r["kappa"])
+        if r["variant"] != "default":
+            r["variant"] = r["tag"].split("_", 1)[1] if "_" in r["tag"] else r["tag"]
+        r["Pstar"] = r["Pstar_target"]
+        r["I"] = r.get("I", r["I_target"])
+    return rows
+
+
+def write_sensitivity(path, rows):
+    import csv
+    import io
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(SENS_COLUMNS)
+    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), r["variant"] != "default", r["variant"])):
+        w.writerow([_csv(r.get(c)) for c in SENS_COLUMNS])
+    flowcurve.atomic_write_text(path, buf.getvalue())
+
+
 def main(argv=None):
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(os.path.dirname(here))
@@ -355,8 +390,19 @@ def main(argv=None):
     p.add_argument("--csv", default=os.path.join(results, "flow_curves.csv"), help="summary table to write")
     p.add_argument("--doc", default=os.path.join(root, "doc"), help="folder of the rst tables and PNG figures")
     p.add_argument("--print", action="store_true", help="print the tables")
+    p = sub.add_parser("sensitivity", help="the one-factor study beside the campaign's default points")
+    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "sensitivity.json"))
+    p.add_argument("--points", default=os.path.join(results, "sensitivity"))
+    p.add_argument("--base-grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+    p.add_argument("--base-points", default=os.path.join(results, "campaign"))
+    p.add_argument("--csv", default=os.path.join(results, "sensitivity.csv"))
     a = ap.parse_args(argv)
     try:
+        if a.cmd == "sensitivity":
+            rows = sensitivity_rows(a.grid, a.points, a.base_grid, a.base_points)
+            write_sensitivity(a.csv, rows)
+            sys.stdout.write("%s: %d points\n" % (a.csv, len(rows)))
+            return 0
         return report(a.grid, a.points, a.csv, a.doc, show=a.print)
     except (OSError, ValueError) as e:
         sys.stderr.write("python3 -m granular_wet.campaign: error: %s\n" % e)
