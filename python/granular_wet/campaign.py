@@ -282,14 +282,19 @@ def figure_time_series(point_dir, path, title):
     strain = s["strain"]
     series = {r"$\sigma_{22}$": s["v_sig"], r"$\sigma_{12} = \mu^*\sigma_{22}$": s["v_mu"] * s["v_sig"],
               "Phi": s["v_Phi"]}
-    return plots.plot_time_series(strain, series, path, title=title)
+    steady = strain[s["steady"]]
+    return plots.plot_time_series(strain, series, path, title=title,
+                                  steady_from=float(steady[0]) if steady.size else None)
 
 
 def figure_profiles(point_dir, path, title, n_curves=6):
-    """Paper fig. 4: v_x(y), normalised by the affine profile's velocity difference, at several strains
-    (each a 0.1-strain average of fix ave/chunk)."""
+    """Paper fig. 4: v_x(y) at several strains (each the average of fix ave/chunk over the 0.1 strain
+    before it), the mean removed and divided by the fitted slope, against the affine profile: a shear
+    band shows as a kink; compute flow/linearity's deviation is in the tables."""
     f = logs.read_ave_file(os.path.join(point_dir, "profile.chunk"))
     y, vx, count = f.data["Coord1"], f.data["vx"], f.data["Ncount"]
+    s = logs.read_flow_series(os.path.join(point_dir, "series.txt"))
+    strain_at = lambda step: float(np.interp(step, s["step"], s["strain"]))
     nb = len(y)
     if nb == 0:
         return None
@@ -302,7 +307,7 @@ def figure_profiles(point_dir, path, title, n_curves=6):
         # the affine profile has slope gamma_dot L_y in reduced y: fit it and show the deviation
         slope = np.polyfit(yy[ok], vv[ok], 1)[0]
         ax.plot((vv[ok] - np.mean(vv[ok])) / slope, yy[ok] - 0.5, "o-", ms=3, lw=0.8,
-                label="block %d (step %d)" % (k + 1, int(f.blocks[f.block_columns[0]][k])))
+                label=r"$\gamma$ = %.2f" % strain_at(float(f.blocks[f.block_columns[0]][k])))
     ys = np.linspace(-0.5, 0.5, 3)
     ax.plot(ys, ys, "k:", label="affine")
     ax.set_xlabel(r"$(v_x - \bar v_x)/(\dot\gamma L_y)$ (fitted slope)")
@@ -317,6 +322,8 @@ def figure_profiles(point_dir, path, title, n_curves=6):
 
 def report(grid, points_dir, csv_path, doc, stream=sys.stdout, show=False):
     rows, pending = load(grid, points_dir)
+    os.makedirs(doc, exist_ok=True)
+    os.makedirs(os.path.dirname(os.path.abspath(csv_path)), exist_ok=True)
     write_csv(csv_path, rows)
     stream.write("%s: %d finished points, %d not finished\n" % (csv_path, len(rows), len(pending)))
     body = tables(rows, pending)

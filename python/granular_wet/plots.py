@@ -97,16 +97,21 @@ def plot_flow_curves(rows, path, paper=True, title=None):
     return _save(fig, path)
 
 
-def plot_time_series(strain, series, path, title=None):
+def plot_time_series(strain, series, path, title=None, steady_from=None):
     """Paper fig. 5: stresses (top) and solid fraction (bottom) against strain.
 
     series: dict label -> array, e.g. {"sigma11": ..., "sigma22": ..., "sigma12": ..., "Phi": ...};
-    entries whose label starts with "phi" (any case) go to the lower panel."""
+    entries whose label starts with "phi" (any case) go to the lower panel. steady_from: strain where
+    the steady part begins (the transient before it is shaded)."""
     plt = _plt()
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     for lab, y in series.items():
         ax = ax2 if lab.lower().startswith("phi") else ax1
         ax.plot(strain, y, lw=0.8, label=lab)
+    if steady_from is not None and len(strain):
+        for ax in (ax1, ax2):
+            ax.axvspan(np.min(strain), steady_from, color="0.85", zorder=0,
+                       label="transient (discarded)" if ax is ax1 else None)
     ax1.set_ylabel("stress")
     ax2.set_ylabel(r"$\Phi$")
     ax2.set_xlabel(r"strain $\gamma$")
