@@ -200,36 +200,49 @@ def tau_int(x, c=5.0, return_window=False):
     return (t, w) if return_window else t
 
 
-def detect_steady_state(x, n_candidates=100, max_fraction=0.75, c=5.0, max_samples=2 ** 15):
+#: Transient detection, the same rule as fix flow/stats (flow_stats.h detect_transient): candidate
+#: cuts t0 = floor(k n / (2 NCAND)), k = 0 .. floor(3 NCAND / 2) (61 cuts over the first 3/4 of the
+#: series), series longer than MAX_SAMPLES scanned as means of blocks of ceil(n / MAX_SAMPLES).
+NCAND = 40
+MAX_SAMPLES = 2 ** 14
+
+
+def detect_steady_state(x, ncand=NCAND, c=5.0, max_samples=MAX_SAMPLES):
     """Start index t0 of the stationary part of x.
 
-    Scans candidate starts t0 in [0, max_fraction n) and returns the one maximising the number of
-    effective samples (n - t0) / tau_int(x[t0:]): a transient inflates the variance and tau of
-    the tail that contains it, so cutting it off pays until the gain is eaten by the lost
-    samples. Series longer than max_samples are scanned as averages of blocks of
-    b = ceil(n / max_samples) samples (one FFT per candidate would otherwise dominate the cost);
-    t0 is then a multiple of b, and the tau_int returned (in samples of x) is at least b.
+    Scans candidate starts t0 and returns the one maximising the number of effective samples
+    (n - t0) / tau_int(x[t0:]) (Chodera, J. Chem. Theory Comput. 12, 1799, 2016): a transient
+    inflates the variance and tau of the tail that contains it, so cutting it off pays until the
+    gain is eaten by the lost samples. The candidates, the coarsening of long series and the ties
+    (the earliest cut wins) are those of fix flow/stats, so that `discard auto` cuts a series at
+    the same sample in both (tests/python/test_fix_vs_python.py). A coarsened series gives t0 as a
+    multiple of b and tau_int (in samples of x) scaled by b.
     Returns (t0, tau_int of x[t0:], n_eff).
     """
     x = np.asarray(x, dtype=float)
     n = x.size
     if n < 8:
         return 0, 1.0, float(n)
-    b = -(-n // max_samples)
-    if b > 1:
+    max_samples = max(int(max_samples), 8)
+    if n > max_samples:
+        b = -(-n // max_samples)
         m = n // b
-        t0, tau, neff = detect_steady_state(x[:m * b].reshape(m, b).mean(axis=1), n_candidates,
-                                            max_fraction, c, max_samples)
-        return t0 * b, tau * b, neff
-    cands = np.unique(np.linspace(0, int(max_fraction * n), min(n_candidates, n)).astype(int))
-    best = (0, 1.0, -1.0)
-    for t0 in cands:
-        y = x[t0:]
-        if np.ptp(y) == 0:
-            return int(t0), 1.0, float(y.size)
-        t = tau_int(y, c=c)
-        neff = y.size / t  # uncapped, as detect_transient of fix flow/stats
-        if neff > best[2]:
+        t0, tau, _ = detect_steady_state(x[:m * b].reshape(m, b).mean(axis=1), ncand, c, max_samples)
+        t0 *= b
+        tau *= b
+        return t0, tau, (n - t0) / tau
+    ncand = max(int(ncand), 1)
+    best, last = None, None
+    for k in range(3 * ncand // 2 + 1):
+        t0 = (k * n) // (2 * ncand)
+        if t0 == last:
+            continue
+        last = t0
+        if n - t0 < 4:
+            break
+        t = tau_int(x[t0:], c=c)
+        neff = (n - t0) / t  # uncapped, as in the fix
+        if best is None or neff > best[2]:
             best = (int(t0), t, neff)
     return best
 

@@ -6,6 +6,7 @@ import os
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 
 from granular_wet import logs, stats
@@ -101,3 +102,38 @@ def test_fix_and_python_flag_a_short_series_alike(tmp_path):
     assert not py.plateau and not est["plateau"]
     assert est["samples_needed"] == py.samples_needed > est["n"] == py.n
     assert py.n_eff <= py.n
+
+
+AUTO = """
+plugin load {plugin}
+units lj
+atom_style atomic
+region b block 0 1 0 1 0 1
+create_box 1 b
+mass 1 1.0
+variable w equal normal(0.0,1.0,{seed})
+fix ma all ave/time 1 1 1 v_w ave window 10
+# an exponential transient of 3 units decaying over 400 samples, then the stationary moving average
+variable x equal 2.0+3.0*exp(-step/400.0)+f_ma
+fix st all flow/stats 1 {n} v_x discard auto series series.txt file stats.txt
+thermo {n}
+run {n}
+"""
+
+
+@pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the built plugin")
+@pytest.mark.parametrize("n", [6000, 40000])
+def test_discard_auto_cuts_where_python_cuts(tmp_path, n):
+    # one rule: the fix's discard auto and granular_wet.stats.detect_steady_state cut the same series at
+    # the same sample, also when it is long enough (40000 > 16384) to be scanned in blocks
+    (tmp_path / "in.x").write_text(AUTO.format(plugin=PLUGIN, seed=777, n=n))
+    env = dict(os.environ)
+    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
+    env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    subprocess.run([LMP, "-in", "in.x", "-log", "none"], cwd=tmp_path, env=env, check=True, capture_output=True)
+    series = logs.read_flow_series(tmp_path / "series.txt")
+    cut_fix = int(np.argmax(series["steady"]))
+    t0, _, _ = stats.detect_steady_state(series["v_x"])
+    assert cut_fix == t0
+    # and the cut removes the transient (5 decay lengths = 2000 samples leave 0.02 of 3 units)
+    assert 800 < t0 < 0.75 * n
