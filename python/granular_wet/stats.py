@@ -20,9 +20,9 @@ import numpy as np
 @dataclass
 class BlockLevel:
     block_size: int      # samples per block (2**level)
-    n_blocks: int        # n' at this level
+    nblocks: int        # n' at this level
     var_mean: float      # c0/(n'-1): estimate of the variance of the mean
-    var_mean_err: float  # its error: c0/(n'-1) sqrt(2/(n'-1))
+    var_mean_error: float  # its error: c0/(n'-1) sqrt(2/(n'-1))
 
     @property
     def error(self):
@@ -30,16 +30,16 @@ class BlockLevel:
         return float(np.sqrt(self.var_mean))
 
     @property
-    def error_err(self):
+    def error_error(self):
         """Error of that standard error: sqrt(var) / sqrt(2(n'-1))."""
-        return float(np.sqrt(self.var_mean) / np.sqrt(2.0 * (self.n_blocks - 1)))
+        return float(np.sqrt(self.var_mean) / np.sqrt(2.0 * (self.nblocks - 1)))
 
 
 @dataclass
 class BlockResult:
     mean: float
     error: float             # standard error of the mean (at the plateau, see plateau)
-    error_err: float
+    error_error: float
     plateau: bool            # False: no plateau, run too short or not stationary
     plateau_level: int       # index in levels, -1 without plateau
     levels: list = field(default_factory=list)
@@ -124,7 +124,7 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
         min_blocks = 16 if rule == "lee" else 32
     min_blocks = max(int(min_blocks), 2)
     levels = block_levels(x)
-    usable = [k for k, lv in enumerate(levels) if lv.n_blocks >= min_blocks]
+    usable = [k for k, lv in enumerate(levels) if lv.nblocks >= min_blocks]
     plateau_level = -1
     if rule == "lee":
         v0 = levels[0].var_mean
@@ -141,14 +141,14 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
         later = usable[i + 1:]
         if len(later) < min_following:
             break
-        vk, rk = levels[k].var_mean, np.sqrt(2.0 / (levels[k].n_blocks - 1))
-        if all(abs(levels[j].var_mean - vk) <= z * vk * np.hypot(np.sqrt(2.0 / (levels[j].n_blocks - 1)), rk)
+        vk, rk = levels[k].var_mean, np.sqrt(2.0 / (levels[k].nblocks - 1))
+        if all(abs(levels[j].var_mean - vk) <= z * vk * np.hypot(np.sqrt(2.0 / (levels[j].nblocks - 1)), rk)
                for j in later):
             plateau_level = k
             break
     if plateau_level >= 0:
         lv = levels[plateau_level]
-        return BlockResult(float(x.mean()), lv.error, lv.error_err, True, plateau_level, levels)
+        return BlockResult(float(x.mean()), lv.error, lv.error_error, True, plateau_level, levels)
     # no plateau: the largest estimate over the usable levels (lee: and the first level, as the fix)
     if rule == "lee":
         pool = sorted(set(usable) | {0})
@@ -157,7 +157,7 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
     k = max(pool, key=lambda j: levels[j].var_mean)
     need = samples_for_plateau(x.size, levels[k].var_mean / levels[0].var_mean if levels[0].var_mean > 0 else 1.0,
                                min_blocks)
-    return BlockResult(float(x.mean()), levels[k].error, levels[k].error_err, False, -1, levels, need)
+    return BlockResult(float(x.mean()), levels[k].error, levels[k].error_error, False, -1, levels, need)
 
 
 def autocorrelation(x):

@@ -37,7 +37,7 @@ def test_both_plateau_rules_on_ar1():
     # Lee's level is the smallest with B^3 > 2 n (v_B/v_1)^2 and >= 16 blocks
     k = lee.plateau_level
     lv = lee.levels
-    assert lv[k].block_size ** 3 > 2 * n * (lv[k].var_mean / lv[0].var_mean) ** 2 and lv[k].n_blocks >= 16
+    assert lv[k].block_size ** 3 > 2 * n * (lv[k].var_mean / lv[0].var_mean) ** 2 and lv[k].nblocks >= 16
     assert all(lv[j].block_size ** 3 <= 2 * n * (lv[j].var_mean / lv[0].var_mean) ** 2 for j in range(k))
     with pytest.raises(ValueError, match="rule must be"):
         stats.block_transform(x, rule="pyblock")
@@ -46,10 +46,10 @@ def test_both_plateau_rules_on_ar1():
 def test_levels_follow_flyvbjerg_petersen():
     x = np.arange(8.0)
     lv = stats.block_levels(x)
-    assert [l.n_blocks for l in lv] == [8, 4, 2]
+    assert [l.nblocks for l in lv] == [8, 4, 2]
     # level 0: c0 = mean((x - 3.5)^2) = 5.25, var_mean = c0/(n-1) = 0.75, its error 0.75 sqrt(2/7)
     assert lv[0].var_mean == pytest.approx(0.75)
-    assert lv[0].var_mean_err == pytest.approx(0.75 * np.sqrt(2 / 7))
+    assert lv[0].var_mean_error == pytest.approx(0.75 * np.sqrt(2 / 7))
     # level 1: blocks 0.5, 2.5, 4.5, 6.5: c0 = 5, var_mean = 5/3
     assert lv[1].var_mean == pytest.approx(5 / 3)
 
