@@ -235,15 +235,11 @@ def figure_stock(rows, path):
             a1.errorbar(I, [r["mu"] for r in rs], yerr=[r["mu_err"] for r in rs], marker=m, capsize=3, label=lab)
             a2.errorbar(I, [r["phi"] for r in rs], yerr=[r["phi_err"] for r in rs], marker=m, capsize=3, label=lab)
     a1.axhline(paperdata.DRY_MU_QUASISTATIC, color="gray", ls=":", label="paper, dry quasistatic")
-    for a, lab in ((a1, r"$\mu^*$"), (a2, r"$\Phi$")):
-        a.set_xscale("log")
-        a.set_xlabel("I")
-        a.set_ylabel(lab)
-        a.grid(True, which="both", alpha=0.3)
+    from . import plots
+    plots.flow_axes(a1, a2)
     a1.legend(fontsize=8)
     fig.suptitle("dry flow curve: this package against stock LAMMPS on the same scene")
     fig.tight_layout()
-    from . import plots
     return plots._save(fig, path)
 
 

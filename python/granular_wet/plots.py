@@ -56,6 +56,15 @@ def _err(rows, name):
     return e if np.isfinite(e).any() else None
 
 
+def flow_axes(ax_mu, ax_phi):
+    """mu*(I) and Phi(I) panels: log I axis, labels, grid."""
+    for ax, lab in ((ax_mu, r"$\mu^*$"), (ax_phi, r"$\Phi$")):
+        ax.set_xscale("log")
+        ax.set_xlabel("I")
+        ax.set_ylabel(lab)
+        ax.grid(True, which="both", alpha=0.3)
+
+
 def plot_flow_curves(rows, path, paper=True, title=None):
     """mu*(I) and Phi(I), one series per P*, error bars from the table, the paper's points."""
     groups = _groups(rows)
@@ -85,11 +94,7 @@ def plot_flow_curves(rows, path, paper=True, title=None):
             lab = "paper %s P* = %g" % (pt["kind"][:3], pt["Pstar"])
             ax1.plot(pt["I"], pt["mu"], m, mfc="none", color=c, ms=9, label=lab)
             ax2.plot(pt["I"], pt["phi"], m, mfc="none", color=c, ms=9, label=lab)
-    for ax, lab in ((ax1, r"$\mu^*$"), (ax2, r"$\Phi$")):
-        ax.set_xscale("log")
-        ax.set_xlabel("I")
-        ax.set_ylabel(lab)
-        ax.grid(True, which="both", alpha=0.3)
+    flow_axes(ax1, ax2)
     ax1.legend(fontsize=7)
     if title:
         fig.suptitle(title)

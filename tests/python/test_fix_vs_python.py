@@ -26,7 +26,8 @@ LMP = find([os.environ.get("GRANULAR_WET_LMP"), shutil.which("lmp")] +
            sorted(glob.glob(os.path.expanduser("~/.cache/granular_wet/lammps-20250204/install/bin/lmp"))))
 PLUGIN = find([os.environ.get("GRANULAR_WET_PLUGIN"), os.path.join(ROOT, "build", "granularwetplugin.so")])
 
-INPUT = """
+# one box without interactions: the series is made by variables, sampled by the fix
+PREAMBLE = """
 plugin load {plugin}
 units lj
 atom_style atomic
@@ -34,6 +35,8 @@ region b block 0 1 0 1 0 1
 create_box 1 b
 mass 1 1.0
 variable w equal normal(0.0,1.0,{seed})
+"""
+INPUT = PREAMBLE + """
 fix ma all ave/time 1 1 1 v_w ave window 20
 variable x equal 2.0+f_ma
 fix st all flow/stats 1 {n} v_x discard steps 40 series series.txt file stats.txt
@@ -44,16 +47,21 @@ print "FIX $(f_st[1][1]:%.17g) $(f_st[1][2]:%.17g) $(f_st[1][4]:%.17g) $(f_st[1]
 """
 
 
+def run_lmp(folder, text):
+    """Run the input text in folder; returns the screen output."""
+    (folder / "in.x").write_text(text)
+    env = dict(os.environ)
+    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
+    env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+    return subprocess.run([LMP, "-in", "in.x", "-log", "none"], cwd=folder, env=env, check=True,
+                          capture_output=True, text=True).stdout
+
+
 @pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the built plugin")
 @pytest.mark.parametrize("seed", [2718, 31415])
 def test_fix_agrees_with_python(tmp_path, seed):
     n = 2 ** 15
-    (tmp_path / "in.x").write_text(INPUT.format(plugin=PLUGIN, seed=seed, n=n))
-    env = dict(os.environ)
-    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
-    env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
-    out = subprocess.run([LMP, "-in", "in.x", "-log", "none"], cwd=tmp_path, env=env, check=True,
-                         capture_output=True, text=True).stdout
+    out = run_lmp(tmp_path, INPUT.format(plugin=PLUGIN, seed=seed, n=n))
     line = [l for l in out.splitlines() if l.startswith("FIX ")][-1]
     mean_f, err_f, tau_f, plateau_f, err_tau_f = (float(v) for v in line.split()[1:])
 
@@ -90,11 +98,7 @@ def test_fix_agrees_with_python(tmp_path, seed):
 def test_fix_and_python_flag_a_short_series_alike(tmp_path):
     # 300 samples (260 steady) of a process with tau_int 20: too short for tau_int and for a plateau
     n = 300
-    (tmp_path / "in.x").write_text(INPUT.format(plugin=PLUGIN, seed=4242, n=n))
-    env = dict(os.environ)
-    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
-    env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
-    subprocess.run([LMP, "-in", "in.x", "-log", "none"], cwd=tmp_path, env=env, check=True, capture_output=True)
+    run_lmp(tmp_path, INPUT.format(plugin=PLUGIN, seed=4242, n=n))
     series = logs.read_flow_series(tmp_path / "series.txt")
     py = stats.summarize(series["v_x"][series["steady"]], discard_transient=False)
     est = logs.read_flow_stats(tmp_path / "stats.txt")["v_x"]
@@ -104,14 +108,7 @@ def test_fix_and_python_flag_a_short_series_alike(tmp_path):
     assert py.n_eff <= py.n
 
 
-AUTO = """
-plugin load {plugin}
-units lj
-atom_style atomic
-region b block 0 1 0 1 0 1
-create_box 1 b
-mass 1 1.0
-variable w equal normal(0.0,1.0,{seed})
+AUTO = PREAMBLE + """
 fix ma all ave/time 1 1 1 v_w ave window 10
 # an exponential transient of 3 units decaying over 400 samples, then the stationary moving average
 variable x equal 2.0+3.0*exp(-step/400.0)+f_ma
@@ -126,11 +123,7 @@ run {n}
 def test_discard_auto_cuts_where_python_cuts(tmp_path, n):
     # one rule: the fix's discard auto and granular_wet.stats.detect_steady_state cut the same series at
     # the same sample, also when it is long enough (40000 > 16384) to be scanned in blocks
-    (tmp_path / "in.x").write_text(AUTO.format(plugin=PLUGIN, seed=777, n=n))
-    env = dict(os.environ)
-    lib = os.path.join(os.path.dirname(os.path.dirname(LMP)), "lib")
-    env["LD_LIBRARY_PATH"] = lib + os.pathsep + env.get("LD_LIBRARY_PATH", "")
-    subprocess.run([LMP, "-in", "in.x", "-log", "none"], cwd=tmp_path, env=env, check=True, capture_output=True)
+    run_lmp(tmp_path, AUTO.format(plugin=PLUGIN, seed=777, n=n))
     series = logs.read_flow_series(tmp_path / "series.txt")
     cut_fix = int(np.argmax(series["steady"]))
     t0, _, _ = stats.detect_steady_state(series["v_x"])
