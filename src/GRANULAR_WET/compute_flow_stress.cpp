@@ -10,6 +10,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "group.h"
 #include "math_const.h"
@@ -104,6 +105,18 @@ void ComputeFlowStress::init()
     if (temperature->igroup != igroup && comm->me == 0)
       error->warning(FLERR, "Compute flow/stress {} and its temperature compute {} use different "
                      "groups", id, id_temp);
+    // in a sheared box a temperature without a streaming-profile bias counts the mean shear flow
+    // itself as kinetic stress (a term m (gamma_dot y)^2 in the yy and xy entries that grows with the
+    // box): LAMMPS accepts it, but it is not the granular temperature
+    if (!temperature->tempbias && comm->me == 0)
+      for (const auto &ifix : modify->get_fix_list())
+        if (ifix->box_change & Fix::BOX_CHANGE_SHAPE) {
+          error->warning(FLERR, "Compute flow/stress {}: temperature compute {} (style {}) has no "
+                         "streaming-profile bias, but fix {} shears the box: the kinetic stress then "
+                         "includes the mean shear flow; use compute temp/deform", id, id_temp,
+                         temperature->style, ifix->id);
+          break;
+        }
   }
 
 }

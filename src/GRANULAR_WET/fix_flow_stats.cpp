@@ -104,9 +104,9 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
         if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats discard strain", error);
         discard_mode = DISCARD_STRAIN;
         discard_strain = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-        if (!(discard_strain >= 0.0))
-          error->all(FLERR, iarg + 2, "Illegal fix flow/stats command: discard strain must be >= 0, "
-                     "got {}", arg[iarg + 2]);
+        if (!(discard_strain >= 0.0) || !std::isfinite(discard_strain))
+          error->all(FLERR, iarg + 2, "Illegal fix flow/stats command: discard strain must be >= 0 "
+                     "and finite, got {}", arg[iarg + 2]);
         iarg += 3;
       } else
         error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: discard must be followed by "
@@ -122,17 +122,26 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "window") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats window", error);
       sokal_c = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(sokal_c >= 1.0))
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: window constant must be >= 1, "
-                   "got {}", arg[iarg + 1]);
+      if (!(sokal_c >= 1.0) || !std::isfinite(sokal_c))
+        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: window constant must be >= 1 "
+                   "and finite, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "file") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats file", error);
       file = arg[iarg + 1];
+      if (file.empty() || file == "NULL")
+        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: file needs a file name, got '{}'",
+                   file);
       iarg += 2;
     } else if (strcmp(arg[iarg], "series") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats series", error);
       series_file = arg[iarg + 1];
+      if (series_file.empty() || series_file == "NULL")
+        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: series needs a file name, got '{}'",
+                   series_file);
+      if (!file.empty() && series_file == file)
+        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: file and series must be different "
+                   "files, both are {}", file);
       iarg += 2;
     } else
       error->all(FLERR, iarg, "Illegal fix flow/stats command: unknown keyword {} (allowed: discard, "
@@ -229,6 +238,33 @@ void FixFlowStats::init()
   }
   if (discard_mode == DISCARD_STRAIN && !domain->triclinic)
     error->all(FLERR, "Fix flow/stats discard strain requires a triclinic (sheared) box");
+  if (!file.empty() && file == series_file)
+    error->all(FLERR, "Fix flow/stats {}: file and series must be different files, both are {}", id, file);
+
+  // an output that cannot be written must stop the run now, not after hours at the first write: the
+  // temporary file is created and removed again (its directory must exist and be writable)
+  for (const auto &name : {file, series_file}) {
+    if (name.empty()) continue;
+    std::string why;
+    if (comm->me == 0) {
+      const std::string tmp = name + ".tmp";
+      FILE *fp = fopen(tmp.c_str(), "w");
+      if (!fp)
+        why = utils::getsyserror();
+      else {
+        fclose(fp);
+        std::remove(tmp.c_str());
+      }
+    }
+    int len = static_cast<int>(why.size());
+    MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    if (len) {
+      why.resize(len);
+      MPI_Bcast(&why[0], len, MPI_CHAR, 0, world);
+      error->all(FLERR, "Fix flow/stats {} cannot write {}.tmp (written, then renamed to {}): {}", id, name,
+                 name, why);
+    }
+  }
 
   // after a minimization or a reset_timestep the schedule must catch up
   if (next_sample < update->ntimestep) {
@@ -432,14 +468,24 @@ static FILE *open_tmp(const std::string &name, Error *error, const char *what)
   return fp;
 }
 
+// a write error (disk full, quota, file size limit) shows at the latest at fflush/fclose: the partial
+// temporary file is removed, the file under the final name (the previous complete one) is left as it is
 static void close_rename(FILE *fp, const std::string &name, Error *error)
 {
   const std::string tmp = name + ".tmp";
   const bool bad = ferror(fp) != 0;
-  if (fclose(fp) != 0 || bad)
-    error->one(FLERR, "Fix flow/stats error writing {}: {}", tmp, utils::getsyserror());
-  if (std::rename(tmp.c_str(), name.c_str()) != 0)
-    error->one(FLERR, "Fix flow/stats cannot rename {} to {}: {}", tmp, name, utils::getsyserror());
+  const bool flushed = fflush(fp) == 0;
+  const std::string why = utils::getsyserror();
+  if (fclose(fp) != 0 || bad || !flushed) {
+    std::remove(tmp.c_str());
+    error->one(FLERR, "Fix flow/stats error writing {} (removed; {} is left as it was): {}", tmp, name,
+               (bad || !flushed) ? why : utils::getsyserror());
+  }
+  if (std::rename(tmp.c_str(), name.c_str()) != 0) {
+    const std::string err = utils::getsyserror();
+    std::remove(tmp.c_str());
+    error->one(FLERR, "Fix flow/stats cannot rename {} to {}: {}", tmp, name, err);
+  }
 }
 
 void FixFlowStats::write_file() const

@@ -36,6 +36,26 @@ namespace SC = GranularWet::StressControl;
 
 static constexpr const char *STYLE = "sigma22/ly";
 
+namespace {
+// fix deform keeps the style of each box parameter protected: a derived class may form the member pointer
+struct DeformStyle : FixDeform {
+  static int xy(FixDeform *def) { return (def->*(&DeformStyle::set))[5].style; }
+};
+
+const char *deform_style_name(int style)
+{
+  switch (style) {
+    case FixDeform::FINAL: return "final";
+    case FixDeform::DELTA: return "delta";
+    case FixDeform::VEL: return "vel";
+    case FixDeform::ERATE: return "erate";
+    case FixDeform::TRATE: return "trate";
+    case FixDeform::WIGGLE: return "wiggle";
+    default: return "a non-variable style";
+  }
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
@@ -58,7 +78,7 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     target_var = arg[3] + 2;
   } else {
     target_const = utils::numeric(FLERR, arg[3], false, lmp);
-    if (target_const <= 0.0)
+    if (!(target_const > 0.0) || !std::isfinite(target_const))
       error->all(FLERR, "Fix {} target sigma22 must be > 0 (a number or v_name), got {}", STYLE, arg[3]);
   }
 
@@ -67,23 +87,30 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix {} command: missing value after keyword {}", STYLE, key);
     return arg[iarg + 1];
   };
+  // a number for keyword key: inf (an overflow such as 1e400) is refused here, NaN by utils::numeric
+  auto number = [&](const char *key) {
+    const double val = utils::numeric(FLERR, value(key), false, lmp);
+    if (!std::isfinite(val))
+      error->all(FLERR, "Fix {} {} must be a finite number, got {}", STYLE, key, arg[iarg + 1]);
+    return val;
+  };
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "tau") {
-      par.tau = utils::numeric(FLERR, value("tau"), false, lmp);
+      par.tau = number("tau");
       if (par.tau <= 0.0)
         error->all(FLERR, "Fix {} tau (response time in units of tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "maxrate") {
-      par.maxrate = utils::numeric(FLERR, value("maxrate"), false, lmp);
+      par.maxrate = number("maxrate");
       if (par.maxrate <= 0.0)
         error->all(FLERR, "Fix {} maxrate (bound on |dlnL_y/dt| tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "tavg") {
-      par.tavg = utils::numeric(FLERR, value("tavg"), false, lmp);
+      par.tavg = number("tavg");
       if (par.tavg < 0.0)
         error->all(FLERR, "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
                    arg[iarg + 1]);
     } else if (key == "nsmooth") {
-      par.nsmooth = utils::numeric(FLERR, value("nsmooth"), false, lmp);
+      par.nsmooth = number("nsmooth");
       if (par.nsmooth < 0.0)
         error->all(FLERR, "Fix {} nsmooth (smoothing in time steps) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "every") {
@@ -91,7 +118,7 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
       if (ctrl_every <= 0)
         error->all(FLERR, "Fix {} every (control interval in steps) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "erate") {
-      erate = utils::numeric(FLERR, value("erate"), false, lmp);
+      erate = number("erate");
       if (erate < 0.0)
         error->all(FLERR, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else {
@@ -176,6 +203,17 @@ void FixSigma22Ly::init()
                    STYLE, ifix->id);
       if (ifix->igroup != 0)
         error->all(FLERR, "Fix {} requires fix deform {} to use group all", STYLE, ifix->id);
+      // any xy style but variable fixes d(xy)/dt (or xy(t)) whatever L_y does: the true shear rate
+      // (d xy/dt)/L_y then drifts as this fix changes L_y
+      if (def && (ifix->box_change & BOX_CHANGE_XY) && comm->me == 0) {
+        const int xystyle = DeformStyle::xy(def);
+        if (xystyle != FixDeform::NONE && xystyle != FixDeform::VARIABLE)
+          error->warning(FLERR,
+                         "Fix {} {}: fix deform {} sets xy by {}, which fixes d(xy)/dt, so the true shear rate "
+                         "(d xy/dt)/L_y drifts as L_y changes; for a constant shear rate give fix {} the erate "
+                         "keyword and use fix deform xy variable v_dxy v_vxy with dxy = f_{}[12], vxy = f_{}[13]",
+                         STYLE, id, ifix->id, deform_style_name(xystyle), STYLE, id, id);
+      }
     }
   }
   if (!domain->deform_vremap)
@@ -411,7 +449,12 @@ void FixSigma22Ly::restart(char *buf)
 {
   auto *list = (double *) buf;
   const int n = (int) list[0];
-  if (n < 14) error->all(FLERR, "Fix {} restart data is incompatible (got {} values)", STYLE, n);
+  // 14 values: the first layout (without xy_prev); 15: this one. Anything else was written by another
+  // version of the fix (or is not its data) and would be misread
+  if (!(list[0] == 14.0 || list[0] == 15.0))
+    error->all(FLERR, "Fix {} {}: restart data has {} values; this version reads 14 or 15: the restart file was "
+               "written by another version of fix {}",
+               STYLE, id, list[0], STYLE);
   ly_rate = list[1];
   st.sigma_f = list[2];
   st.primed = list[3] != 0.0;

@@ -15,8 +15,10 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_deform.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -35,6 +37,9 @@ using namespace GranularWet;
 
 static const char *const STYLE = "wet/hertz/mindlin";
 static constexpr double BIG = 1.0e300;
+// the in-run time-step check scans the neighbour list at a rebuild, at most once per this many steps:
+// one scan (about the cost of the kernel's own neighbour sort in one step) per 100 steps or more
+static constexpr bigint DT_CHECK_EVERY = 100;
 
 /* ---------------------------------------------------------------------- */
 
@@ -60,6 +65,7 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   dt = 0.0;
   dt_fraction = 0.05;
   dt_warned = 0;
+  dt_next_check = 0;
   freeze_group_bit = 0;
   batch = new ContactBatch;
   batch->reset();
@@ -291,6 +297,8 @@ void PairWetHertzMindlin::init_style()
 
   dt = update->dt;
   dt_warned = 0;
+  dt_next_check = 0;
+  check_physics();
 
   if (!fix_history) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
@@ -398,7 +406,18 @@ double PairWetHertzMindlin::init_one(int i, int j)
     vratio[j][i] = vratio[i][j];
   }
   double cut = maxrad[i] + maxrad[j];
-  if (wet) cut += max_rupture(i, j);
+  if (wet) {
+    // a bridge that reaches beyond a grain diameter is not a pendular bridge (it would merge with its
+    // neighbours: the funicular regime), and its reach would swell the neighbour lists without bound
+    const double drupt = max_rupture(i, j), dmax = 2.0 * MAX(maxrad[i], maxrad[j]);
+    if (drupt > dmax)
+      error->all(FLERR,
+                 "Pair {}: the bridge of types {} {} ruptures at D = {:.6g}, beyond the largest grain diameter "
+                 "{:.6g}: its volume is outside the pendular regime the capillary law describes; use V << a^3 "
+                 "(volume V with V^(1/3) below the diameter, or vratio below 1)",
+                 STYLE, i, j, drupt, dmax);
+    cut += drupt;
+  }
   return cut;
 }
 
@@ -432,8 +451,23 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
       (force->newton_pair ? 1 : 0);
   (this->*table[index])();
 
-  if (update->setupflag && !dt_warned) check_timestep();
+  // the time-step advice: at the start of a run for the contacts present, then during the run at
+  // neighbour list rebuilds (the same step on every rank), for contacts formed later (a loose packing
+  // compressed into stiff contacts, a collision); warned once per run
+  if (!dt_warned) {
+    if (update->setupflag)
+      check_timestep(false);
+    else if (neighbor->ago == 0 && update->ntimestep >= dt_next_check)
+      check_timestep(true);
+  }
 }
+
+/* ----------------------------------------------------------------------
+   fix dt/reset or the timestep command between runs without init (run N pre no): the tangential
+   spring advances by v_t dt with the dt of this step, not the one read at init
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::reset_dt() { dt = update->dt; }
 
 /* ---------------------------------------------------------------------- */
 
@@ -688,11 +722,12 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 }
 
 /* ----------------------------------------------------------------------
-   once per run, in setup: compare dt with the shortest contact time sqrt(m_eff / K_N)
-   of the contacts present (their overlaps reflect the current load)
+   compare dt with the shortest contact time sqrt(m_eff / K_N) of the contacts present (their
+   overlaps reflect the current load): in setup, and during the run (in_run) at neighbour list
+   rebuilds at most every DT_CHECK_EVERY steps. Collective: every rank calls it on the same step
 ------------------------------------------------------------------------- */
 
-void PairWetHertzMindlin::check_timestep()
+void PairWetHertzMindlin::check_timestep(bool in_run)
 {
   double tmin = BIG;
   double **x = atom->x;
@@ -704,9 +739,10 @@ void PairWetHertzMindlin::check_timestep()
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double r = sqrt(dx * dx + dy * dy + dz * dz);
+      const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
-      if (r >= radsum) continue;
+      if (rsq >= radsum * radsum) continue;    // most neighbours: no square root
+      const double r = sqrt(rsq);
       const double rstar = radius[i] * radius[j] / radsum;
       const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - r)));
       const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
@@ -715,12 +751,53 @@ void PairWetHertzMindlin::check_timestep()
   }
   double tall;
   MPI_Allreduce(&tmin, &tall, 1, MPI_DOUBLE, MPI_MIN, world);
+  dt_next_check = update->ntimestep + DT_CHECK_EVERY;
+  if (!(tall < BIG && update->dt > dt_fraction * tall)) return;
   dt_warned = 1;
-  if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
+  if (comm->me != 0) return;
+  if (in_run)
+    error->warning(FLERR,
+                   "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
+                   "= {:.6g} of contacts formed during the run: use dt <= {:.6g}",
+                   STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
+  else
     error->warning(FLERR,
                    "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
                    "of the current contacts: use dt <= {:.6g}",
                    STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
+}
+
+/* ----------------------------------------------------------------------
+   input that LAMMPS accepts but that gives other physics than meant: a warning that says so
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_physics()
+{
+  if (comm->me != 0) return;
+  bool rotates = false, translates_only = false;
+  for (const auto &ifix : modify->get_fix_list()) {
+    // a sheared box without remap v: a ghost image across the sheared boundary carries the velocity of
+    // its owner without the jump gamma_dot L of the streaming profile, so damping and the tangential
+    // spring of contacts across that boundary see a wrong relative velocity
+    if ((friction || damping) && utils::strmatch(ifix->style, "^deform") && (ifix->box_change & Fix::BOX_CHANGE_SHAPE)) {
+      auto *def = dynamic_cast<FixDeform *>(ifix);
+      if (def && def->remapflag != Domain::V_REMAP)
+        error->warning(FLERR,
+                       "Pair {}: fix deform {} tilts the box without remap v: the relative velocity of contacts "
+                       "across the sheared boundary misses the shear velocity jump, so their damping and friction "
+                       "are wrong; use fix deform ... remap v",
+                       STYLE, ifix->id);
+    }
+    if (!ifix->time_integrate) continue;
+    if (utils::strmatch(ifix->style, "sphere")) rotates = true;
+    if (utils::strmatch(ifix->style, "^(nve|nvt|npt|nph|nve/limit|nve/noforce)$")) translates_only = true;
+  }
+  // friction makes torques; an integrator of positions only leaves the grains without rotation
+  if (friction && translates_only && !rotates)
+    error->warning(FLERR,
+                   "Pair {}: friction (mu > 0) makes torques, but no fix integrates the rotation of the grains "
+                   "(fix nve and the like move positions only): the grains cannot roll; use fix nve/sphere",
+                   STYLE);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -964,12 +1041,38 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
     }
 }
 
-void PairWetHertzMindlin::write_restart_settings(FILE *fp) { fwrite(&dt_fraction, sizeof(double), 1, fp); }
+// restart layout: a tag (negative, so never a valid dt_fraction) and a layout version first, so that a file
+// written by another version of the style is refused instead of misread. Layout 0 (no tag, dt_fraction
+// first) is still read. A change of what write_restart() writes must increase RESTART_LAYOUT
+static constexpr double RESTART_TAG = -20250204.0;
+static constexpr int RESTART_LAYOUT = 1;
+
+void PairWetHertzMindlin::write_restart_settings(FILE *fp)
+{
+  const double head[3] = {RESTART_TAG, static_cast<double>(RESTART_LAYOUT), dt_fraction};
+  fwrite(head, sizeof(double), 3, fp);
+}
 
 void PairWetHertzMindlin::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
-  MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
+  double head[3] = {0.0, 0.0, 0.0};
+  if (comm->me == 0) utils::sfread(FLERR, &head[0], sizeof(double), 1, fp, nullptr, error);
+  MPI_Bcast(&head[0], 1, MPI_DOUBLE, 0, world);
+  if (head[0] == RESTART_TAG) {
+    if (comm->me == 0) utils::sfread(FLERR, &head[1], sizeof(double), 2, fp, nullptr, error);
+    MPI_Bcast(&head[1], 2, MPI_DOUBLE, 0, world);
+    if (head[1] != RESTART_LAYOUT)
+      error->all(FLERR,
+                 "Pair {} restart data has layout {}, this version of the style reads layouts 0 and {}: the "
+                 "restart file was written by another version of pair {}; rebuild the scene from a data file",
+                 STYLE, head[1], RESTART_LAYOUT, STYLE);
+    dt_fraction = head[2];
+  } else if (head[0] > 0.0 && std::isfinite(head[0])) {
+    dt_fraction = head[0];    // layout 0
+  } else {
+    error->all(FLERR, "Pair {} restart data starts with {}, which is neither a layout tag nor a dt_fraction: "
+               "the restart file was not written by this pair style", STYLE, head[0]);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

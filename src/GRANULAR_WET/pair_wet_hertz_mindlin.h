@@ -38,6 +38,7 @@ class PairWetHertzMindlin : public Pair {
   void transfer_history(double *, double *, int, int) override;
   void *extract(const char *, int &) override;
   double memory_usage() override;
+  void reset_dt() override;
 
   // local sums over the pair's own neighbour list (see the .cpp); valid after a force computation
   void count_bridges(double &contacts, double &bridges, double &open) const;
@@ -73,6 +74,7 @@ class PairWetHertzMindlin : public Pair {
   double dt;
   double dt_fraction;  // warn when dt exceeds this fraction of the contact time
   int dt_warned;
+  bigint dt_next_check;    // first step of the next in-run check (at a neighbour list rebuild)
   int freeze_group_bit;
   double *onerad, *maxrad;    // per type: largest radius, local and global
 
@@ -87,7 +89,8 @@ class PairWetHertzMindlin : public Pair {
 
   using Kernel = void (PairWetHertzMindlin::*)();
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
-  void check_timestep();
+  void check_timestep(bool in_run);
+  void check_physics();
 
   void allocate();
   void set_param(int, int);
