@@ -61,9 +61,6 @@ ComputeFlowLinearity::ComputeFlowLinearity(LAMMPS *lmp, int narg, char **arg) :
       else {
         rate_given = 1;
         rate_value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (!std::isfinite(rate_value))
-          error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: rate must be box or a "
-                     "finite number, got {}", arg[iarg + 1]);
       }
     } else if (strcmp(arg[iarg], "count") == 0) {
       if (strcmp(arg[iarg + 1], "none") == 0)
@@ -76,8 +73,8 @@ ComputeFlowLinearity::ComputeFlowLinearity(LAMMPS *lmp, int narg, char **arg) :
       }
     } else if (strcmp(arg[iarg], "tolerance") == 0) {
       tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(tolerance > 0.0) || !std::isfinite(tolerance))
-        error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: tolerance must be > 0 and finite, "
+      if (!(tolerance > 0.0))
+        error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: tolerance must be > 0, "
                    "got {}", arg[iarg + 1]);
     } else
       error->all(FLERR, iarg, "Illegal compute flow/linearity command: unknown keyword {} (allowed: "

@@ -104,9 +104,9 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
         if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats discard strain", error);
         discard_mode = DISCARD_STRAIN;
         discard_strain = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-        if (!(discard_strain >= 0.0) || !std::isfinite(discard_strain))
-          error->all(FLERR, iarg + 2, "Illegal fix flow/stats command: discard strain must be >= 0 "
-                     "and finite, got {}", arg[iarg + 2]);
+        if (!(discard_strain >= 0.0))
+          error->all(FLERR, iarg + 2, "Illegal fix flow/stats command: discard strain must be >= 0, "
+                     "got {}", arg[iarg + 2]);
         iarg += 3;
       } else
         error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: discard must be followed by "
@@ -122,9 +122,9 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "window") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats window", error);
       sokal_c = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(sokal_c >= 1.0) || !std::isfinite(sokal_c))
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: window constant must be >= 1 "
-                   "and finite, got {}", arg[iarg + 1]);
+      if (!(sokal_c >= 1.0))
+        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: window constant must be >= 1, "
+                   "got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "file") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats file", error);

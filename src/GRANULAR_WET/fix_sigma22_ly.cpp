@@ -76,9 +76,11 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
 
   if (utils::strmatch(arg[3], "^v_")) {
     target_var = arg[3] + 2;
+    if (target_var.empty())
+      error->all(FLERR, "Illegal fix {} command: target v_ without a variable name (give a number or v_name)", STYLE);
   } else {
     target_const = utils::numeric(FLERR, arg[3], false, lmp);
-    if (!(target_const > 0.0) || !std::isfinite(target_const))
+    if (target_const <= 0.0)
       error->all(FLERR, "Fix {} target sigma22 must be > 0 (a number or v_name), got {}", STYLE, arg[3]);
   }
 
@@ -87,30 +89,23 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix {} command: missing value after keyword {}", STYLE, key);
     return arg[iarg + 1];
   };
-  // a number for keyword key: inf (an overflow such as 1e400) is refused here, NaN by utils::numeric
-  auto number = [&](const char *key) {
-    const double val = utils::numeric(FLERR, value(key), false, lmp);
-    if (!std::isfinite(val))
-      error->all(FLERR, "Fix {} {} must be a finite number, got {}", STYLE, key, arg[iarg + 1]);
-    return val;
-  };
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "tau") {
-      par.tau = number("tau");
+      par.tau = utils::numeric(FLERR, value("tau"), false, lmp);
       if (par.tau <= 0.0)
         error->all(FLERR, "Fix {} tau (response time in units of tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "maxrate") {
-      par.maxrate = number("maxrate");
+      par.maxrate = utils::numeric(FLERR, value("maxrate"), false, lmp);
       if (par.maxrate <= 0.0)
         error->all(FLERR, "Fix {} maxrate (bound on |dlnL_y/dt| tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "tavg") {
-      par.tavg = number("tavg");
+      par.tavg = utils::numeric(FLERR, value("tavg"), false, lmp);
       if (par.tavg < 0.0)
         error->all(FLERR, "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
                    arg[iarg + 1]);
     } else if (key == "nsmooth") {
-      par.nsmooth = number("nsmooth");
+      par.nsmooth = utils::numeric(FLERR, value("nsmooth"), false, lmp);
       if (par.nsmooth < 0.0)
         error->all(FLERR, "Fix {} nsmooth (smoothing in time steps) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "every") {
@@ -118,7 +113,7 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
       if (ctrl_every <= 0)
         error->all(FLERR, "Fix {} every (control interval in steps) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "erate") {
-      erate = number("erate");
+      erate = utils::numeric(FLERR, value("erate"), false, lmp);
       if (erate < 0.0)
         error->all(FLERR, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else {

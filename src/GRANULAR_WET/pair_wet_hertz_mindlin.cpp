@@ -37,8 +37,8 @@ using namespace GranularWet;
 
 static const char *const STYLE = "wet/hertz/mindlin";
 static constexpr double BIG = 1.0e300;
-// the in-run time-step check scans the neighbour list at a rebuild, at most once per this many steps:
-// one scan (about the cost of the kernel's own neighbour sort in one step) per 100 steps or more
+// the in-run time-step check scans the neighbour list once per this many steps: one scan (about the
+// cost of the kernel's own neighbour sort in one step) per 100 steps
 static constexpr bigint DT_CHECK_EVERY = 100;
 
 /* ---------------------------------------------------------------------- */
@@ -217,6 +217,10 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   int iarg = 6;
   while (iarg < narg) {
     const std::string key = arg[iarg];
+    // an unknown word (a number too many, a typo) is named as such, not as a keyword without its value
+    if (key != "damp_t" && key != "gamma" && key != "volume" && key != "vratio" && key != "theta")
+      error->all(FLERR, "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta)",
+                 STYLE, key);
     if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
     if (key == "damp_t") {
       xt_one = number(iarg + 1, "damp_t");
@@ -451,13 +455,15 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
       (force->newton_pair ? 1 : 0);
   (this->*table[index])();
 
-  // the time-step advice: at the start of a run for the contacts present, then during the run at
-  // neighbour list rebuilds (the same step on every rank), for contacts formed later (a loose packing
-  // compressed into stiff contacts, a collision); warned once per run
+  // the time-step advice: at the start of a run for the contacts present, then during the run every
+  // DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed or loaded later (a loose
+  // packing compressed into stiff contacts); warned once per run. Not only at neighbour list rebuilds:
+  // a jammed packing under growing load stiffens its contacts without moving enough to rebuild
+  // the list
   if (!dt_warned) {
     if (update->setupflag)
       check_timestep(false);
-    else if (neighbor->ago == 0 && update->ntimestep >= dt_next_check)
+    else if (update->ntimestep >= dt_next_check)
       check_timestep(true);
   }
 }
@@ -723,8 +729,8 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 
 /* ----------------------------------------------------------------------
    compare dt with the shortest contact time sqrt(m_eff / K_N) of the contacts present (their
-   overlaps reflect the current load): in setup, and during the run (in_run) at neighbour list
-   rebuilds at most every DT_CHECK_EVERY steps. Collective: every rank calls it on the same step
+   overlaps reflect the current load): in setup, and during the run (in_run) every DT_CHECK_EVERY
+   steps. Collective: every rank calls it on the same step
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::check_timestep(bool in_run)
@@ -789,8 +795,10 @@ void PairWetHertzMindlin::check_physics()
                        STYLE, ifix->id);
     }
     if (!ifix->time_integrate) continue;
-    if (utils::strmatch(ifix->style, "sphere")) rotates = true;
-    if (utils::strmatch(ifix->style, "^(nve|nvt|npt|nph|nve/limit|nve/noforce)$")) translates_only = true;
+    const std::string style = ifix->style;
+    if (style.find("sphere") != std::string::npos) rotates = true;
+    for (const char *t : {"nve", "nvt", "npt", "nph", "nve/limit", "nve/noforce", "nve/omp", "nvt/omp"})
+      if (style == t) translates_only = true;
   }
   // friction makes torques; an integrator of positions only leaves the grains without rotation
   if (friction && translates_only && !rotates)

@@ -75,8 +75,8 @@ fix d all deform 1 x final -0.95 0.95 remap x
 }    // namespace
 
 // ----------------------------------------------------------------------------------------------------------
-// 1. The time-step advice holds during the run: contacts that form after the start are checked at
-// neighbour list rebuilds (at most every 100 steps). At overlap 0.05 sqrt(m*/K_N) is of order 5e-3: dt = 1e-3
+// 1. The time-step advice holds during the run: contacts that form after the start are checked every 100
+// steps (the squeeze moves the grains by less than half the skin: the neighbour list is not rebuilt). At overlap 0.05 sqrt(m*/K_N) is of order 5e-3: dt = 1e-3
 // is far above 1/20 of it, dt = 1e-5 far below at any overlap reached here.
 TEST(Stability, TimestepWarningForContactsFormedDuringTheRun)
 {
@@ -129,14 +129,15 @@ TEST(Stability, FixDtResetAdvancesTheSpringWithTheNewTimestep)
   const double f_ref = tangential_force(ref);
   ASSERT_GT(f_ref, 0.0);
 
-  // fix dt/reset with Tmin = Tmax = 2e-5 sets dt = 2e-5 at the end of step 1: steps 2..200 use it
+  // fix dt/reset with Tmin = 2e-5 and Xmax tiny (a proposed dt far below Tmin) sets dt = Tmin = 2e-5 in its
+  // set-up, after the pair style read dt = 1e-5 at init: all 200 steps use 2e-5
   Session dtr;
   dtr.cmds(sliding_pair(1e-5));
-  dtr.cmd("fix r all dt/reset 1 2e-5 2e-5 1.0 units box");
+  dtr.cmd("fix r all dt/reset 1 2e-5 NULL 1e-12 units box");
   dtr.cmd("run 200");
   EXPECT_DOUBLE_EQ(dtr.lmp->update->dt, 2e-5);
-  // a stale dt (1e-5 for all steps) would give the reference force
-  EXPECT_NEAR(tangential_force(dtr) / f_ref, (1.0 + 199.0 * 2.0) / 200.0, 1e-9);
+  // twice the time, twice the spring; the stale dt of init (1e-5) would give the reference force
+  EXPECT_NEAR(tangential_force(dtr) / f_ref, 2.0, 1e-9);
 }
 
 TEST(Stability, TimestepBetweenRunsWithoutInit)
