@@ -65,6 +65,7 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   dt = 0.0;
   dt_fraction = 0.05;
   dt_warned = 0;
+  dt_run_warned = 0;
   dt_next_check = 0;
   freeze_group_bit = 0;
   batch = new ContactBatch;
@@ -217,11 +218,9 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   int iarg = 6;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    // an unknown word (a number too many, a typo) is named as such, not as a keyword without its value
-    if (key != "damp_t" && key != "gamma" && key != "volume" && key != "vratio" && key != "theta")
-      error->all(FLERR, "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta)",
-                 STYLE, key);
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
+    // a number too many at the end is no keyword lacking its value: it falls to "Unknown keyword" below
+    if (iarg + 2 > narg && !utils::is_double(key))
+      utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
     if (key == "damp_t") {
       xt_one = number(iarg + 1, "damp_t");
       if (xt_one < 0.0) error->all(FLERR, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
@@ -301,6 +300,7 @@ void PairWetHertzMindlin::init_style()
 
   dt = update->dt;
   dt_warned = 0;
+  dt_run_warned = 0;
   dt_next_check = 0;
   check_physics();
 
@@ -455,17 +455,11 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
       (force->newton_pair ? 1 : 0);
   (this->*table[index])();
 
-  // the time-step advice: at the start of a run for the contacts present, then during the run every
-  // DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed or loaded later (a loose
-  // packing compressed into stiff contacts); warned once per run. Not only at neighbour list rebuilds:
-  // a jammed packing under growing load stiffens its contacts without moving enough to rebuild
-  // the list
-  if (!dt_warned) {
-    if (update->setupflag)
-      check_timestep(false);
-    else if (update->ntimestep >= dt_next_check)
-      check_timestep(true);
-  }
+  if (update->setupflag && !dt_warned) check_timestep();
+  // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed or
+  // loaded later (a loose packing compressed into stiff contacts); warned once per run. Not at neighbour
+  // list rebuilds: a jammed packing under growing load stiffens without moving enough to rebuild the list
+  if (!update->setupflag && !dt_run_warned && update->ntimestep >= dt_next_check) check_timestep_run();
 }
 
 /* ----------------------------------------------------------------------
@@ -728,13 +722,49 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 }
 
 /* ----------------------------------------------------------------------
-   compare dt with the shortest contact time sqrt(m_eff / K_N) of the contacts present (their
-   overlaps reflect the current load): in setup, and during the run (in_run) every DT_CHECK_EVERY
-   steps. Collective: every rank calls it on the same step
+   once per run, in setup: compare dt with the shortest contact time sqrt(m_eff / K_N)
+   of the contacts present (their overlaps reflect the current load)
 ------------------------------------------------------------------------- */
 
-void PairWetHertzMindlin::check_timestep(bool in_run)
+void PairWetHertzMindlin::check_timestep()
 {
+  double tmin = BIG;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double r = sqrt(dx * dx + dy * dy + dz * dz);
+      const double radsum = radius[i] + radius[j];
+      if (r >= radsum) continue;
+      const double rstar = radius[i] * radius[j] / radsum;
+      const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - r)));
+      const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      tmin = MIN(tmin, sqrt(meff / kN));
+    }
+  }
+  double tall;
+  MPI_Allreduce(&tmin, &tall, 1, MPI_DOUBLE, MPI_MIN, world);
+  dt_warned = 1;
+  if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
+                   "of the current contacts: use dt <= {:.6g}",
+                   STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
+}
+
+/* ----------------------------------------------------------------------
+   during the run, every DT_CHECK_EVERY steps: the same comparison for the contacts present then
+   (formed or loaded after the start). Collective: every rank calls it on the same step
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_timestep_run()
+{
+  dt_next_check = update->ntimestep + DT_CHECK_EVERY;
   double tmin = BIG;
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -748,29 +778,21 @@ void PairWetHertzMindlin::check_timestep(bool in_run)
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) continue;    // most neighbours: no square root
-      const double r = sqrt(rsq);
       const double rstar = radius[i] * radius[j] / radsum;
-      const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - r)));
+      const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - sqrt(rsq))));
       const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       tmin = MIN(tmin, sqrt(meff / kN));
     }
   }
   double tall;
   MPI_Allreduce(&tmin, &tall, 1, MPI_DOUBLE, MPI_MIN, world);
-  dt_next_check = update->ntimestep + DT_CHECK_EVERY;
   if (!(tall < BIG && update->dt > dt_fraction * tall)) return;
-  dt_warned = 1;
-  if (comm->me != 0) return;
-  if (in_run)
+  dt_run_warned = 1;
+  if (comm->me == 0)
     error->warning(FLERR,
                    "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
                    "= {:.6g} of contacts formed during the run: use dt <= {:.6g}",
                    STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
-  else
-    error->warning(FLERR,
-                   "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
-                   "of the current contacts: use dt <= {:.6g}",
-                   STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
 }
 
 /* ----------------------------------------------------------------------
@@ -1049,38 +1071,32 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
     }
 }
 
-// restart layout: a tag (negative, so never a valid dt_fraction) and a layout version first, so that a file
-// written by another version of the style is refused instead of misread. Layout 0 (no tag, dt_fraction
-// first) is still read. A change of what write_restart() writes must increase RESTART_LAYOUT
-static constexpr double RESTART_TAG = -20250204.0;
-static constexpr int RESTART_LAYOUT = 1;
+// Format 1 is tagged by the negative number -1; files written before the tag start with dt_fraction
+// (> 0) and are read as format 1 too. A file of a later format (written by another version of the style,
+// with other coefficients) is refused instead of misread
+static constexpr double RESTART_FORMAT = 1.0;
 
 void PairWetHertzMindlin::write_restart_settings(FILE *fp)
 {
-  const double head[3] = {RESTART_TAG, static_cast<double>(RESTART_LAYOUT), dt_fraction};
-  fwrite(head, sizeof(double), 3, fp);
+  const double tag = -RESTART_FORMAT;
+  fwrite(&tag, sizeof(double), 1, fp);
+  fwrite(&dt_fraction, sizeof(double), 1, fp);
 }
 
 void PairWetHertzMindlin::read_restart_settings(FILE *fp)
 {
-  double head[3] = {0.0, 0.0, 0.0};
-  if (comm->me == 0) utils::sfread(FLERR, &head[0], sizeof(double), 1, fp, nullptr, error);
-  MPI_Bcast(&head[0], 1, MPI_DOUBLE, 0, world);
-  if (head[0] == RESTART_TAG) {
-    if (comm->me == 0) utils::sfread(FLERR, &head[1], sizeof(double), 2, fp, nullptr, error);
-    MPI_Bcast(&head[1], 2, MPI_DOUBLE, 0, world);
-    if (head[1] != RESTART_LAYOUT)
-      error->all(FLERR,
-                 "Pair {} restart data has layout {}, this version of the style reads layouts 0 and {}: the "
-                 "restart file was written by another version of pair {}; rebuild the scene from a data file",
-                 STYLE, head[1], RESTART_LAYOUT, STYLE);
-    dt_fraction = head[2];
-  } else if (head[0] > 0.0 && std::isfinite(head[0])) {
-    dt_fraction = head[0];    // layout 0
-  } else {
-    error->all(FLERR, "Pair {} restart data starts with {}, which is neither a layout tag nor a dt_fraction: "
-               "the restart file was not written by this pair style", STYLE, head[0]);
+  double first = 0.0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &first, sizeof(double), 1, fp, nullptr, error);
+    if (first < 0.0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+    else dt_fraction = first;
   }
+  MPI_Bcast(&first, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
+  const int restart_version = first < 0.0 ? (int) std::lround(-first) : 1;
+  if (restart_version > (int) RESTART_FORMAT)
+    error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}", STYLE,
+               restart_version, (int) RESTART_FORMAT);
 }
 
 /* ---------------------------------------------------------------------- */

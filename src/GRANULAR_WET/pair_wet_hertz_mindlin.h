@@ -74,6 +74,7 @@ class PairWetHertzMindlin : public Pair {
   double dt;
   double dt_fraction;  // warn when dt exceeds this fraction of the contact time
   int dt_warned;
+  int dt_run_warned;       // the in-run check warned (once per run)
   bigint dt_next_check;    // first step of the next in-run check (at a neighbour list rebuild)
   int freeze_group_bit;
   double *onerad, *maxrad;    // per type: largest radius, local and global
@@ -89,7 +90,8 @@ class PairWetHertzMindlin : public Pair {
 
   using Kernel = void (PairWetHertzMindlin::*)();
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
-  void check_timestep(bool in_run);
+  void check_timestep();
+  void check_timestep_run();
   void check_physics();
 
   void allocate();

@@ -185,18 +185,13 @@ std::string error_reading(const std::string &path, const std::string &after = ""
 
 TEST(BadInput, RestartFromAnotherVersion)
 {
-  // pair style: layout tag -20250204 then layout 1
+  // pair style: the format tag -1 before dt_fraction; a later format (another version of the style) is refused
   {
     const std::string f = restart_of(two_grains(0.99) + wet_coeffs() + "run 0\n", "pair");
     EXPECT_EQ(error_reading(f), "");    // as written: read
-    const double tag = -20250204.0;
-    ASSERT_TRUE(patch(f, dbl(tag) + dbl(1.0), dbl(tag) + dbl(7.0)));
-    EXPECT_THAT(error_reading(f), ::testing::ContainsRegex(
-                                      "Pair wet/hertz/mindlin restart data has layout 7, this version of the style "
-                                      "reads layouts 0 and 1: the restart file was written by another version"));
-    ASSERT_TRUE(patch(f, dbl(tag), dbl(-3.0)));
-    EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("restart data starts with -3, which is neither a layout "
-                                                           "tag nor a dt_fraction"));
+    ASSERT_TRUE(patch(f, dbl(-1.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
+    EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file has coefficient "
+                                                           "format 7, this build reads up to [0-9]+"));
     std::remove(f.c_str());
   }
   // fix sigma22/ly: the value count (15) after the record size (16 doubles)
