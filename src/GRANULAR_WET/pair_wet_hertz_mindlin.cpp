@@ -458,8 +458,10 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   if (update->setupflag && !dt_warned) check_timestep();
   // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed or
   // loaded later (a loose packing compressed into stiff contacts); warned once per run. Not at neighbour
-  // list rebuilds: a jammed packing under growing load stiffens without moving enough to rebuild the list
-  if (!update->setupflag && !dt_run_warned && update->ntimestep >= dt_next_check) check_timestep_run();
+  // list rebuilds: a jammed packing under growing load stiffens without moving enough to rebuild the list.
+  // Not in a minimization (whichflag 2), which has no time step
+  if (!update->setupflag && update->whichflag == 1 && !dt_run_warned && update->ntimestep >= dt_next_check)
+    check_timestep_run();
 }
 
 /* ----------------------------------------------------------------------
@@ -791,7 +793,7 @@ void PairWetHertzMindlin::check_timestep_run()
   if (comm->me == 0)
     error->warning(FLERR,
                    "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
-                   "= {:.6g} of contacts formed during the run: use dt <= {:.6g}",
+                   "= {:.6g} of the contacts at this step of the run: use dt <= {:.6g}",
                    STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
 }
 

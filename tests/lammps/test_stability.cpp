@@ -86,10 +86,10 @@ TEST(Stability, TimestepWarningForContactsFormedDuringTheRun)
   // no contact at the start: the set-up check is silent, the in-run check is not
   EXPECT_THAT(log, Not(HasSubstr("of the current contacts")));
   EXPECT_THAT(log, ContainsRegex("at step [0-9]+, timestep 0.001 exceeds 0.05 of the shortest contact time "
-                                 "sqrt\\(m\\*/K_N\\) = [0-9.e-]+ of contacts formed during the run"));
+                                 "sqrt\\(m\\*/K_N\\) = [0-9.e-]+ of the contacts at this step of the run"));
   // warned once per run
-  const auto first = log.find("formed during the run");
-  EXPECT_EQ(log.find("formed during the run", first + 1), std::string::npos);
+  const auto first = log.find("of the contacts at this step of the run");
+  EXPECT_EQ(log.find("of the contacts at this step of the run", first + 1), std::string::npos);
 
   Session fine;
   fine.cmds(squeezed_pair(1e-5));
