@@ -11,6 +11,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 #include <vector>
 
 using namespace gwtest;
@@ -125,4 +128,40 @@ TEST(PairMPI, RestartWrittenOn4ContinuesOn1)
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (me == 0) std::remove(file.c_str());
+}
+
+// The in-run time-step check (a collective scan every 100 steps) and fix flow/stats's start-of-run check of
+// its output file (a broadcast) on 4 ranks: no rank waits for another, the warning and the error reach rank 0.
+// A dense packing, 300 steps at its dt (no warning), then dt = 1e-3 without init (run pre no): the in-run
+// check at the first step of that run warns.
+TEST(PairMPI, InRunTimestepCheckAndOutputCheckOnFourRanks)
+{
+  Session s;
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  // rank 0 writes the log; the name is rank 0's (its pid)
+  std::string name = fmt::format("/tmp/gw_mpi_dtcheck_{}.log", getpid());
+  MPI_Bcast(&name[0], (int) name.size(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  auto log_text = [&]() {
+    std::ifstream in(name);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  s.cmds(dense_box(4, 4, 4) + wet_coeffs() + "fix 1 all nve/sphere\n");
+  s.cmd("log " + name);
+  s.cmd("run 300 post no");
+  s.cmd("log none");
+  if (me == 0) EXPECT_THAT(log_text(), ::testing::Not(::testing::HasSubstr("exceeds")));
+  s.cmd("timestep 1e-3");
+  s.cmd("log " + name);
+  s.cmd("run 20 pre no post no");
+  s.cmd("log none");
+  if (me == 0) {
+    EXPECT_THAT(log_text(), ::testing::ContainsRegex("at step 301, timestep 0.001 exceeds 0.05 of the shortest"));
+    std::remove(name.c_str());
+  }
+  s.cmd("variable x equal step");
+  s.cmd("fix st all flow/stats 1 10 v_x file /tmp/gw_no_such_dir_mpi/est.txt");
+  EXPECT_LMP_ERROR(s, "run 10", "cannot write /tmp/gw_no_such_dir_mpi/est.txt.tmp");
 }
