@@ -75,9 +75,11 @@ fix d all deform 1 x final -0.95 0.95 remap x
 }    // namespace
 
 // ----------------------------------------------------------------------------------------------------------
-// 1. The time-step advice holds during the run: contacts that form after the start are checked every 100
-// steps (the squeeze moves the grains by less than half the skin: the neighbour list is not rebuilt). At overlap 0.05 sqrt(m*/K_N) is of order 5e-3: dt = 1e-3
-// is far above 1/20 of it, dt = 1e-5 far below at any overlap reached here.
+// 1. The time-step advice holds during the run: the contacts present are checked every 100 steps (the
+// squeeze moves each grain by 0.125, less than half the skin (0.15): LAMMPS rebuilds the neighbour list once in
+// the 2000 steps, and a check at rebuilds only gave no warning here). At overlap 0.05
+// sqrt(m*/K_N) is of order 5e-3: dt = 1e-3 is far above 1/20 of it, dt = 1e-5 far below at any overlap
+// reached here.
 TEST(Stability, TimestepWarningForContactsFormedDuringTheRun)
 {
   Session coarse;
