@@ -297,4 +297,25 @@ TEST(Stability, FlowStatsDiskFullLeavesNoPartialFile)
   EXPECT_EQ(slurp(series), series_before);
   std::remove(est.c_str());
   std::remove(series.c_str());
+
+  // the series alone: written at the end of the run (post_run), where the failure then shows
+  Session t;
+  t.cmds(FS_SCENE);
+  t.cmd("fix st all flow/stats 1 10 v_x series " + series);
+  t.cmd("run 100");
+  const std::string only_before = slurp(series);
+  ASSERT_GT(only_before.size(), 512u);
+  getrlimit(RLIMIT_FSIZE, &old);
+  prev = std::signal(SIGXFSZ, SIG_IGN);
+  small = old;
+  small.rlim_cur = 512;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string err2 = error_of(t, "run 100");
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, prev);
+  EXPECT_THAT(err2, ContainsRegex("Fix flow/stats error writing .*series.txt.tmp \\(removed; .*series.txt is left "
+                                  "as it was\\): File too large"));
+  EXPECT_FALSE(exists(series + ".tmp"));
+  EXPECT_EQ(slurp(series), only_before);
+  std::remove(series.c_str());
 }
