@@ -36,6 +36,26 @@ namespace SC = GranularWet::StressControl;
 
 static constexpr const char *STYLE = "sigma22/ly";
 
+namespace {
+// fix deform keeps the style of each box parameter protected: a derived class may form the member pointer
+struct DeformStyle : FixDeform {
+  static int xy(FixDeform *def) { return (def->*(&DeformStyle::set))[5].style; }
+};
+
+const char *deform_style_name(int style)
+{
+  switch (style) {
+    case FixDeform::FINAL: return "final";
+    case FixDeform::DELTA: return "delta";
+    case FixDeform::VEL: return "vel";
+    case FixDeform::ERATE: return "erate";
+    case FixDeform::TRATE: return "trate";
+    case FixDeform::WIGGLE: return "wiggle";
+    default: return "a non-variable style";
+  }
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
@@ -56,6 +76,8 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
 
   if (utils::strmatch(arg[3], "^v_")) {
     target_var = arg[3] + 2;
+    if (target_var.empty())
+      error->all(FLERR, "Illegal fix {} command: target v_ without a variable name (give a number or v_name)", STYLE);
   } else {
     target_const = utils::numeric(FLERR, arg[3], false, lmp);
     if (target_const <= 0.0)
@@ -176,6 +198,17 @@ void FixSigma22Ly::init()
                    STYLE, ifix->id);
       if (ifix->igroup != 0)
         error->all(FLERR, "Fix {} requires fix deform {} to use group all", STYLE, ifix->id);
+      // any xy style but variable fixes d(xy)/dt (or xy(t)) whatever L_y does: the true shear rate
+      // (d xy/dt)/L_y then drifts as this fix changes L_y
+      if (def && (ifix->box_change & BOX_CHANGE_XY) && comm->me == 0) {
+        const int xystyle = DeformStyle::xy(def);
+        if (xystyle != FixDeform::NONE && xystyle != FixDeform::VARIABLE)
+          error->warning(FLERR,
+                         "Fix {} {}: fix deform {} sets xy by {}, which fixes d(xy)/dt, so the true shear rate "
+                         "(d xy/dt)/L_y drifts as L_y changes; for a constant shear rate give fix {} the erate "
+                         "keyword and use fix deform xy variable v_dxy v_vxy with dxy = f_{}[12], vxy = f_{}[13]",
+                         STYLE, id, ifix->id, deform_style_name(xystyle), STYLE, id, id);
+      }
     }
   }
   if (!domain->deform_vremap)
@@ -411,7 +444,12 @@ void FixSigma22Ly::restart(char *buf)
 {
   auto *list = (double *) buf;
   const int n = (int) list[0];
-  if (n < 14) error->all(FLERR, "Fix {} restart data is incompatible (got {} values)", STYLE, n);
+  // 14 values: the first layout (without xy_prev); 15: this one. Anything else was written by another
+  // version of the fix (or is not its data) and would be misread
+  if (!(list[0] == 14.0 || list[0] == 15.0))
+    error->all(FLERR, "Fix {} {}: restart data has {} values; this version reads 14 or 15: the restart file was "
+               "written by another version of fix {}",
+               STYLE, id, list[0], STYLE);
   ly_rate = list[1];
   st.sigma_f = list[2];
   st.primed = list[3] != 0.0;

@@ -15,8 +15,10 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_deform.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -35,6 +37,9 @@ using namespace GranularWet;
 
 static const char *const STYLE = "wet/hertz/mindlin";
 static constexpr double BIG = 1.0e300;
+// the in-run time-step check scans the neighbour list once per this many steps: one scan (about the
+// cost of the kernel's own neighbour sort in one step) per 100 steps
+static constexpr bigint DT_CHECK_EVERY = 100;
 
 /* ---------------------------------------------------------------------- */
 
@@ -60,6 +65,8 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   dt = 0.0;
   dt_fraction = 0.05;
   dt_warned = 0;
+  dt_run_warned = 0;
+  dt_next_check = 0;
   freeze_group_bit = 0;
   batch = new ContactBatch;
   batch->reset();
@@ -211,7 +218,9 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   int iarg = 6;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
+    // a number too many at the end is no keyword lacking its value: it falls to "Unknown keyword" below
+    if (iarg + 2 > narg && !utils::is_double(key))
+      utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
     if (key == "damp_t") {
       xt_one = number(iarg + 1, "damp_t");
       if (xt_one < 0.0) error->all(FLERR, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
@@ -291,6 +300,9 @@ void PairWetHertzMindlin::init_style()
 
   dt = update->dt;
   dt_warned = 0;
+  dt_run_warned = 0;
+  dt_next_check = 0;
+  check_physics();
 
   if (!fix_history) {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
@@ -398,7 +410,18 @@ double PairWetHertzMindlin::init_one(int i, int j)
     vratio[j][i] = vratio[i][j];
   }
   double cut = maxrad[i] + maxrad[j];
-  if (wet) cut += max_rupture(i, j);
+  if (wet) {
+    // a bridge that reaches beyond a grain diameter is not a pendular bridge (it would merge with its
+    // neighbours: the funicular regime), and its reach would swell the neighbour lists without bound
+    const double drupt = max_rupture(i, j), dmax = 2.0 * MAX(maxrad[i], maxrad[j]);
+    if (drupt > dmax)
+      error->all(FLERR,
+                 "Pair {}: the bridge of types {} {} ruptures at D = {:.6g}, beyond the largest grain diameter "
+                 "{:.6g}: its volume is outside the pendular regime the capillary law describes; use V << a^3 "
+                 "(volume V with V^(1/3) below the diameter, or vratio below 1)",
+                 STYLE, i, j, drupt, dmax);
+    cut += drupt;
+  }
   return cut;
 }
 
@@ -433,7 +456,20 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   (this->*table[index])();
 
   if (update->setupflag && !dt_warned) check_timestep();
+  // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed or
+  // loaded later (a loose packing compressed into stiff contacts); warned once per run. Not at neighbour
+  // list rebuilds: a jammed packing under growing load stiffens without moving enough to rebuild the list.
+  // Not in a minimization (whichflag 2), which has no time step
+  if (!update->setupflag && update->whichflag == 1 && !dt_run_warned && update->ntimestep >= dt_next_check)
+    check_timestep_run();
 }
+
+/* ----------------------------------------------------------------------
+   fix dt/reset or the timestep command between runs without init (run N pre no): the tangential
+   spring advances by v_t dt with the dt of this step, not the one read at init
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::reset_dt() { dt = update->dt; }
 
 /* ---------------------------------------------------------------------- */
 
@@ -723,6 +759,79 @@ void PairWetHertzMindlin::check_timestep()
                    STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
 }
 
+/* ----------------------------------------------------------------------
+   during the run, every DT_CHECK_EVERY steps: the same comparison for the contacts present then
+   (formed or loaded after the start). Collective: every rank calls it on the same step
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_timestep_run()
+{
+  dt_next_check = update->ntimestep + DT_CHECK_EVERY;
+  double tmin = BIG;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;    // most neighbours: no square root
+      const double rstar = radius[i] * radius[j] / radsum;
+      const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - sqrt(rsq))));
+      const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      tmin = MIN(tmin, sqrt(meff / kN));
+    }
+  }
+  double tall;
+  MPI_Allreduce(&tmin, &tall, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (!(tall < BIG && update->dt > dt_fraction * tall)) return;
+  dt_run_warned = 1;
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
+                   "= {:.6g} of the contacts at this step of the run: use dt <= {:.6g}",
+                   STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
+}
+
+/* ----------------------------------------------------------------------
+   input that LAMMPS accepts but that gives other physics than meant: a warning that says so
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_physics()
+{
+  if (comm->me != 0) return;
+  bool rotates = false, translates_only = false;
+  for (const auto &ifix : modify->get_fix_list()) {
+    // a sheared box without remap v: a ghost image across the sheared boundary carries the velocity of
+    // its owner without the jump gamma_dot L of the streaming profile, so damping and the tangential
+    // spring of contacts across that boundary see a wrong relative velocity
+    if ((friction || damping) && utils::strmatch(ifix->style, "^deform") && (ifix->box_change & Fix::BOX_CHANGE_SHAPE)) {
+      auto *def = dynamic_cast<FixDeform *>(ifix);
+      if (def && def->remapflag != Domain::V_REMAP)
+        error->warning(FLERR,
+                       "Pair {}: fix deform {} tilts the box without remap v: the relative velocity of contacts "
+                       "across the sheared boundary misses the shear velocity jump, so their damping and friction "
+                       "are wrong; use fix deform ... remap v",
+                       STYLE, ifix->id);
+    }
+    if (!ifix->time_integrate) continue;
+    const std::string style = ifix->style;
+    if (style.find("sphere") != std::string::npos) rotates = true;
+    for (const char *t : {"nve", "nvt", "npt", "nph", "nve/limit", "nve/noforce", "nve/omp", "nvt/omp"})
+      if (style == t) translates_only = true;
+  }
+  // friction makes torques; an integrator of positions only leaves the grains without rotation
+  if (friction && translates_only && !rotates)
+    error->warning(FLERR,
+                   "Pair {}: friction (mu > 0) makes torques, but no fix integrates the rotation of the grains "
+                   "(fix nve and the like move positions only): the grains cannot roll; use fix nve/sphere",
+                   STYLE);
+}
+
 /* ---------------------------------------------------------------------- */
 
 double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
@@ -964,12 +1073,32 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
     }
 }
 
-void PairWetHertzMindlin::write_restart_settings(FILE *fp) { fwrite(&dt_fraction, sizeof(double), 1, fp); }
+// Format 1 is tagged by the negative number -1; files written before the tag start with dt_fraction
+// (> 0) and are read as format 1 too. A file of a later format (written by another version of the style,
+// with other coefficients) is refused instead of misread
+static constexpr double RESTART_FORMAT = 1.0;
+
+void PairWetHertzMindlin::write_restart_settings(FILE *fp)
+{
+  const double tag = -RESTART_FORMAT;
+  fwrite(&tag, sizeof(double), 1, fp);
+  fwrite(&dt_fraction, sizeof(double), 1, fp);
+}
 
 void PairWetHertzMindlin::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+  double first = 0.0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &first, sizeof(double), 1, fp, nullptr, error);
+    if (first < 0.0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+    else dt_fraction = first;
+  }
+  MPI_Bcast(&first, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
+  const int restart_version = first < 0.0 ? (int) std::lround(-first) : 1;
+  if (restart_version > (int) RESTART_FORMAT)
+    error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}", STYLE,
+               restart_version, (int) RESTART_FORMAT);
 }
 
 /* ---------------------------------------------------------------------- */
