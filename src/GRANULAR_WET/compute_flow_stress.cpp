@@ -27,7 +27,8 @@ using MathConst::MY_PI;
 
 // the svector layout of pair wet/hertz/mindlin's single()
 namespace {
-enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0, NSV };
+enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0,
+       SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
 constexpr int NACC = 3 * 6 + 3;    // normal, tangential, capillary tensors; contacts, bridges, open
 }    // namespace
 
@@ -202,7 +203,11 @@ void ComputeFlowStress::pair_loop(bool peratom)
         tally(wn, sv[SV_FN] * nx, sv[SV_FN] * ny, sv[SV_FN] * nz);
         tally(wt, sv[SV_FTX], sv[SV_FTY], sv[SV_FTZ]);
       }
-      if (bridge) tally(wc, -sv[SV_FCAP] * nx, -sv[SV_FCAP] * ny, -sv[SV_FCAP] * nz);
+      // the bridge part: capillary attraction and the lubrication (viscous) forces of the meniscus
+      if (bridge) {
+        const double fb = sv[SV_FVN] - sv[SV_FCAP];
+        tally(wc, fb * nx + sv[SV_FVX], fb * ny + sv[SV_FVY], fb * nz + sv[SV_FVZ]);
+      }
 
       const double c = contact ? 1.0 : 0.0, b = bridge ? 1.0 : 0.0;
       const double o = (bridge && !contact) ? 1.0 : 0.0;

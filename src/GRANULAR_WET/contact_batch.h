@@ -28,6 +28,7 @@ struct ContactInput {
   double v[3];                      // vi - vj
   double w[3];                      // Ri wi + Rj wj
   double kn, kt, mu, zeta, xt, fcap, cvol, dvol, ratio;    // PairWetHertzMindlin::Param
+  double visc, visct, hmin, hrel;                           // the meniscus viscosity (Param)
   double u[3], aprev;               // history
 };
 
@@ -44,13 +45,16 @@ struct alignas(64) ContactBatch {
   // type-pair parameters (PairWetHertzMindlin::Param)
   double kn[BATCH], kt[BATCH], mu[BATCH], zeta[BATCH], xt[BATCH], fcap[BATCH];
   double cvol[BATCH], dvol[BATCH], ratio[BATCH];
+  double visc[BATCH], visct[BATCH], hmin[BATCH], hrel[BATCH];
   // in and out: tangential displacement and contact radius of the last step (the history)
   double ux[BATCH], uy[BATCH], uz[BATCH], ac[BATCH];
   // out: force on i, torques on i and j; with EVFLAG also the normal force (contact part, >= 0),
-  // F0 of the bridge, the tangential force and the conservative energy
+  // F0 of the bridge, the tangential force, the conservative energy, and the lubrication forces
+  // of the bridge (normal, positive = repulsive, and tangential)
   double fx[BATCH], fy[BATCH], fz[BATCH];
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
+  double fvn[BATCH], fvx[BATCH], fvy[BATCH], fvz[BATCH];
 
   void set(int k, const ContactInput &c)
   {
@@ -78,6 +82,10 @@ struct alignas(64) ContactBatch {
     cvol[k] = c.cvol;
     dvol[k] = c.dvol;
     ratio[k] = c.ratio;
+    visc[k] = c.visc;
+    visct[k] = c.visct;
+    hmin[k] = c.hmin;
+    hrel[k] = c.hrel;
     ux[k] = c.u[0];
     uy[k] = c.u[1];
     uz[k] = c.u[2];
@@ -98,10 +106,16 @@ struct alignas(64) ContactBatch {
       mu[k] = zeta[k] = xt[k] = fcap[k] = 0.0;
       cvol[k] = 1.0;
       dvol[k] = ratio[k] = 0.0;
+      visc[k] = visct[k] = hmin[k] = 0.0;
+      hrel[k] = 0.01;
       ux[k] = uy[k] = uz[k] = ac[k] = 0.0;
     }
   }
 };
+
+// WET: 0 dry; 1 capillary bridges; 2 bridges with normal lubrication (viscosity); 3 with normal and
+// tangential lubrication (this one needs FRICTION, which computes the tangential velocity and torques)
+constexpr int WET_DRY = 0, WET_BRIDGE = 1, WET_VISC = 2, WET_VISC_T = 3;
 
 // One contact (rsq < (Ri+Rj)^2) of the batch. UPDATE: advance the history by one step
 // (rotation into the tangent plane, + vt dt); without it the history is only rescaled
@@ -112,6 +126,7 @@ struct alignas(64) ContactBatch {
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT = 1, int TDAMP = 1>
 __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, double dt)
 {
+  static_assert(WET < WET_VISC_T || FRICTION, "tangential lubrication is computed with the friction terms");
   const double radi = b.radi[k], radj = b.radj[k];
   const double radsum = radi + radj;
   const double r = std::sqrt(b.rsq[k]);
@@ -150,13 +165,22 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     cdamp = damping_coefficient(b.zeta[k], meff, hertz_stiffness(kn, a_c));
     fn = normal_contact_force(fel, cdamp, vnnr);
   }
-  double fntot = fn, f0 = 0.0;
+  double fntot = fn, f0 = 0.0, fvn = 0.0, hlub = 1.0;
   if (WET) {
     f0 = b.fcap[k] * 2.0 * rstar;
     fntot -= f0;
   }
+  if (WET >= WET_VISC) {
+    // a force of the liquid, not of the solid contact: outside the never-tensile rule and the
+    // Coulomb bound. Overlapping grains are at the lubrication gap h_min
+    const double rh = 2.0 * rstar;
+    const double c = b.ratio[k] != 0.0 ? b.cvol[k] * rh * rh : b.cvol[k] / rh;
+    hlub = b.hmin[k] + b.hrel[k] * rstar;
+    fvn = -lubrication_coefficient(b.visc[k], rstar, c, hlub) * vnnr;
+    fntot += fvn;
+  }
   double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
-  double ft0 = 0.0, ft1 = 0.0, ft2 = 0.0, etan = 0.0;
+  double ft0 = 0.0, ft1 = 0.0, ft2 = 0.0, etan = 0.0, fvt0 = 0.0, fvt1 = 0.0, fvt2 = 0.0;
 
   if (FRICTION) {
     const double vt0 = vr0 - vnnr * nx, vt1 = vr1 - vnnr * ny, vt2 = vr2 - vnnr * nz;
@@ -216,13 +240,24 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     b.uy[k] = uy;
     b.uz[k] = uz;
     b.ac[k] = a_c;
-    fx += ft0;
-    fy += ft1;
-    fz += ft2;
+    // tangential lubrication, after the Coulomb cap (a force of the liquid, not bounded by friction)
+    double fq0 = ft0, fq1 = ft1, fq2 = ft2;
+    if (WET >= WET_VISC_T) {
+      const double ct = lubrication_tangential_coefficient(b.visct[k], rstar, hlub);
+      fvt0 = -ct * vtr0;
+      fvt1 = -ct * vtr1;
+      fvt2 = -ct * vtr2;
+      fq0 += fvt0;
+      fq1 += fvt1;
+      fq2 += fvt2;
+    }
+    fx += fq0;
+    fy += fq1;
+    fz += fq2;
     // torque -(n x Ft) about each centre, lever arm to the contact plane
-    const double tx = -(ny * ft2 - nz * ft1);
-    const double ty = -(nz * ft0 - nx * ft2);
-    const double tz = -(nx * ft1 - ny * ft0);
+    const double tx = -(ny * fq2 - nz * fq1);
+    const double ty = -(nz * fq0 - nx * fq2);
+    const double tz = -(nx * fq1 - ny * fq0);
     const double li = radi - 0.5 * h, lj = radj - 0.5 * h;
     b.tix[k] = tx * li;
     b.tiy[k] = ty * li;
@@ -244,6 +279,10 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     b.ftx[k] = ft0;
     b.fty[k] = ft1;
     b.ftz[k] = ft2;
+    b.fvn[k] = fvn;
+    b.fvx[k] = fvt0;
+    b.fvy[k] = fvt1;
+    b.fvz[k] = fvt2;
   }
 
   if (EVFLAG) {

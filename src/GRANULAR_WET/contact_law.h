@@ -197,6 +197,46 @@ inline double capillary_work(double f0, double c, double drupt)
   return -capillary_energy(f0, c, 0.0, drupt);
 }
 
+/* ---------------- viscous meniscus (lubrication of the bridge) ---------------- */
+
+// Normal lubrication of a pendular meniscus between two spheres (Pitois, Moucheront, Chateau,
+// J. Colloid Interface Sci. 231, 26 (2000)): F_v = 6 pi eta R*^2 (v_n/h) [1 - 1/sqrt(1 + V/(pi R* h^2))]^2.
+// The bracket is the Maugis one of capillary_force (c = V/(pi R*) = 2V/(pi R_h)); written as
+// c/(s (s + h)) with s = sqrt(h^2 + c) it neither cancels at large h nor overflows at small h.
+// visc = 6 pi eta; returns the coefficient c_v of F_v = -c_v v_n (h > 0: the caller clamps it at h_min).
+inline double lubrication_coefficient(double visc, double rstar, double c, double h)
+{
+  const double s2 = h * h + c;
+  const double s = std::sqrt(s2);
+  const double sh = s + h;
+  return visc * rstar * rstar * c * c / (h * s2 * sh * sh);
+}
+
+// lubrication gap: the gap d, but never below h_min (h = h_min while the grains overlap)
+inline double lubrication_gap(double d, double hmin) { return d > hmin ? d : hmin; }
+
+// normal lubrication force along the line of centres (positive = repulsive) for the normal relative
+// velocity vn (positive = separating): it opposes vn, so its power -c_v vn^2 is never positive
+inline double lubrication_normal_force(double visc, double rstar, double c, double hmin, double d, double vn)
+{
+  return -lubrication_coefficient(visc, rstar, c, lubrication_gap(d, hmin)) * vn;
+}
+
+// tangential lubrication coefficient, F_t = -c_t v_t, c_t = 6 pi eta R* (8/15 ln(R*/h) + 0.9588)
+// (Goldman, Cox, Brenner, Chem. Eng. Sci. 22, 637 (1967), the sphere-plane asymptote as used by
+// MercuryDPM and LIGGGHTS). The asymptote turns negative for h > 6 R*, where it no longer holds:
+// clamped at zero so that the force can never feed energy in.
+inline double lubrication_tangential_coefficient(double visc, double rstar, double h)
+{
+  const double g = (8.0 / 15.0) * std::log(rstar / h) + 0.9588;
+  return g > 0.0 ? visc * rstar * g : 0.0;
+}
+
+// largest time step for which explicit (velocity-Verlet) integration of a pure viscous force of
+// coefficient cv on the relative motion of reduced mass m* is stable: the half-step velocity is
+// multiplied by (1 - dt cv/m*) each step
+inline double lubrication_stable_dt(double meff, double cv) { return 2.0 * meff / cv; }
+
 }    // namespace GranularWet
 
 #endif

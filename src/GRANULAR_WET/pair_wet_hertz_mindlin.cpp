@@ -54,6 +54,9 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
 
   E = nu = mu = zeta = xt = gamma = volume = theta = nullptr;
   vratio = nullptr;
+  eta = hmin = nullptr;
+  visc_t = nullptr;
+  restart_version = 2;
   param = nullptr;
   onerad = maxrad = nullptr;
   wet = friction = damping = 0;
@@ -100,6 +103,9 @@ PairWetHertzMindlin::~PairWetHertzMindlin()
     memory->destroy(volume);
     memory->destroy(theta);
     memory->destroy(vratio);
+    memory->destroy(eta);
+    memory->destroy(hmin);
+    memory->destroy(visc_t);
     memory->destroy(param);
     delete[] onerad;
     delete[] maxrad;
@@ -123,6 +129,9 @@ void PairWetHertzMindlin::allocate()
   memory->create(volume, n, n, "pair:volume");
   memory->create(theta, n, n, "pair:theta");
   memory->create(vratio, n, n, "pair:vratio");
+  memory->create(eta, n, n, "pair:eta");
+  memory->create(hmin, n, n, "pair:hmin");
+  memory->create(visc_t, n, n, "pair:visc_t");
   memory->create(param, n, n, "pair:param");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
@@ -130,6 +139,8 @@ void PairWetHertzMindlin::allocate()
       E[i][j] = nu[i][j] = mu[i][j] = zeta[i][j] = xt[i][j] = 0.0;
       gamma[i][j] = volume[i][j] = theta[i][j] = 0.0;
       vratio[i][j] = 0;
+      eta[i][j] = hmin[i][j] = 0.0;
+      visc_t[i][j] = 0;
       param[i][j] = Param{};
     }
   onerad = new double[n];
@@ -176,6 +187,7 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    pair_coeff I J E nu mu zeta [damp_t x] [gamma G] [volume V | vratio r] [theta deg]
+              [viscosity eta] [hmin h] [visc_t yes|no]
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
@@ -206,8 +218,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   if (zeta_one < 0.0)
     error->all(FLERR, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}", STYLE, zeta_one);
 
-  double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0;
-  int ratio_one = 0, have_vol = 0;
+  double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0, eta_one = 0.0, hmin_one = 0.0;
+  int ratio_one = 0, have_vol = 0, visct_one = 0;
   int iarg = 6;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -229,15 +241,37 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       theta_one = number(iarg + 1, "theta");
       if (theta_one < 0.0 || theta_one >= 90.0)
         error->all(FLERR, "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE, theta_one);
+    } else if (key == "viscosity") {
+      eta_one = number(iarg + 1, "viscosity");
+      if (eta_one < 0.0)
+        error->all(FLERR, "Pair_coeff {}: liquid viscosity must be >= 0 (0: no lubrication), got {}", STYLE,
+                   eta_one);
+    } else if (key == "hmin") {
+      hmin_one = number(iarg + 1, "hmin");
+      if (hmin_one <= 0.0)
+        error->all(FLERR, "Pair_coeff {}: lubrication cut-off hmin must be a length > 0, got {}", STYLE, hmin_one);
+    } else if (key == "visc_t") {
+      const std::string val = arg[iarg + 1];
+      if (val != "yes" && val != "no")
+        error->all(FLERR, "Pair_coeff {}: visc_t must be yes or no, got {}", STYLE, val);
+      visct_one = val == "yes";
     } else
-      error->all(FLERR, "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta)",
-                 STYLE, key);
+      error->all(FLERR,
+                 "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta, viscosity, "
+                 "hmin, visc_t)", STYLE, key);
     iarg += 2;
   }
   if (gamma_one > 0.0 && !have_vol)
     error->all(FLERR, "Pair_coeff {}: gamma > 0 needs the bridge volume: add volume V or vratio V/a^3", STYLE);
   if (have_vol && gamma_one == 0.0)
     error->all(FLERR, "Pair_coeff {}: a bridge volume was given without surface tension: add gamma G > 0", STYLE);
+  // the lubrication acts through the bridges: without them the keywords would silently do nothing
+  if (eta_one > 0.0 && gamma_one == 0.0)
+    error->all(FLERR, "Pair_coeff {}: viscosity acts on liquid bridges only: add gamma G > 0 and volume V "
+               "(or vratio r)", STYLE);
+  if ((hmin_one > 0.0 || visct_one) && eta_one == 0.0)
+    error->all(FLERR, "Pair_coeff {}: {} has no effect without a liquid viscosity: add viscosity eta > 0", STYLE,
+               hmin_one > 0.0 ? "hmin" : "visc_t yes");
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -251,6 +285,9 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       volume[i][j] = vol_one;
       theta[i][j] = theta_one;
       vratio[i][j] = ratio_one;
+      eta[i][j] = eta_one;
+      hmin[i][j] = hmin_one;
+      visc_t[i][j] = visct_one;
       setflag[i][j] = 1;
       count++;
     }
@@ -271,19 +308,28 @@ void PairWetHertzMindlin::init_style()
 
   // scene flags from the per-type and explicit coefficients (mixed values vanish when one side does)
   wet = friction = damping = 0;
+  int viscous = 0, viscous_t = 0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (!setflag[i][j]) continue;
       if (gamma[i][j] > 0.0) wet = 1;
       if (mu[i][j] > 0.0) friction = 1;
       if (zeta[i][j] > 0.0) damping = 1;
+      if (gamma[i][j] > 0.0 && eta[i][j] > 0.0) {
+        viscous = 1;
+        if (visc_t[i][j]) viscous_t = 1;
+      }
     }
+  // lubrication only in the scenes that have it; the tangential one runs with the friction terms
+  // (tangential velocity, torques), also when mu = 0
+  if (viscous) wet = viscous_t ? WET_VISC_T : WET_VISC;
+  if (viscous_t) friction = 1;
   for (int i = 1; i <= atom->ntypes; i++)
     if (!setflag[i][i]) error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
 
   // bridges live beyond contact: keep their history for any gap, and do not let a size-based
   // list drop pairs farther apart than the skin at a rebuild (the type cutoff covers D_rupt)
-  beyond_contact = wet;
+  beyond_contact = wet ? 1 : 0;
   if (wet)
     neighbor->add_request(this, NeighConst::REQ_HISTORY);
   else
@@ -341,6 +387,13 @@ void PairWetHertzMindlin::set_param(int i, int j)
     volume[i][j] = sqrt(volume[i][i] * volume[j][j]);
     theta[i][j] = 0.5 * (theta[i][i] + theta[j][j]);
     vratio[i][j] = vratio[i][i] | vratio[j][j];
+    eta[i][j] = sqrt(eta[i][i] * eta[j][j]);
+    if (eta[i][j] > 0.0 && (hmin[i][i] > 0.0) != (hmin[j][j] > 0.0))
+      error->all(FLERR,
+                 "Pair {}: types {} and {} give the lubrication cut-off in different ways (hmin h vs the "
+                 "default 0.01 R*): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+    hmin[i][j] = sqrt(hmin[i][i] * hmin[j][j]);
+    visc_t[i][j] = visc_t[i][i] & visc_t[j][j];
   }
 
   Param p{};
@@ -366,6 +419,11 @@ void PairWetHertzMindlin::set_param(int i, int j)
     p.cvol = 1.0;
     p.dvol = 0.0;    // no liquid: any bridge flag breaks at once
   }
+  // lubrication of bridged pairs: 6 pi eta, and h_min = hmin (given) or 0.01 R*
+  p.visc = p.fcap > 0.0 ? 6.0 * PI * eta[i][j] : 0.0;
+  p.visct = visc_t[i][j] ? p.visc : 0.0;
+  p.hmin = hmin[i][j];
+  p.hrel = hmin[i][j] > 0.0 ? 0.0 : 0.01;
   if (p.fcap > 0.0 && !wet && allocated && fix_history)
     error->all(FLERR, "Pair {}: type pair {} {} became wet during a dry run (fix adapt?): give gamma > 0 "
                "before the run so that bridges are tracked", STYLE, i, j);
@@ -396,6 +454,9 @@ double PairWetHertzMindlin::init_one(int i, int j)
     volume[j][i] = volume[i][j];
     theta[j][i] = theta[i][j];
     vratio[j][i] = vratio[i][j];
+    eta[j][i] = eta[i][j];
+    hmin[j][i] = hmin[i][j];
+    visc_t[j][i] = visc_t[i][j];
   }
   double cut = maxrad[i] + maxrad[j];
   if (wet) cut += max_rupture(i, j);
@@ -420,11 +481,14 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
 
   // one kernel per scene: no per-contact branch or call for what the scene does not use
-  static constexpr Kernel table[32] = {
+  static constexpr Kernel table[64] = {
 #define GW_K(w, f, d, e, n) &PairWetHertzMindlin::eval<w, f, d, e, n>
 #define GW_K4(w, f, d) GW_K(w, f, d, 0, 0), GW_K(w, f, d, 0, 1), GW_K(w, f, d, 1, 0), GW_K(w, f, d, 1, 1)
       GW_K4(0, 0, 0), GW_K4(0, 0, 1), GW_K4(0, 1, 0), GW_K4(0, 1, 1),
-      GW_K4(1, 0, 0), GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1)
+      GW_K4(1, 0, 0), GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1),
+      GW_K4(2, 0, 0), GW_K4(2, 0, 1), GW_K4(2, 1, 0), GW_K4(2, 1, 1),
+      // tangential lubrication always runs with the friction terms (init_style sets friction)
+      GW_K4(3, 1, 0), GW_K4(3, 1, 1), GW_K4(3, 1, 0), GW_K4(3, 1, 1)
 #undef GW_K4
 #undef GW_K
   };
@@ -494,6 +558,10 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
       b.cvol[k] = p.cvol;
       b.dvol[k] = p.dvol;
       b.ratio[k] = p.ratio;
+      b.visc[k] = p.visc;
+      b.visct[k] = p.visct;
+      b.hmin[k] = p.hmin;
+      b.hrel[k] = p.hrel;
     }
   }
 
@@ -597,18 +665,57 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
           bridge_geometry(p, rh, c, drupt);
           if (d < drupt) {
             const double f0 = p.fcap * rh;
-            const double fpair = -capillary_force(f0, c, d) / r;
-            f[3 * i] += delx * fpair;
-            f[3 * i + 1] += dely * fpair;
-            f[3 * i + 2] += delz * fpair;
-            if (NEWTON || j < nlocal) {
-              f[3 * j] -= delx * fpair;
-              f[3 * j + 1] -= dely * fpair;
-              f[3 * j + 2] -= delz * fpair;
+            double fpair = -capillary_force(f0, c, d) / r;
+            const bool jown = NEWTON || j < nlocal;
+            double fvt[3] = {0.0, 0.0, 0.0};
+            if (WET >= WET_VISC) {
+              // lubrication of the bridge at gap d (the same laws as in contact_lane)
+              const double rstar = 0.5 * rh;
+              const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
+              const double rinv = 1.0 / r;
+              const double vn = (dvx * delx + dvy * dely + dvz * delz) * rinv;
+              const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
+              fpair -= lubrication_coefficient(p.visc, rstar, c, hl) * vn * rinv;
+              if (WET >= WET_VISC_T) {
+                const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
+                const double wr0 = wxi + radj * omega[3 * j], wr1 = wyi + radj * omega[3 * j + 1],
+                             wr2 = wzi + radj * omega[3 * j + 2];
+                const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
+                fvt[0] = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
+                fvt[1] = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
+                fvt[2] = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
+                // torque -(n x F_t), lever arm to the middle of the gap
+                const double tx = -(ny * fvt[2] - nz * fvt[1]);
+                const double ty = -(nz * fvt[0] - nx * fvt[2]);
+                const double tz = -(nx * fvt[1] - ny * fvt[0]);
+                const double li = radi + 0.5 * d, lj = radj + 0.5 * d;
+                torque[3 * i] += tx * li;
+                torque[3 * i + 1] += ty * li;
+                torque[3 * i + 2] += tz * li;
+                if (jown) {
+                  torque[3 * j] += tx * lj;
+                  torque[3 * j + 1] += ty * lj;
+                  torque[3 * j + 2] += tz * lj;
+                }
+              }
             }
-            if (EVFLAG)
-              ev_tally(i, j, nlocal, NEWTON, eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0, 0.0, fpair,
-                       delx, dely, delz);
+            const double fxp = delx * fpair + fvt[0], fyp = dely * fpair + fvt[1], fzp = delz * fpair + fvt[2];
+            f[3 * i] += fxp;
+            f[3 * i + 1] += fyp;
+            f[3 * i + 2] += fzp;
+            if (jown) {
+              f[3 * j] -= fxp;
+              f[3 * j + 1] -= fyp;
+              f[3 * j + 2] -= fzp;
+            }
+            if (EVFLAG) {
+              // the energy is the conservative bridge potential: the lubrication only dissipates
+              const double e = eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0;
+              if (WET >= WET_VISC_T)
+                ev_tally_xyz(i, j, nlocal, NEWTON, e, 0.0, fxp, fyp, fzp, delx, dely, delz);
+              else
+                ev_tally(i, j, nlocal, NEWTON, e, 0.0, fpair, delx, dely, delz);
+            }
             continue;
           }
         }
@@ -669,10 +776,16 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
           }
           if (WET) {
             b.fcap[k] = p.fcap;
-            if (EVFLAG) {
+            if (EVFLAG || WET >= WET_VISC) {
               b.cvol[k] = p.cvol;
               b.dvol[k] = p.dvol;
               b.ratio[k] = p.ratio;
+            }
+            if (WET >= WET_VISC) {
+              b.visc[k] = p.visc;
+              b.visct[k] = p.visct;
+              b.hmin[k] = p.hmin;
+              b.hrel[k] = p.hrel;
             }
           }
         }
@@ -689,12 +802,16 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 
 /* ----------------------------------------------------------------------
    once per run, in setup: compare dt with the shortest contact time sqrt(m_eff / K_N)
-   of the contacts present (their overlaps reflect the current load)
+   of the contacts present (their overlaps reflect the current load), and with the viscous
+   time m_eff / c_v of the lubricated bridges present
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::check_timestep()
 {
   double tmin = BIG;
+  // largest lubrication coefficient of a bridge is the one at h_min (overlap or nearly)
+  double tvisc = BIG;
+  int **touch = fix_history ? fix_history->firstflag : nullptr;
   double **x = atom->x;
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
@@ -706,6 +823,14 @@ void PairWetHertzMindlin::check_timestep()
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
       const double radsum = radius[i] + radius[j];
+      const Param &p = param[type[i]][type[j]];
+      if (wet >= WET_VISC && p.visc > 0.0 && (r < radsum || (touch && touch[i][jj]))) {
+        const double rs = radius[i] * radius[j] / radsum, rh = 2.0 * rs;
+        double c, drupt;
+        bridge_geometry(p, rh, c, drupt);
+        const double cv = lubrication_coefficient(p.visc, rs, c, p.hmin + p.hrel * rs);
+        tvisc = MIN(tvisc, rmass[i] * rmass[j] / (rmass[i] + rmass[j]) / cv);
+      }
       if (r >= radsum) continue;
       const double rstar = radius[i] * radius[j] / radsum;
       const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - r)));
@@ -721,6 +846,15 @@ void PairWetHertzMindlin::check_timestep()
                    "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
                    "of the current contacts: use dt <= {:.6g}",
                    STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
+  double tvall;
+  MPI_Allreduce(&tvisc, &tvall, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (tvall < BIG && update->dt > dt_fraction * tvall && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair {}: timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} of the "
+                   "lubricated bridges (c_v = 6 pi eta R*^2/h_min [bracket]^2; unstable above 2 m*/c_v = {:.6g}): "
+                   "use dt <= {:.6g}",
+                   STYLE, update->dt, dt_fraction, tvall, lubrication_stable_dt(1.0, 1.0 / tvall),
+                   dt_fraction * tvall);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -795,10 +929,28 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
 
   if (r >= radsum) {
     if (wet && flag && r - radsum < drupt && p.fcap > 0.0) {
+      const double d = r - radsum;
       svector[SV_BRIDGE] = 1.0;
-      svector[SV_FCAP] = capillary_force(p.fcap * rh, c, r - radsum);
-      fforce = -svector[SV_FCAP] / r;
-      return capillary_energy(p.fcap * rh, c, r - radsum, drupt);
+      svector[SV_FCAP] = capillary_force(p.fcap * rh, c, d);
+      if (p.visc > 0.0) {
+        // the kernel's lubrication of a bridge beyond contact, with the current velocities
+        double **v = atom->v, **omega = atom->omega;
+        const double n[3] = {dx / r, dy / r, dz / r};
+        double dv[3], w[3];
+        for (int k = 0; k < 3; k++) {
+          dv[k] = v[i][k] - v[j][k];
+          w[k] = radi * omega[i][k] + radj * omega[j][k];
+        }
+        const double vn = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+        const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
+        svector[SV_FVN] = lubrication_normal_force(p.visc, rstar, c, p.hmin + p.hrel * rstar, d, vn);
+        const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
+        svector[SV_FVX] = -ct * (dv[0] - vn * n[0] - (w[1] * n[2] - w[2] * n[1]));
+        svector[SV_FVY] = -ct * (dv[1] - vn * n[1] - (w[2] * n[0] - w[0] * n[2]));
+        svector[SV_FVZ] = -ct * (dv[2] - vn * n[2] - (w[0] * n[1] - w[1] * n[0]));
+      }
+      fforce = (svector[SV_FVN] - svector[SV_FCAP]) / r;
+      return capillary_energy(p.fcap * rh, c, d, drupt);
     }
     return 0.0;
   }
@@ -836,8 +988,12 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   in.cvol = p.cvol;
   in.dvol = p.dvol;
   in.ratio = p.ratio;
+  in.visc = p.visc;
+  in.visct = p.visct;
+  in.hmin = p.hmin;
+  in.hrel = p.hrel;
   cb.set(0, in);
-  contact_lane<1, 1, 1, 1, 0>(cb, 0, 0.0);
+  contact_lane<WET_VISC_T, 1, 1, 1, 0>(cb, 0, 0.0);
 
   svector[SV_CONTACT] = 1.0;
   svector[SV_FN] = cb.fn[0];
@@ -849,7 +1005,11 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   svector[SV_FTY] = cb.fty[0];
   svector[SV_FTZ] = cb.ftz[0];
   svector[SV_FT] = sqrt(cb.ftx[0] * cb.ftx[0] + cb.fty[0] * cb.fty[0] + cb.ftz[0] * cb.ftz[0]);
-  fforce = (cb.fn[0] - cb.f0[0]) / r;
+  svector[SV_FVN] = cb.fvn[0];
+  svector[SV_FVX] = cb.fvx[0];
+  svector[SV_FVY] = cb.fvy[0];
+  svector[SV_FVZ] = cb.fvz[0];
+  fforce = (cb.fn[0] - cb.f0[0] + cb.fvn[0]) / r;
   return cb.eng[0];
 }
 
@@ -932,6 +1092,9 @@ void PairWetHertzMindlin::write_restart(FILE *fp)
                                 xt[i][j],    gamma[i][j],  volume[i][j], theta[i][j]};
         fwrite(vals, sizeof(double), 8, fp);
         fwrite(&vratio[i][j], sizeof(int), 1, fp);
+        const double lub[2] = {eta[i][j], hmin[i][j]};
+        fwrite(lub, sizeof(double), 2, fp);
+        fwrite(&visc_t[i][j], sizeof(int), 1, fp);
       }
     }
 }
@@ -946,13 +1109,21 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
-      double vals[8];
+      double vals[8], lub[2] = {0.0, 0.0};
       if (me == 0) {
         utils::sfread(FLERR, vals, sizeof(double), 8, fp, nullptr, error);
         utils::sfread(FLERR, &vratio[i][j], sizeof(int), 1, fp, nullptr, error);
+        if (restart_version >= 2) {
+          utils::sfread(FLERR, lub, sizeof(double), 2, fp, nullptr, error);
+          utils::sfread(FLERR, &visc_t[i][j], sizeof(int), 1, fp, nullptr, error);
+        }
       }
       MPI_Bcast(vals, 8, MPI_DOUBLE, 0, world);
       MPI_Bcast(&vratio[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(lub, 2, MPI_DOUBLE, 0, world);
+      MPI_Bcast(&visc_t[i][j], 1, MPI_INT, 0, world);
+      eta[i][j] = lub[0];
+      hmin[i][j] = lub[1];
       E[i][j] = vals[0];
       nu[i][j] = vals[1];
       mu[i][j] = vals[2];
@@ -964,22 +1135,45 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
     }
 }
 
-void PairWetHertzMindlin::write_restart_settings(FILE *fp) { fwrite(&dt_fraction, sizeof(double), 1, fp); }
+// Format 2 (with the viscosity) starts with the negative number -2; format 1 started with dt_fraction
+// (> 0), so that restart files written before the viscosity still read
+static constexpr double RESTART_FORMAT = 2.0;
+
+void PairWetHertzMindlin::write_restart_settings(FILE *fp)
+{
+  const double tag = -RESTART_FORMAT;
+  fwrite(&tag, sizeof(double), 1, fp);
+  fwrite(&dt_fraction, sizeof(double), 1, fp);
+}
 
 void PairWetHertzMindlin::read_restart_settings(FILE *fp)
 {
-  if (comm->me == 0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+  double first = 0.0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &first, sizeof(double), 1, fp, nullptr, error);
+    if (first < 0.0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+    else dt_fraction = first;
+  }
+  MPI_Bcast(&first, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
+  restart_version = first < 0.0 ? (int) std::lround(-first) : 1;
+  if (restart_version > (int) RESTART_FORMAT)
+    error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}", STYLE,
+               restart_version, (int) RESTART_FORMAT);
 }
 
 /* ---------------------------------------------------------------------- */
 
 static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double xt, double gamma,
-                             double volume, double theta, int ratio)
+                             double volume, double theta, int ratio, double eta, double hmin, int visc_t)
 {
   fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g} damp_t {:.17g}", E, nu, mu, zeta, xt);
   if (gamma > 0.0)
     fmt::print(fp, " gamma {:.17g} {} {:.17g} theta {:.17g}", gamma, ratio ? "vratio" : "volume", volume, theta);
+  if (gamma > 0.0 && eta > 0.0) {
+    fmt::print(fp, " viscosity {:.17g} visc_t {}", eta, visc_t ? "yes" : "no");
+    if (hmin > 0.0) fmt::print(fp, " hmin {:.17g}", hmin);
+  }
   fputc('\n', fp);
 }
 
@@ -988,7 +1182,7 @@ void PairWetHertzMindlin::write_data(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     fmt::print(fp, "{}", i);
     write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], xt[i][i], gamma[i][i], volume[i][i],
-                     theta[i][i], vratio[i][i]);
+                     theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i]);
   }
 }
 
@@ -1000,7 +1194,7 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
       if (i != j && E[i][j] == 0.0) continue;
       fmt::print(fp, "{} {}", i, j);
       write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j], volume[i][j],
-                       theta[i][j], vratio[i][j]);
+                       theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j]);
     }
 }
 
@@ -1009,5 +1203,5 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
 double PairWetHertzMindlin::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return n * n * (9.0 * sizeof(double) + 2.0 * sizeof(int) + sizeof(Param));
+  return n * n * (11.0 * sizeof(double) + 3.0 * sizeof(int) + sizeof(Param));
 }

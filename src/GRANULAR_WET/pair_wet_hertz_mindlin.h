@@ -46,7 +46,8 @@ class PairWetHertzMindlin : public Pair {
   static constexpr int NHIST = 4;
 
   // single() extras (svector), see doc/pair_wet_hertz_mindlin.rst
-  enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0, NSV };
+  enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0,
+         SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
 
   // derived per type-pair parameters used in the kernel
   struct Param {
@@ -59,15 +60,23 @@ class PairWetHertzMindlin : public Pair {
     double cvol;     // c = 2V/(pi R_h): cvol/R_h (absolute V) or cvol R_h^2 (V/a_h^3 ratio)
     double dvol;     // D_rupt: dvol (absolute V) or dvol R_h (ratio)
     int ratio;       // 1: V given as V/a_h^3 with a_h = 2 R_h
+    double visc;     // 6 pi eta of the meniscus (0: no lubrication)
+    double visct;    // 6 pi eta for the tangential lubrication (0: off)
+    double hmin;     // lubrication gap floor h_min = hmin + hrel R* (hmin given, or hrel = 0.01)
+    double hrel;
   };
 
  protected:
   // input coefficients per type pair (as given or mixed)
   double **E, **nu, **mu, **zeta, **xt, **gamma, **volume, **theta;
   int **vratio;
+  double **eta, **hmin;    // meniscus viscosity; h_min as given (0: the default 0.01 R*)
+  int **visc_t;            // tangential lubrication on
+  int restart_version;     // coefficient format of the restart file being read
   Param **param;
 
-  int wet;             // any type pair with a bridge
+  int wet;             // any type pair with a bridge: the kernel's WET level (contact_batch.h), 2 and 3
+                       // with lubrication of the bridges (normal, and normal + tangential)
   int friction;        // any type pair with mu > 0
   int damping;         // any type pair with zeta > 0
   double dt;

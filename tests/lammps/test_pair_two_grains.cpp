@@ -166,3 +166,135 @@ TEST(TwoGrains, EnergyLostOverOneBridgeCycle)
   EXPECT_NEAR(ke0 - ke1, Wexact, 1e-4 * Wexact);
   EXPECT_NEAR(Wexact / PI, 0.0295, 5e-5);
 }
+
+/* ---------------- lubrication of the bridge (viscosity keyword) ---------------- */
+
+namespace {
+
+// Pitois et al. (2000) as printed, in long double: 6 pi eta R*^2 (v/h) [1 - 1/sqrt(1 + V/(pi R* h^2))]^2
+double pitois(double eta, double rstar, double V, double h, double v)
+{
+  const long double b = 1.0L - 1.0L / std::sqrt(1.0L + (long double) V / (PI * rstar * (long double) h * h));
+  return (double) (6.0L * PI * eta * rstar * rstar * v / h * b * b);
+}
+
+double maugis(double f0, double V, double rstar, double d)
+{
+  return d <= 0.0 ? f0 : f0 * (1.0 - d / std::sqrt(d * d + V / (PI * rstar)));
+}
+
+// grain 2 at x2 moving along x at v (grain 1 at rest), forces of run 0
+void place_moving(Session &s, double x2, double v)
+{
+  s.cmd(fmt::format("set atom 2 x {:.17g} vx {:.17g}", x2, v));
+  s.cmd("run 0 post no");
+}
+
+}    // namespace
+
+// F_v against the formula beyond contact (gaps above and below h_min) and in overlap, separating
+// (v > 0: attractive, pulls grain 1 towards +x) and approaching; single() p11 gives the same
+TEST(TwoGrains, LubricationForceAgainstFormula)
+{
+  const double eta = 0.5, V = 1e-3, hmin = 0.01 * RSTAR, f0 = PI;
+  Session s;
+  s.cmds(two_grains(1.0 - 1e-9) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.5\n");
+  s.cmd("compute pl all pair/local p2 p11");
+  s.cmd("compute sl all reduce sum c_pl[1] c_pl[2] inputs local");
+  s.cmd("thermo_style custom step c_sl[1] c_sl[2]");
+  s.cmd("run 0 post no");    // the bridge forms
+  int n = 0;
+  for (double d : {1e-3, 5e-3, 0.02, 0.06, 0.099})
+    for (double v : {0.3, -0.3, 1e-2, -2.0}) {
+      place_moving(s, 1.0 + d, v);
+      const double gap = (1.0 + d) - 1.0;    // as LAMMPS sees it
+      const double fv = pitois(eta, RSTAR, V, std::max(gap, hmin), v);
+      EXPECT_NEAR(f1(s, 0) - maugis(f0, V, RSTAR, gap), fv, 1e-12 * std::fabs(fv) + 1e-15) << "d " << d << " v " << v;
+      EXPECT_GT(fv * v, 0.0);    // separating pulls grain 1 after grain 2, approaching pushes it back
+      EXPECT_EQ(f1(s, 1), 0.0);
+      s.cmd("run 0 post no");
+      EXPECT_NEAR(s.eval("c_sl[2]"), -fv, 1e-12 * std::fabs(fv) + 1e-15);    // p11: positive = repulsive
+      n++;
+    }
+  // in overlap: h = h_min, on top of Hertz and F0
+  for (double hh : {1e-6, 1e-3})
+    for (double v : {0.3, -0.3}) {
+      place_moving(s, 1.0 - hh, v);
+      const double h = 1.0 - (1.0 - hh);
+      const double fel = KN * std::sqrt(RSTAR * h) * h;
+      const double fv = pitois(eta, RSTAR, V, hmin, v);
+      EXPECT_NEAR(f1(s, 0) - (f0 - fel), fv, 1e-12 * (fel + f0 + std::fabs(fv))) << "overlap " << hh;
+      n++;
+    }
+  EXPECT_EQ(n, 24);
+  // ruptured: nothing, also when approaching again without touching
+  place_moving(s, 1.0 + 0.1 + 1e-6, 0.3);
+  EXPECT_EQ(f1(s, 0), 0.0);
+  place_moving(s, 1.0 + 0.05, -0.3);
+  EXPECT_EQ(f1(s, 0), 0.0);
+  EXPECT_EQ(s.eval("c_sl[2]"), 0.0);
+}
+
+TEST(TwoGrains, NoLubricationBeforeTheBridgeForms)
+{
+  Session s;
+  s.cmds(two_grains(1.05) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.5\n");
+  for (double v : {-1.0, 1.0}) {
+    place_moving(s, 1.0 + 1e-3, v);
+    EXPECT_EQ(f1(s, 0), 0.0) << v;
+  }
+}
+
+// unequal grains (diameters 1 and 0.5): R* = 1/6, h_min = 0.01 R* or given, c = V/(pi R*)
+TEST(TwoGrains, LubricationUnequalGrains)
+{
+  const double rstar = 0.5 * 0.25 / 0.75, V = 2e-3, eta = 0.3;
+  for (const char *hm : {"", " hmin 4e-3"}) {
+    const double hmin = *hm ? 4e-3 : 0.01 * rstar;
+    Session s;
+    s.cmds(two_grains(0.75 - 1e-9) + "set atom 2 diameter 0.5\n" +
+           fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume {} "
+                       "viscosity {}{}\n", V, eta, hm));
+    s.cmd("run 0 post no");
+    for (double d : {1e-3, 3e-3, 0.03})
+      for (double v : {0.4, -0.1}) {
+        place_moving(s, 0.75 + d, v);
+        const double gap = (0.75 + d) - 0.75;
+        const double fv = pitois(eta, rstar, V, std::max(gap, hmin), v);
+        EXPECT_NEAR(f1(s, 0) - maugis(2.0 * PI * 2.0 * rstar, V, rstar, gap), fv, 1e-12 * std::fabs(fv))
+            << "d " << d << " v " << v << hm;
+      }
+  }
+}
+
+// visc_t yes: F_t = 6 pi eta R* v_t (8/15 ln(R*/h) + 0.9588) against the tangential relative velocity of
+// the contact points, with its torque, beyond contact and in overlap; not bounded by Coulomb (mu = 0.1)
+TEST(TwoGrains, TangentialLubrication)
+{
+  const double eta = 0.5, vy = 0.2, hmin = 0.01 * RSTAR;
+  for (int on : {1, 0}) {
+    Session s;
+    s.cmds(two_grains(1.0 - 1e-9) +
+           fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 "
+                       "viscosity 0.5 visc_t {}\n", on ? "yes" : "no"));
+    s.cmd("run 0 post no");
+    for (double x2 : {1.0 + 0.03, 1.0 + 1e-3, 1.0 - 1e-4}) {
+      s.cmd(fmt::format("set atom 2 x {:.17g} vy {} vx 0", x2, vy));
+      s.cmd("run 0 post no");
+      const double d = x2 - 1.0;
+      const double h = std::max(d, hmin);
+      const double ft = on ? 6 * PI * eta * RSTAR * (8.0 / 15.0 * std::log(RSTAR / h) + 0.9588) * vy : 0.0;
+      EXPECT_NEAR(f1(s, 1), ft, 1e-12 * std::fabs(ft) + 1e-300) << "d " << d;
+      // torque on grain 1: -(n x F_t) (R + d/2), n = -x
+      EXPECT_NEAR(t1(s, 2), ft * (0.5 + 0.5 * d), 1e-12 * std::fabs(ft) + 1e-300) << "d " << d;
+      // grain 2 spinning so that the surface points facing each other move together (v_t = v - (R_i w_i
+      // + R_j w_j) x n = 0): no tangential force
+      s.cmd(fmt::format("set atom 2 omega 0 0 {:.17g}", 2.0 * vy));
+      s.cmd("run 0 post no");
+      EXPECT_NEAR(f1(s, 1), 0.0, 1e-14) << "d " << d;
+      s.cmd("set atom 2 omega 0 0 0");
+    }
+  }
+}

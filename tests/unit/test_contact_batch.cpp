@@ -44,6 +44,11 @@ Contact random_contact(std::mt19937 &gen, int n)
   c.ratio = (n % 6 == 1) ? 1.0 : 0.0;
   c.cvol = c.ratio ? 16e-3 / PI : 2e-3 / PI;
   c.dvol = c.ratio ? 0.2 : 0.1;
+  // lubrication on some bridges: normal only, or normal and tangential; h_min given or 0.01 R*
+  c.visc = (c.fcap > 0.0 && n % 3 != 2) ? 6.0 * PI * 0.05 * (0.5 + U(gen)) : 0.0;
+  c.visct = (n % 9 == 1) ? c.visc : 0.0;
+  c.hmin = (n % 5 == 2) ? 2e-3 : 0.0;
+  c.hrel = (n % 5 == 2) ? 0.0 : 0.01;
   // history: none (new contact), small sticking spring, or a large one (slides); loading or unloading
   const double umag = (n % 8 == 0) ? 0.0 : std::pow(10.0, -7.0 + 4.0 * U(gen));
   for (int k = 0; k < 3; k++) c.u[k] = umag * sym(1);
@@ -52,7 +57,7 @@ Contact random_contact(std::mt19937 &gen, int n)
 }
 
 struct Result {
-  double f[3], ti[3], tj[3], fn, f0, ft[3], u[3], ac, eng;
+  double f[3], ti[3], tj[3], fn, f0, ft[3], u[3], ac, eng, fvn, fvt[3];
   bool sliding;
 };
 
@@ -85,10 +90,21 @@ Result reference(const Contact &c, bool update)
     for (int k = 0; k < 3; k++) u[k] += vtr[k] * DT;
   }
   const TangentialResult t = coulomb_tangential(u, vtr, kt_eff, c.xt * cdamp, fcrit);
-  const double tq[3] = {-(n[1] * t.f[2] - n[2] * t.f[1]), -(n[2] * t.f[0] - n[0] * t.f[2]),
-                        -(n[0] * t.f[1] - n[1] * t.f[0])};
+  // lubrication of the bridge at the gap h_min (overlapping grains), added after the Coulomb cap
+  const double rh = 2.0 * rstar;
+  const double cc = c.ratio ? c.cvol * rh * rh : c.cvol / rh;
+  const double hmin = c.hmin + c.hrel * rstar;
+  out.fvn = lubrication_normal_force(c.visc, rstar, cc, hmin, -h, vn);
+  const double ct = lubrication_tangential_coefficient(c.visct, rstar, lubrication_gap(-h, hmin));
+  double fq[3];
   for (int k = 0; k < 3; k++) {
-    out.f[k] = (fn - f0) * n[k] + t.f[k];
+    out.fvt[k] = -ct * vtr[k];
+    fq[k] = t.f[k] + out.fvt[k];
+  }
+  const double tq[3] = {-(n[1] * fq[2] - n[2] * fq[1]), -(n[2] * fq[0] - n[0] * fq[2]),
+                        -(n[0] * fq[1] - n[1] * fq[0])};
+  for (int k = 0; k < 3; k++) {
+    out.f[k] = (fn - f0 + out.fvn) * n[k] + fq[k];
     out.ft[k] = t.f[k];
     out.ti[k] = tq[k] * (c.radi - 0.5 * h);
     out.tj[k] = tq[k] * (c.radj - 0.5 * h);
@@ -98,8 +114,6 @@ Result reference(const Contact &c, bool update)
   out.f0 = f0;
   out.ac = a_c;
   out.sliding = t.sliding;
-  const double rh = 2.0 * rstar;
-  const double cc = c.ratio ? c.cvol * rh * rh : c.cvol / rh;
   const double drupt = c.ratio ? c.dvol * rh : c.dvol;
   out.eng = hertz_energy(c.kn, a_c, h) + mindlin_energy(kt_eff, u) + capillary_energy(f0, cc, -h, drupt);
   return out;
@@ -130,7 +144,7 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
   std::mt19937 gen(12345);
   ContactBatch b;
   b.reset();
-  int sliding = 0, sticking = 0, unloading = 0, total = 0;
+  int sliding = 0, sticking = 0, unloading = 0, total = 0, lubricated = 0, tangential = 0;
   for (int round = 0; round < 40; round++) {
     Contact c[BATCH];
     for (int k = 0; k < BATCH; k++) {
@@ -140,7 +154,7 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
     run(b, DT);
     for (int k = 0; k < BATCH; k++, total++) {
       const Result ref = reference(c[k], update);
-      const double fscale = std::fabs(ref.fn) + std::fabs(ref.f0) + 1e-30;
+      const double fscale = std::fabs(ref.fn) + std::fabs(ref.f0) + std::fabs(ref.fvn) + 1e-30;
       const double tscale = fscale * (c[k].radi + c[k].radj);
       for (int m = 0; m < 3; m++) {
         expect_close(b.fx[k] * (m == 0) + b.fy[k] * (m == 1) + b.fz[k] * (m == 2), ref.f[m], fscale, "force", total);
@@ -152,6 +166,11 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
       }
       expect_close(b.fn[k], ref.fn, fscale, "normal force", total);
       expect_close(b.f0[k], ref.f0, fscale, "F0", total);
+      expect_close(b.fvn[k], ref.fvn, fscale, "normal lubrication", total);
+      expect_close(b.fvx[k], ref.fvt[0], fscale, "tangential lubrication x", total);
+      expect_close(b.fvz[k], ref.fvt[2], fscale, "tangential lubrication z", total);
+      lubricated += ref.fvn != 0.0;
+      tangential += ref.fvt[0] != 0.0;
       expect_close(b.ac[k], ref.ac, ref.ac, "contact radius", total);
       expect_close(b.eng[k], ref.eng, std::fabs(ref.eng) + 1e-30, "energy", total);
       sliding += ref.sliding;
@@ -163,37 +182,39 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
   EXPECT_GT(sliding, 100);
   EXPECT_GT(sticking, 100);
   EXPECT_GT(unloading, 100);
+  EXPECT_GT(lubricated, 200);
+  EXPECT_GT(tangential, 50);
 }
 
 }    // namespace
 
-TEST(ContactBatch, GenericMatchesScalarLaws) { check_against_reference(&contact_batch<1, 1, 1, 1, 1>, true); }
+TEST(ContactBatch, GenericMatchesScalarLaws) { check_against_reference(&contact_batch<WET_VISC_T, 1, 1, 1, 1>, true); }
 
 TEST(ContactBatch, FastPathsMatchScalarLaws)
 {
-  check_against_reference(&contact_batch<1, 1, 1, 1, 1>, true, fast_path_contact);
+  check_against_reference(&contact_batch<WET_VISC_T, 1, 1, 1, 1>, true, fast_path_contact);
 #ifdef GRANULAR_WET_X86_SIMD
-  if (cpu_has(Simd::AVX2)) check_against_reference(&contact_batch_avx2<1, 1, 1, 1, 1>, true, fast_path_contact);
-  if (cpu_has(Simd::AVX512)) check_against_reference(&contact_batch_avx512<1, 1, 1, 1, 1>, true, fast_path_contact);
+  if (cpu_has(Simd::AVX2)) check_against_reference(&contact_batch_avx2<WET_VISC_T, 1, 1, 1, 1>, true, fast_path_contact);
+  if (cpu_has(Simd::AVX512)) check_against_reference(&contact_batch_avx512<WET_VISC_T, 1, 1, 1, 1>, true, fast_path_contact);
 #endif
 }
 
 TEST(ContactBatch, GenericWithoutUpdateMatchesScalarLaws)
 {
-  check_against_reference(&contact_batch<1, 1, 1, 1, 0>, false);
+  check_against_reference(&contact_batch<WET_VISC_T, 1, 1, 1, 0>, false);
 }
 
 #ifdef GRANULAR_WET_X86_SIMD
 TEST(ContactBatch, Avx2MatchesScalarLaws)
 {
   if (!cpu_has(Simd::AVX2)) GTEST_SKIP() << "CPU without AVX2/FMA";
-  check_against_reference(&contact_batch_avx2<1, 1, 1, 1, 1>, true);
+  check_against_reference(&contact_batch_avx2<WET_VISC_T, 1, 1, 1, 1>, true);
 }
 
 TEST(ContactBatch, Avx512MatchesScalarLaws)
 {
   if (!cpu_has(Simd::AVX512)) GTEST_SKIP() << "CPU without AVX-512";
-  check_against_reference(&contact_batch_avx512<1, 1, 1, 1, 1>, true);
+  check_against_reference(&contact_batch_avx512<WET_VISC_T, 1, 1, 1, 1>, true);
 }
 #endif
 
@@ -206,8 +227,8 @@ TEST(ContactBatch, LaneResultDoesNotDependOnItsPlace)
   b.reset();
   a.set(0, c);
   b.set(BATCH - 3, c);
-  contact_batch<1, 1, 1, 1, 1>(a, DT);
-  contact_batch<1, 1, 1, 1, 1>(b, DT);
+  contact_batch<WET_VISC_T, 1, 1, 1, 1>(a, DT);
+  contact_batch<WET_VISC_T, 1, 1, 1, 1>(b, DT);
   EXPECT_EQ(a.fx[0], b.fx[BATCH - 3]);
   EXPECT_EQ(a.tiz[0], b.tiz[BATCH - 3]);
   EXPECT_EQ(a.ux[0], b.ux[BATCH - 3]);
@@ -224,17 +245,54 @@ TEST(ContactBatch, DrySpecialisationsAgreeWithFullLaw)
   for (int k = 0; k < BATCH; k++) {
     Contact c = random_contact(gen, k);
     c.fcap = 0.0;
+    c.visc = c.visct = 0.0;    // as the pair sets them for a dry pair
     c.mu = 0.0;
     c.zeta = 0.0;
     c.xt = 0.0;
     full.set(k, c);
     part.set(k, c);
   }
-  contact_batch<1, 1, 1, 1, 1>(full, DT);
+  contact_batch<WET_VISC_T, 1, 1, 1, 1>(full, DT);
   contact_batch<0, 0, 0, 1, 1>(part, DT);
   for (int k = 0; k < BATCH; k++) {
     EXPECT_NEAR(part.fx[k], full.fx[k], 1e-12 * std::fabs(full.fn[k]));
     EXPECT_NEAR(part.fz[k], full.fz[k], 1e-12 * std::fabs(full.fn[k]));
     EXPECT_NEAR(part.fn[k], full.fn[k], 1e-12 * std::fabs(full.fn[k]));
+  }
+}
+
+// the scenes without (tangential) lubrication: WET = 1 and 2 compute the full law's forces when the
+// viscosity (the tangential one) is zero, and WET = 2 ignores a tangential viscosity
+TEST(ContactBatch, WetSpecialisationsAgreeWithFullLaw)
+{
+  std::mt19937 gen(31);
+  ContactBatch full, bridge, visc, fullnt;
+  for (ContactBatch *b : {&full, &bridge, &visc, &fullnt}) b->reset();
+  for (int k = 0; k < BATCH; k++) {
+    Contact c = random_contact(gen, 2 * k + 1);    // odd: all wet
+    Contact dry = c;
+    dry.visc = dry.visct = 0.0;
+    full.set(k, dry);
+    bridge.set(k, dry);
+    c.visc = 6.0 * PI * 0.05;
+    c.visct = c.visc;
+    visc.set(k, c);
+    c.visct = 0.0;
+    fullnt.set(k, c);
+  }
+  ContactBatch full2 = full;
+  contact_batch<WET_VISC_T, 1, 1, 1, 1>(full, DT);
+  contact_batch<WET_BRIDGE, 1, 1, 1, 1>(bridge, DT);
+  contact_batch<WET_VISC, 1, 1, 1, 1>(visc, DT);
+  contact_batch<WET_VISC_T, 1, 1, 1, 1>(fullnt, DT);
+  contact_batch<WET_VISC, 1, 1, 1, 1>(full2, DT);
+  for (int k = 0; k < BATCH; k++) {
+    const double s = 1e-12 * (std::fabs(full.fn[k]) + std::fabs(full.f0[k]) + std::fabs(fullnt.fvn[k]));
+    EXPECT_NEAR(bridge.fx[k], full.fx[k], s);
+    EXPECT_NEAR(bridge.tiz[k], full.tiz[k], s);
+    EXPECT_NEAR(full2.fy[k], full.fy[k], s);
+    EXPECT_NEAR(visc.fx[k], fullnt.fx[k], s);
+    EXPECT_NEAR(visc.tiy[k], fullnt.tiy[k], s);
+    EXPECT_NE(fullnt.fvn[k], 0.0);
   }
 }

@@ -177,3 +177,106 @@ TEST(Mindlin, RotationKeepsLength)
   EXPECT_NEAR(u[2], 0.0, 1e-15);
   EXPECT_NEAR(std::sqrt(u[0] * u[0] + u[1] * u[1]), std::sqrt(2.0), 1e-15);
 }
+
+/* ---------------- lubrication of the meniscus ---------------- */
+
+namespace {
+// Pitois et al. (2000) as printed, in long double: 6 pi eta R*^2 (v/h) [1 - 1/sqrt(1 + V/(pi R* h^2))]^2
+long double pitois(long double eta, long double rstar, long double V, long double h, long double v)
+{
+  const long double b = 1.0L - 1.0L / std::sqrt(1.0L + V / (3.14159265358979323846L * rstar * h * h));
+  return 6.0L * 3.14159265358979323846L * eta * rstar * rstar * v / h * b * b;
+}
+}    // namespace
+
+TEST(Lubrication, MatchesPitoisFormula)
+{
+  const double eta = 0.7, v = 0.3;
+  int n = 0;
+  for (double rstar : {0.25, 0.1})    // equal grains of diameter 1, and unequal ones
+    for (double V : {1e-3, 1e-2})
+      for (double h : {1e-4, 1e-3, 5e-3, 2e-2, 0.1}) {
+        const double c = V / (PI * rstar);    // = 2V/(pi R_h), the capillary one
+        // approaching at v: repulsive
+        const double got = lubrication_normal_force(6.0 * PI * eta, rstar, c, 1e-9, h, -v);
+        const long double ref = pitois(eta, rstar, V, h, v);
+        EXPECT_NEAR(got, (double) ref, 1e-13 * (double) ref) << "R* " << rstar << " V " << V << " h " << h;
+        n++;
+      }
+  EXPECT_EQ(n, 20);
+}
+
+TEST(Lubrication, BracketIsTheMaugisOne)
+{
+  // for any grains c = V/(pi R*) = 2V/(pi R_h): [..]^2 = (F_cap/F0)^2
+  const double rstar = 0.3, c = 2e-3 / (PI * 0.6);
+  for (double h : {1e-4, 1e-2, 0.08}) {
+    const double b2 = lubrication_coefficient(1.0, rstar, c, h) * h / (rstar * rstar);
+    const double fc = capillary_force(1.0, c, h);
+    EXPECT_NEAR(b2, fc * fc, 1e-14) << "h " << h;
+  }
+}
+
+TEST(Lubrication, NoOverflowOrCancellation)
+{
+  const double rstar = 0.25, c = 1e-3 / (PI * rstar);
+  // tiny gap: the bracket -> 1, c_v -> visc R*^2/h without overflow of V/(pi R* h^2)
+  for (double h : {1e-12, 1e-100, 1e-160}) {
+    const double cv = lubrication_coefficient(1.0, rstar, c, h);
+    EXPECT_TRUE(std::isfinite(cv)) << h;
+    EXPECT_NEAR(cv * h / (rstar * rstar), 1.0, 1e-5) << h;
+  }
+  // large gap: the bracket ~ c/(2h^2) keeps its digits (1 - h/sqrt(h^2+c) would lose them)
+  const double h = 1e4;
+  const double cv = lubrication_coefficient(1.0, rstar, c, h);
+  const double b = c / (2.0 * h * h);
+  EXPECT_NEAR(cv, rstar * rstar / h * b * b, 1e-6 * rstar * rstar / h * b * b);
+}
+
+TEST(Lubrication, OpposesNormalVelocityAndClampsAtHmin)
+{
+  const double visc = 6.0 * PI * 0.1, rstar = 0.25, c = 1e-3 / (PI * rstar), hmin = 2.5e-3;
+  // separating (vn > 0): attractive; approaching: repulsive; power F vn <= 0
+  for (double vn : {-1.0, -1e-3, 1e-3, 1.0}) {
+    const double f = lubrication_normal_force(visc, rstar, c, hmin, 0.01, vn);
+    EXPECT_LT(f * vn, 0.0) << vn;
+  }
+  EXPECT_EQ(lubrication_normal_force(visc, rstar, c, hmin, 0.01, 0.0), 0.0);
+  // below h_min and in overlap: the value at h_min
+  const double at = lubrication_normal_force(visc, rstar, c, hmin, hmin, 1.0);
+  for (double d : {1e-3, 0.0, -1e-3})
+    EXPECT_EQ(lubrication_normal_force(visc, rstar, c, hmin, d, 1.0), at) << d;
+  EXPECT_GT(std::fabs(lubrication_normal_force(visc, rstar, c, hmin, 2.0 * hmin, 1.0)), 0.0);
+  EXPECT_LT(std::fabs(lubrication_normal_force(visc, rstar, c, hmin, 2.0 * hmin, 1.0)), std::fabs(at));
+}
+
+TEST(Lubrication, TangentialAsymptote)
+{
+  const double eta = 0.2, rstar = 0.25;
+  for (double h : {1e-4, 1e-2, 0.1}) {
+    const double ref = 6.0 * PI * eta * rstar * (8.0 / 15.0 * std::log(rstar / h) + 0.9588);
+    EXPECT_NEAR(lubrication_tangential_coefficient(6.0 * PI * eta, rstar, h), ref, 1e-14 * ref) << h;
+  }
+  // beyond h = R* exp(15 * 0.9588 / 8) = 6.03 R* the asymptote would turn negative: zero there
+  EXPECT_GT(lubrication_tangential_coefficient(1.0, rstar, 6.0 * rstar), 0.0);
+  EXPECT_EQ(lubrication_tangential_coefficient(1.0, rstar, 6.1 * rstar), 0.0);
+}
+
+// the half-step velocity of velocity Verlet under F = -c v alone: v' = (1 - dt c/m) v, as LAMMPS's
+// Verlet does it (force from the velocity after the first half kick); stable up to 2 m/c
+TEST(Lubrication, StableTimeStepOfVelocityVerlet)
+{
+  const double m = 0.26, cv = 40.0, dtc = lubrication_stable_dt(m, cv);
+  EXPECT_DOUBLE_EQ(dtc, 2.0 * m / cv);
+  for (double frac : {0.95, 1.05}) {
+    const double dt = frac * dtc;
+    double v = 1.0, f = -cv * v;
+    for (int n = 0; n < 200; n++) {
+      v += 0.5 * dt * f / m;    // initial_integrate
+      f = -cv * v;              // force with the half-step velocity
+      v += 0.5 * dt * f / m;    // final_integrate
+    }
+    if (frac < 1.0) EXPECT_LT(std::fabs(v), 1e-3) << frac;
+    else EXPECT_GT(std::fabs(v), 1e3) << frac;
+  }
+}
