@@ -135,3 +135,41 @@ TEST(PairErrors, TimestepWarning)
   EXPECT_THAT(run0_log(1e-5, "pair_style wet/hertz/mindlin dt_fraction 1e-4\npair_style wet/hertz/mindlin\n"),
               ::testing::Not(::testing::HasSubstr("exceeds")));
 }
+
+TEST(PairErrors, ViscosityKeywords)
+{
+  const std::string wet = "pair_coeff * * 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 ";
+  EXPECT_THAT(error_for_coeff(wet + "viscosity -0.1"),
+              ::testing::ContainsRegex("Pair_coeff wet/hertz/mindlin: liquid viscosity must be >= 0 \\(0: no "
+                                       "lubrication\\), got -0.1"));
+  EXPECT_THAT(error_for_coeff(wet + "viscosity 0.1 hmin 0"),
+              ::testing::ContainsRegex("Pair_coeff wet/hertz/mindlin: lubrication cut-off hmin must be a length > 0, got 0"));
+  EXPECT_THAT(error_for_coeff(wet + "viscosity 0.1 hmin -1e-3"), ::testing::ContainsRegex("hmin must be a length > 0"));
+  EXPECT_THAT(error_for_coeff(wet + "viscosity 0.1 visc_t maybe"),
+              ::testing::ContainsRegex("Pair_coeff wet/hertz/mindlin: visc_t must be yes or no, got maybe"));
+  EXPECT_THAT(error_for_coeff(wet + "viscosity 0.1 visc_t 1"), ::testing::ContainsRegex("visc_t must be yes or no, got 1"));
+  EXPECT_THAT(error_for_coeff(wet + "viscosity nan"), ::testing::ContainsRegex("viscosity must be finite|Expected floating point"));
+  EXPECT_THAT(error_for_coeff(wet + "viscosity"), ::testing::ContainsRegex("[Mm]issing argument"));
+  // no bridges: the viscosity would do nothing
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 viscosity 0.1"),
+              ::testing::ContainsRegex("viscosity acts on liquid bridges only: add gamma G > 0 and volume V"));
+  EXPECT_THAT(error_for_coeff(wet + "hmin 1e-3"),
+              ::testing::ContainsRegex("hmin has no effect without a liquid viscosity: add viscosity eta > 0"));
+  EXPECT_THAT(error_for_coeff(wet + "visc_t yes"), ::testing::ContainsRegex("visc_t yes has no effect without a liquid viscosity"));
+  // allowed: viscosity 0 (off), visc_t no
+  EXPECT_EQ(error_for_coeff(wet + "viscosity 0 visc_t no"), "");
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 colour 3"),
+              ::testing::ContainsRegex("allowed: damp_t, gamma, volume, vratio, theta, viscosity, hmin, visc_t"));
+}
+
+TEST(PairErrors, MixingLubricationCutoffModes)
+{
+  Session s;
+  s.cmds("units lj\natom_style sphere\ncomm_modify vel yes\nregion b block -3 3 -3 3 -3 3\ncreate_box 2 b\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 2 single 1 0 0\nset atom * diameter 1 density 1\n");
+  s.cmds(std::string(PS) + "pair_coeff 1 1 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 viscosity 0.1 hmin 1e-3\n"
+                           "pair_coeff 2 2 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 viscosity 0.1\n");
+  EXPECT_LMP_ERROR(s, "run 0", "types 1 and 2 give the lubrication cut-off in different ways \\(hmin h vs the default");
+  s.cmd("pair_coeff 1 2 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 viscosity 0.1");
+  EXPECT_EQ(error_of(s, "run 0 post no"), "");
+}

@@ -9,6 +9,10 @@
 
 #include <gmock/gmock.h>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 
 using namespace gwtest;
 using GranularWet::PI;
@@ -297,4 +301,100 @@ TEST(TwoGrains, TangentialLubrication)
       s.cmd("set atom 2 omega 0 0 0");
     }
   }
+}
+
+// grains pulled apart from contact through a lubricated bridge (no friction, no damping): the kinetic
+// energy lost equals the capillary work to rupture plus the work of F_v, summed over the steps as
+// p11 v_n dt; the tallied energy does not contain F_v
+TEST(TwoGrains, LubricationWorkEqualsKineticEnergyLost)
+{
+  const double dt = 1e-5;
+  const int nsteps = 30000;
+  double ke0 = 0.0, ke1 = 0.0, work = 0.0, pe_visc = 0.0, pe_dry = 0.0;
+  for (int visc : {0, 1}) {
+    Session s;
+    s.cmds(two_grains(1.0 - 1e-9) +
+           fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3{}\n",
+                       visc ? " viscosity 0.005" : ""));
+    s.cmds("fix 1 all nve/sphere\ncompute pe all pe\ncompute pl all pair/local p11\n"
+           "compute fv all reduce sum c_pl inputs local\nvariable P equal c_fv*(vx[2]-vx[1])\n"
+           "thermo_style custom step pe ke c_fv\nthermo 100000\n");
+    s.cmd(fmt::format("timestep {}", dt));
+    // a state with the bridge open and the grains moving: pe at frozen positions, with or without F_v
+    s.cmd("run 0 post no");
+    s.cmd("set atom 2 x 1.02 vx 0.5");
+    s.cmd("run 0 post no");
+    (visc ? pe_visc : pe_dry) = s.eval("pe");
+    s.cmd("set atom 2 x 0.999999999 vx 0.5");
+    s.cmd("set atom 1 vx -0.5");
+    s.cmd("run 0 post no");
+    ke0 = s.eval("ke*atoms");
+    // the mean of P over the steps of the run (sampled at the end of each step)
+    s.cmd(fmt::format("fix W all ave/time 1 {} {} v_P", nsteps, nsteps));
+    s.cmd(fmt::format("run {} post no", nsteps));
+    ke1 = s.eval("ke*atoms");
+    EXPECT_EQ(s.eval("pe"), 0.0) << "bridge not ruptured";
+    work = s.eval("f_W") * nsteps * dt;
+    const double wcap = -GranularWet::capillary_energy(PI, 2e-3 / (PI * 0.5), 0.0, 0.1);
+    if (!visc) {
+      EXPECT_EQ(work, 0.0);
+      EXPECT_NEAR(ke0 - ke1, wcap, 1e-4 * wcap);
+    } else {
+      EXPECT_LT(work, -0.05 * ke0) << "the viscous loss is too small for the test to mean something";
+      EXPECT_NEAR(ke0 - ke1 - wcap, -work, 2e-3 * std::fabs(work));
+    }
+  }
+  EXPECT_EQ(pe_visc, pe_dry);
+  EXPECT_NE(pe_visc, 0.0);
+}
+
+// stability: a bridged pair at a gap below h_min (the largest viscous coefficient c_v = 6 pi eta R*^2/h_min
+// [..]^2), capillarity negligible, grains released with a small relative velocity. Velocity Verlet
+// multiplies the half-step velocity by 1 - dt c_v/m* per step: stable up to dt = 2 m*/c_v. The set-up
+// warning gives that limit
+TEST(TwoGrains, LargestStableTimestepWithViscosity)
+{
+  const double eta = 1.0, hmin = 0.01, V = 1e-3, v0 = 1e-8, meff = PI / 12.0;
+  const double cv = GranularWet::lubrication_coefficient(6.0 * PI * eta, RSTAR, V / (PI * RSTAR), hmin);
+  const double dtc = GranularWet::lubrication_stable_dt(meff, cv);
+  EXPECT_NEAR(cv, pitois(eta, RSTAR, V, hmin, 1.0), 1e-12 * cv);
+  for (double frac : {0.98, 1.02}) {
+    Session s;
+    s.cmds(two_grains(1.0 - 1e-9) +
+           "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1e-10 volume 1e-3 viscosity 1.0 "
+           "hmin 0.01\n");
+    s.cmd("run 0 post no");
+    s.cmds(fmt::format("set atom 2 x 1.005 vx {}\nfix 1 all nve/sphere\nthermo 100000\ntimestep {:.17g}\n", v0,
+                       frac * dtc));
+    // the set-up force uses the full-step v0: the first half kick leaves |1 - dt c_v/(2 m*)| v0, 0.02 v0 here
+    s.cmd("run 400 post no");
+    const double v = s.eval("vx[2]-vx[1]");
+    if (frac < 1.0) EXPECT_LT(std::fabs(v), 1e-2 * v0) << "dt = " << frac << " x 2 m*/c_v";
+    else EXPECT_GT(std::fabs(v), 100.0 * v0) << "dt = " << frac << " x 2 m*/c_v";
+    const double gap = s.eval("x[2]-x[1]") - 1.0;
+    EXPECT_GT(gap, 0.0);
+    EXPECT_LT(gap, hmin);
+  }
+  // the set-up warning names the limit
+  Session s;
+  const std::string log = fmt::format("/tmp/gw_viscdt_{}.log", getpid());
+  s.cmds(two_grains(1.0 - 1e-9) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1e-10 volume 1e-3 viscosity 1.0 "
+         "hmin 0.01\nthermo 100000\n");
+  s.cmd("log " + log);
+  for (double dt : {0.5 * dtc, 0.04 * dtc / 2.0}) {
+    s.cmd(fmt::format("timestep {:.17g}", dt));
+    s.cmd("run 0 post no");
+  }
+  s.cmd("log none");
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(log.c_str());
+  const std::string msg = fmt::format("of the shortest viscous time m*/c_v = {:.6g} of the lubricated bridges", dtc / 2);
+  EXPECT_THAT(text.str(), ::testing::HasSubstr(msg));
+  EXPECT_THAT(text.str(), ::testing::HasSubstr(fmt::format("unstable above 2 m*/c_v = {:.6g}", dtc)));
+  // once: only the first run (dt = 0.5 x the limit) warns, the second is below 0.05 m*/c_v
+  const auto first = text.str().find(msg);
+  EXPECT_EQ(text.str().find(msg, first + 1), std::string::npos);
 }
