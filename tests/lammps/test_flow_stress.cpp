@@ -154,6 +154,33 @@ TEST(FlowStress, FrictionAndDampingPartsSumToPairVirialAfterRun0)
     EXPECT_NEAR(o.arr[k] + o.arr[6 + k] + o.arr[12 + k], o.pair[k], 1e-10 * ps) << "component " << k;
 }
 
+// lubricated bridges (normal and tangential): the bridge part carries the lubrication forces, and the
+// parts still sum to the pair virial of the kernel (set-up of a run 0: forces and velocities of one state)
+TEST(FlowStress, ViscousPartsSumToPairVirialAfterRun0)
+{
+  for (const char *visc : {"viscosity 0.05", "viscosity 0.05 visc_t yes"}) {
+    Session s;
+    s.cmds(dense_box(3, 3, 3) + wet_coeffs(visc) + SHEAR + OUTPUTS);
+    s.cmd("run 1500");
+    s.cmd("run 0");
+    const Snapshot o = snapshot(s);
+    ASSERT_GT(o.vec[2], 0.0) << "no bridge beyond contact";
+    const double ps = scale_of(o.pair);
+    for (int k = 0; k < 6; k++)
+      EXPECT_NEAR(o.arr[k] + o.arr[6 + k] + o.arr[12 + k], o.pair[k], 1e-10 * ps) << visc << " component " << k;
+    // the same state without viscosity: another bridge part, the same contact parts
+    s.cmds("pair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3\nrun 0\n");
+    const Snapshot d = snapshot(s);
+    double dbridge = 0.0, dcontact = 0.0;
+    for (int k = 0; k < 6; k++) {
+      dbridge = std::max(dbridge, std::fabs(o.arr[12 + k] - d.arr[12 + k]));
+      dcontact = std::max(dcontact, std::fabs(o.arr[k] - d.arr[k]) + std::fabs(o.arr[6 + k] - d.arr[6 + k]));
+    }
+    EXPECT_GT(dbridge, 1e-6 * ps) << visc;
+    EXPECT_LT(dcontact, 1e-12 * ps) << visc;
+  }
+}
+
 TEST(FlowStress, DryHasNoCapillaryPart)
 {
   Session s;

@@ -222,11 +222,11 @@ TEST(Dense, DryUndampedMatchesStock)
                      "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.4 0.0\n", 200);
 }
 
-TEST(Dense, NewtonOnOffIdenticalWet)
+static void newton_on_off_identical(const std::string &coeffs)
 {
   Session on, off;
-  on.cmds("newton on\n" + dense_box(6, 6, 6) + wet_coeffs() + SHEAR);
-  off.cmds("newton off\n" + dense_box(6, 6, 6) + wet_coeffs() + SHEAR);
+  on.cmds("newton on\n" + dense_box(6, 6, 6) + coeffs + SHEAR);
+  off.cmds("newton off\n" + dense_box(6, 6, 6) + coeffs + SHEAR);
   const Diff d = lockstep(on, off, 300);
   EXPECT_LT(d.force, 1e-10);
   EXPECT_LT(d.torque, 1e-10);
@@ -240,12 +240,18 @@ TEST(Dense, NewtonOnOffIdenticalWet)
     EXPECT_NEAR(on.eval(c), off.eval(c), 1e-12 * std::fabs(on.eval("c_p[1]"))) << c;
 }
 
+TEST(Dense, NewtonOnOffIdenticalWet) { newton_on_off_identical(wet_coeffs()); }
+
+// lubricated bridges (normal, and normal + tangential: the kernel's WET levels 2 and 3)
+TEST(Dense, NewtonOnOffIdenticalViscous) { newton_on_off_identical(wet_coeffs("viscosity 0.05")); }
+TEST(Dense, NewtonOnOffIdenticalViscousTangential) { newton_on_off_identical(wet_coeffs("viscosity 0.05 visc_t yes")); }
+
 // the AVX2 and AVX-512 batch loops and the portable one compute the same law (round-off apart), wet,
 // with friction, damping and tangential damping
-static void simd_against_portable(const char *isa)
+static void simd_against_portable(const char *isa, const std::string &extra = "")
 {
   Session fast, portable;
-  const std::string coeff = "pair_coeff * * 1e5 0.3 0.3 0.2 damp_t 0.5 gamma 1.0 volume 1e-3\n";
+  const std::string coeff = "pair_coeff * * 1e5 0.3 0.3 0.2 damp_t 0.5 gamma 1.0 volume 1e-3 " + extra + "\n";
   const Diff d = expect_same_forces(fast, portable, dense_box(6, 6, 6),
                                     fmt::format("pair_style wet/hertz/mindlin simd {}\n", isa) + coeff,
                                     "pair_style wet/hertz/mindlin simd no\n" + coeff, 300);
@@ -257,6 +263,13 @@ TEST(Dense, Avx2AndPortableLoopsAgree)
 {
   if (!GranularWet::cpu_has(GranularWet::Simd::AVX2)) GTEST_SKIP() << "CPU without AVX2/FMA";
   simd_against_portable("avx2");
+}
+
+TEST(Dense, Avx2AndPortableLoopsAgreeViscous)
+{
+  if (!GranularWet::cpu_has(GranularWet::Simd::AVX2)) GTEST_SKIP() << "CPU without AVX2/FMA";
+  simd_against_portable("avx2", "viscosity 0.05");
+  simd_against_portable("avx2", "viscosity 0.05 visc_t yes hmin 2e-3");
 }
 
 TEST(Dense, Avx512AndPortableLoopsAgree)
@@ -289,3 +302,4 @@ TEST(Dense, ForceIsMinusGradientOfEnergy)
   EXPECT_GT(bridges, open);
   EXPECT_LT(std::sqrt(s.eval("c_sdf") / s.eval("c_sff")), 1e-6);
 }
+

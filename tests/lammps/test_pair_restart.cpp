@@ -11,6 +11,8 @@
 #include <gmock/gmock.h>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <unistd.h>
 
@@ -49,9 +51,9 @@ const char *RUN = "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v
 
 // a sheared wet packing of n^3 fcc cells, then shaken so that some contacts open and their
 // bridges live on beyond contact
-void sheared_and_shaken(Session &s, int n, int steps)
+void sheared_and_shaken(Session &s, int n, int steps, const std::string &coeffs = wet_coeffs())
 {
-  s.cmds(dense_box(n, n, n) + wet_coeffs() + RUN);
+  s.cmds(dense_box(n, n, n) + coeffs + RUN);
   s.cmd(fmt::format("run {} post no", steps));
   s.cmd("velocity all scale 2.0");
   s.cmd("run 100 post no");
@@ -59,11 +61,11 @@ void sheared_and_shaken(Session &s, int n, int steps)
 
 }    // namespace
 
-TEST(PairRestart, RunAfterReadRestartContinues)
+static void run_after_read_restart_continues(const std::string &coeffs)
 {
   const std::string file = fmt::format("/tmp/gw_restart_{}.bin", getpid());
   Session a;
-  sheared_and_shaken(a, 5, 300);
+  sheared_and_shaken(a, 5, 300, coeffs);
   const Counts at_write = count_bridges(a);
   ASSERT_GT(at_write.open, 0) << "no bridge beyond contact: the test would not check their restart";
   a.cmd("write_restart " + file);
@@ -95,6 +97,47 @@ TEST(PairRestart, RunAfterReadRestartContinues)
     EXPECT_LT(dx, 1e-12) << "after " << chunk << " more steps";
     EXPECT_LT(df / fmax, 1e-10) << "after " << chunk << " more steps";
   }
+  std::remove(file.c_str());
+}
+
+TEST(PairRestart, RunAfterReadRestartContinues) { run_after_read_restart_continues(wet_coeffs()); }
+
+// viscosity, h_min and visc_t come back from the restart file (lost, the forces would differ at once)
+TEST(PairRestart, RunAfterReadRestartContinuesWithViscosity)
+{
+  run_after_read_restart_continues(wet_coeffs("viscosity 0.05 hmin 2e-3 visc_t yes"));
+}
+
+// write_data writes the viscosity keywords; read back, the forces of a run 0 are those of the original
+TEST(PairRestart, WriteDataKeepsViscosity)
+{
+  const std::string file = fmt::format("/tmp/gw_data_{}.data", getpid());
+  const std::string header = "units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n"
+                             "pair_style wet/hertz/mindlin\n";
+  Session a;
+  a.cmds(dense_box(3, 3, 3) + wet_coeffs("viscosity 0.05 hmin 2e-3 visc_t yes"));
+  a.cmd("run 0 post no");
+  a.cmd("write_data " + file);
+  {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_THAT(text.str(), ::testing::HasSubstr("viscosity 0.050000000000000003 visc_t yes hmin 0.002"));
+  }
+  Session b, c;
+  b.cmds(header + "read_data " + file + "\nrun 0 post no\n");
+  // the same data without the viscosity keywords must give other forces (the comparison can fail)
+  c.cmds(header + "read_data " + file + "\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3\nrun 0 post no\n");
+  const auto ref = state(a), got = state(b), dry = state(c);
+  double df = 0.0, ddry = 0.0, fmax = 0.0;
+  for (const auto &[tag, r] : ref)
+    for (int k = 3; k < 6; k++) {
+      df = std::max(df, std::fabs(got.at(tag)[k] - r[k]));
+      ddry = std::max(ddry, std::fabs(dry.at(tag)[k] - r[k]));
+      fmax = std::max(fmax, std::fabs(r[k]));
+    }
+  EXPECT_LT(df / fmax, 1e-12);
+  EXPECT_GT(ddry / fmax, 1e-6);
   std::remove(file.c_str());
 }
 

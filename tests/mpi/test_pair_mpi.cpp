@@ -48,14 +48,17 @@ MPI_Comm first_ranks(int n)
   return c;
 }
 
-std::array<double, NQ> run_on(int nranks, const std::string &newton, int steps)
+// the bridges with lubrication, normal and tangential (issue 11)
+const std::string VISCOUS = wet_coeffs("viscosity 0.05 visc_t yes");
+
+std::array<double, NQ> run_on(int nranks, const std::string &newton, int steps, const std::string &coeffs = wet_coeffs())
 {
   MPI_Comm comm = first_ranks(nranks);
   std::array<double, NQ> q{};
   {
     Session s(comm);
     if (s.lmp) {
-      s.cmds("newton " + newton + "\n" + dense_box(6, 6, 6) + wet_coeffs() +
+      s.cmds("newton " + newton + "\n" + dense_box(6, 6, 6) + coeffs +
              "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\n" + OBSERVE);
       s.cmd(fmt::format("run {} post no", steps));
       q = totals(s);
@@ -95,13 +98,31 @@ TEST(PairMPI, SameTotalsOn1_2_4RanksNewtonOnAndOff)
   for (int n : {1, 2, 4}) expect_same(ref, run_on(n, "off", nsteps), fmt::format("{} ranks, newton off", n));
 }
 
-TEST(PairMPI, RestartWrittenOn4ContinuesOn1)
+TEST(PairMPI, SameTotalsOn1_2_4RanksNewtonOnAndOffWithViscosity)
+{
+  const int nsteps = 150;
+  const auto ref = run_on(1, "on", nsteps, VISCOUS);
+  EXPECT_GT(ref[8], 0.0) << "no bridge beyond contact in the scene";
+  // the lubrication changes the totals: the comparison sees it
+  EXPECT_GT(std::fabs(ref[2] - run_on(1, "on", nsteps)[2]), 1e-6 * std::fabs(ref[2]));
+  for (int n : {2, 4}) expect_same(ref, run_on(n, "on", nsteps, VISCOUS), fmt::format("{} ranks, newton on", n));
+  for (int n : {1, 2, 4}) expect_same(ref, run_on(n, "off", nsteps, VISCOUS), fmt::format("{} ranks, newton off", n));
+}
+
+void restart_4_to_1(const std::string &coeffs);
+
+TEST(PairMPI, RestartWrittenOn4ContinuesOn1) { restart_4_to_1(wet_coeffs()); }
+
+// the viscosity keywords are in the restart file: read_restart alone continues the lubricated run
+TEST(PairMPI, RestartWrittenOn4ContinuesOn1WithViscosity) { restart_4_to_1(VISCOUS); }
+
+void restart_4_to_1(const std::string &coeffs)
 {
   const std::string file = "/tmp/gw_mpi_restart.bin";
   std::array<double, NQ> ref{}, got{};
   {
     Session s(MPI_COMM_WORLD);
-    s.cmds(dense_box(6, 6, 6) + wet_coeffs() +
+    s.cmds(dense_box(6, 6, 6) + coeffs +
            "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\n" + OBSERVE);
     s.cmd("run 100 post no");
     s.cmd("write_restart " + file);
