@@ -47,12 +47,17 @@ def main():
     ap.add_argument("--out", default="runs/benchmark")
     ap.add_argument("--plugin", default=None)
     ap.add_argument("--reps", type=int, default=3, help="processes; each runs every style once (default 3)")
+    ap.add_argument("--styles", default=None,
+                    help="only these styles of in.bench_pair, e.g. 'wetdry wetwet granular granhertz generic' "
+                         "for a plugin without the viscosity keywords (default: all)")
     a = ap.parse_args()
     build = os.environ.get("GRANULAR_WET_BUILD", os.path.join(HERE, "..", "..", "build"))
     plugin = a.plugin or os.path.join(build, "granularwetplugin.so")
     os.makedirs(a.out, exist_ok=True)
     base = ["lmp", "-in", os.path.join(HERE, "in.bench_pair"), "-var", "plugin", os.path.abspath(plugin),
             "-var", "nsteps", str(a.nsteps), "-screen", "none"]
+    if a.styles:
+        base += ["-var", "style"] + a.styles.split()
     if a.np > 1:
         base = ["mpirun", "-np", str(a.np)] + base
     runs, gamma = [], None
@@ -69,10 +74,12 @@ def main():
         runs.append(parse(text))
     names = {"wetdry": "wet/hertz/mindlin, dry", "wetwet": "wet/hertz/mindlin, wet P*=1",
              "granular": "granular hertz/material+mindlin_rescale+tsuji", "granhertz": "gran/hertz/history",
-             "generic": "wet/hertz/mindlin, dry, simd no (SSE2 loop)"}
+             "generic": "wet/hertz/mindlin, dry, simd no (SSE2 loop)",
+             "wetvisc": "wet/hertz/mindlin, wet P*=1, viscosity 0.1",
+             "wetvisct": "wet/hertz/mindlin, wet P*=1, viscosity 0.1 visc_t"}
     # per style the fastest of the repetitions (least disturbed by other load), per atom-step
     print(f"\n{'style':50s} {'pair cpu s':>12s} {'us/atom-step':>13s}")
-    for k in ("wetdry", "wetwet", "granular", "granhertz", "generic"):
+    for k in [k for k in names if k in runs[0]]:
         pair, atoms, steps = min(runs, key=lambda r: r[k][0])[k]
         print(f"{names[k]:50s} {pair:12.3f} {pair / (atoms * steps) * 1e6:13.4f}")
     # the ratios are taken within each repetition (all styles in the same process, one after the
@@ -81,7 +88,13 @@ def main():
               ("dry / gran/hertz/history", "wetdry", "granhertz", 0.8),
               ("wet / dry", "wetwet", "wetdry", 1.25),
               ("simd no: dry / granular", "generic", "granular", 0.5),
-              ("simd no: dry / gran/hertz/history", "generic", "granhertz", 0.8)]
+              ("simd no: dry / gran/hertz/history", "generic", "granhertz", 0.8),
+              # for information (no target): against stock granular of the same process, so that before/after
+              # comparisons across builds do not depend on the machine's load; and the cost of the viscosity
+              ("wet / granular", "wetwet", "granular", None),
+              ("wet+viscosity / wet", "wetvisc", "wetwet", None),
+              ("wet+viscosity+visc_t / wet", "wetvisct", "wetwet", None)]
+    ratios = [q for q in ratios if q[1] in runs[0] and q[2] in runs[0]]
     print("\nper repetition: " + ", ".join(name for name, *_ in ratios))
     for r in runs:
         print("   " + " ".join(f"{r[a][0] / r[b][0]:.3f}" for _, a, b, _ in ratios))
@@ -90,8 +103,11 @@ def main():
     for n, (name, a, b, target) in enumerate(ratios):
         vals = sorted(r[a][0] / r[b][0] for r in runs)
         med = vals[len(vals) // 2] if len(vals) % 2 else 0.5 * (vals[len(vals) // 2 - 1] + vals[len(vals) // 2])
+        if target is None:
+            print(f"{name:34s} median {med:6.3f} (range {vals[0]:.3f}-{vals[-1]:.3f})   (information)")
+            continue
         good = med <= target
-        if n < 3:    # the targets are for the default build; the simd-no rows are for information
+        if "simd no" not in name:    # the targets are for the default build; the simd-no rows are for information
             ok &= good
         print(f"{name:34s} median {med:6.3f} (range {vals[0]:.3f}-{vals[-1]:.3f})   target <= {target}   "
               f"{'met' if good else 'MISSED'}")
