@@ -667,7 +667,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
             const double f0 = p.fcap * rh;
             double fpair = -capillary_force(f0, c, d) / r;
             const bool jown = NEWTON || j < nlocal;
-            double fvt[3] = {0.0, 0.0, 0.0};
+            double fxp = 0.0, fyp = 0.0, fzp = 0.0;    // the non-central part (tangential lubrication)
             if (WET >= WET_VISC) {
               // lubrication of the bridge at gap d (the same laws as in contact_lane)
               const double rstar = 0.5 * rh;
@@ -681,13 +681,13 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
                 const double wr0 = wxi + radj * omega[3 * j], wr1 = wyi + radj * omega[3 * j + 1],
                              wr2 = wzi + radj * omega[3 * j + 2];
                 const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
-                fvt[0] = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
-                fvt[1] = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
-                fvt[2] = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
+                fxp = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
+                fyp = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
+                fzp = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
                 // torque -(n x F_t), lever arm to the middle of the gap
-                const double tx = -(ny * fvt[2] - nz * fvt[1]);
-                const double ty = -(nz * fvt[0] - nx * fvt[2]);
-                const double tz = -(nx * fvt[1] - ny * fvt[0]);
+                const double tx = -(ny * fzp - nz * fyp);
+                const double ty = -(nz * fxp - nx * fzp);
+                const double tz = -(nx * fyp - ny * fxp);
                 const double li = radi + 0.5 * d, lj = radj + 0.5 * d;
                 torque[3 * i] += tx * li;
                 torque[3 * i + 1] += ty * li;
@@ -699,7 +699,16 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
                 }
               }
             }
-            const double fxp = delx * fpair + fvt[0], fyp = dely * fpair + fvt[1], fzp = delz * fpair + fvt[2];
+            // without tangential lubrication the central force alone, as before it existed
+            if (WET >= WET_VISC_T) {
+              fxp += delx * fpair;
+              fyp += dely * fpair;
+              fzp += delz * fpair;
+            } else {
+              fxp = delx * fpair;
+              fyp = dely * fpair;
+              fzp = delz * fpair;
+            }
             f[3 * i] += fxp;
             f[3 * i + 1] += fyp;
             f[3 * i + 2] += fzp;

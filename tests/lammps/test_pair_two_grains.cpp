@@ -293,6 +293,9 @@ TEST(TwoGrains, TangentialLubrication)
       EXPECT_NEAR(f1(s, 1), ft, 1e-12 * std::fabs(ft) + 1e-300) << "d " << d;
       // torque on grain 1: -(n x F_t) (R + d/2), n = -x
       EXPECT_NEAR(t1(s, 2), ft * (0.5 + 0.5 * d), 1e-12 * std::fabs(ft) + 1e-300) << "d " << d;
+      // on grain 2 the same torque (lever arm of the same length, reaction force, opposite normal)
+      EXPECT_NEAR(s.lmp->atom->torque[s.lmp->atom->map(2)][2], ft * (0.5 + 0.5 * d), 1e-12 * std::fabs(ft) + 1e-300);
+      EXPECT_NEAR(s.lmp->atom->f[s.lmp->atom->map(2)][1], -ft, 1e-12 * std::fabs(ft) + 1e-300);
       // grain 2 spinning so that the surface points facing each other move together (v_t = v - (R_i w_i
       // + R_j w_j) x n = 0): no tangential force
       s.cmd(fmt::format("set atom 2 omega 0 0 {:.17g}", 2.0 * vy));
@@ -397,4 +400,24 @@ TEST(TwoGrains, LargestStableTimestepWithViscosity)
   // once: only the first run (dt = 0.5 x the limit) warns, the second is below 0.05 m*/c_v
   const auto first = text.str().find(msg);
   EXPECT_EQ(text.str().find(msg, first + 1), std::string::npos);
+}
+
+// two types with viscosities 0.1 and 0.4 (h_min given for both): the 1-2 pair lubricates with the
+// geometric means, eta = 0.2 and h_min = sqrt(2e-3 x 8e-3) = 4e-3, as the other coefficients mix
+TEST(TwoGrains, LubricationMixing)
+{
+  Session s;
+  s.cmds("units lj\natom_style sphere\natom_modify map array sort 0 0\nboundary p p p\ncomm_modify vel yes\n"
+         "region box block -4 4 -4 4 -4 4\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0\n"
+         "create_atoms 2 single 0.999999999 0 0\nset atom * diameter 1.0 density 1.0\ntimestep 1e-5\n"
+         "pair_style wet/hertz/mindlin\n"
+         "pair_coeff 1 1 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.1 hmin 2e-3\n"
+         "pair_coeff 2 2 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.4 hmin 8e-3\n");
+  s.cmd("run 0 post no");
+  for (double d : {2e-3, 0.02}) {
+    place_moving(s, 1.0 + d, 0.3);
+    const double gap = (1.0 + d) - 1.0;
+    const double fv = pitois(0.2, RSTAR, 1e-3, std::max(gap, 4e-3), 0.3);
+    EXPECT_NEAR(f1(s, 0) - maugis(PI, 1e-3, RSTAR, gap), fv, 1e-12 * fv) << "d " << d;
+  }
 }
