@@ -9,6 +9,10 @@
 
 #include <gmock/gmock.h>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
 
 using namespace gwtest;
 using GranularWet::PI;
@@ -165,4 +169,255 @@ TEST(TwoGrains, EnergyLostOverOneBridgeCycle)
   const double Wexact = -GranularWet::capillary_energy(PI, 2e-3 / (PI * 0.5), 0.0, 0.1);
   EXPECT_NEAR(ke0 - ke1, Wexact, 1e-4 * Wexact);
   EXPECT_NEAR(Wexact / PI, 0.0295, 5e-5);
+}
+
+/* ---------------- lubrication of the bridge (viscosity keyword) ---------------- */
+
+namespace {
+
+// Pitois et al. (2000) as printed, in long double: 6 pi eta R*^2 (v/h) [1 - 1/sqrt(1 + V/(pi R* h^2))]^2
+double pitois(double eta, double rstar, double V, double h, double v)
+{
+  const long double b = 1.0L - 1.0L / std::sqrt(1.0L + (long double) V / (PI * rstar * (long double) h * h));
+  return (double) (6.0L * PI * eta * rstar * rstar * v / h * b * b);
+}
+
+double maugis(double f0, double V, double rstar, double d)
+{
+  return d <= 0.0 ? f0 : f0 * (1.0 - d / std::sqrt(d * d + V / (PI * rstar)));
+}
+
+// grain 2 at x2 moving along x at v (grain 1 at rest), forces of run 0
+void place_moving(Session &s, double x2, double v)
+{
+  s.cmd(fmt::format("set atom 2 x {:.17g} vx {:.17g}", x2, v));
+  s.cmd("run 0 post no");
+}
+
+}    // namespace
+
+// F_v against the formula beyond contact (gaps above and below h_min) and in overlap, separating
+// (v > 0: attractive, pulls grain 1 towards +x) and approaching; single() p11 gives the same
+TEST(TwoGrains, LubricationForceAgainstFormula)
+{
+  const double eta = 0.5, V = 1e-3, hmin = 0.01 * RSTAR, f0 = PI;
+  Session s;
+  s.cmds(two_grains(1.0 - 1e-9) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.5\n");
+  s.cmd("compute pl all pair/local p2 p11");
+  s.cmd("compute sl all reduce sum c_pl[1] c_pl[2] inputs local");
+  s.cmd("thermo_style custom step c_sl[1] c_sl[2]");
+  s.cmd("run 0 post no");    // the bridge forms
+  int n = 0;
+  for (double d : {1e-3, 5e-3, 0.02, 0.06, 0.099})
+    for (double v : {0.3, -0.3, 1e-2, -2.0}) {
+      place_moving(s, 1.0 + d, v);
+      const double gap = (1.0 + d) - 1.0;    // as LAMMPS sees it
+      const double fv = pitois(eta, RSTAR, V, std::max(gap, hmin), v);
+      EXPECT_NEAR(f1(s, 0) - maugis(f0, V, RSTAR, gap), fv, 1e-12 * std::fabs(fv) + 1e-15) << "d " << d << " v " << v;
+      EXPECT_GT(fv * v, 0.0);    // separating pulls grain 1 after grain 2, approaching pushes it back
+      EXPECT_EQ(f1(s, 1), 0.0);
+      s.cmd("run 0 post no");
+      EXPECT_NEAR(s.eval("c_sl[2]"), -fv, 1e-12 * std::fabs(fv) + 1e-15);    // p11: positive = repulsive
+      n++;
+    }
+  // in overlap: h = h_min, on top of Hertz and F0
+  for (double hh : {1e-6, 1e-3})
+    for (double v : {0.3, -0.3}) {
+      place_moving(s, 1.0 - hh, v);
+      const double h = 1.0 - (1.0 - hh);
+      const double fel = KN * std::sqrt(RSTAR * h) * h;
+      const double fv = pitois(eta, RSTAR, V, hmin, v);
+      EXPECT_NEAR(f1(s, 0) - (f0 - fel), fv, 1e-12 * (fel + f0 + std::fabs(fv))) << "overlap " << hh;
+      n++;
+    }
+  EXPECT_EQ(n, 24);
+  // ruptured: nothing, also when approaching again without touching
+  place_moving(s, 1.0 + 0.1 + 1e-6, 0.3);
+  EXPECT_EQ(f1(s, 0), 0.0);
+  place_moving(s, 1.0 + 0.05, -0.3);
+  EXPECT_EQ(f1(s, 0), 0.0);
+  EXPECT_EQ(s.eval("c_sl[2]"), 0.0);
+}
+
+TEST(TwoGrains, NoLubricationBeforeTheBridgeForms)
+{
+  Session s;
+  s.cmds(two_grains(1.05) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.5\n");
+  for (double v : {-1.0, 1.0}) {
+    place_moving(s, 1.0 + 1e-3, v);
+    EXPECT_EQ(f1(s, 0), 0.0) << v;
+  }
+}
+
+// unequal grains (diameters 1 and 0.5): R* = 1/6, h_min = 0.01 R* or given, c = V/(pi R*)
+TEST(TwoGrains, LubricationUnequalGrains)
+{
+  const double rstar = 0.5 * 0.25 / 0.75, V = 2e-3, eta = 0.3;
+  for (const char *hm : {"", " hmin 4e-3"}) {
+    const double hmin = *hm ? 4e-3 : 0.01 * rstar;
+    Session s;
+    s.cmds(two_grains(0.75 - 1e-9) + "set atom 2 diameter 0.5\n" +
+           fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume {} "
+                       "viscosity {}{}\n", V, eta, hm));
+    s.cmd("run 0 post no");
+    for (double d : {1e-3, 3e-3, 0.03})
+      for (double v : {0.4, -0.1}) {
+        place_moving(s, 0.75 + d, v);
+        const double gap = (0.75 + d) - 0.75;
+        const double fv = pitois(eta, rstar, V, std::max(gap, hmin), v);
+        EXPECT_NEAR(f1(s, 0) - maugis(2.0 * PI * 2.0 * rstar, V, rstar, gap), fv, 1e-12 * std::fabs(fv))
+            << "d " << d << " v " << v << hm;
+      }
+  }
+}
+
+// visc_t yes: F_t = 6 pi eta R* v_t (8/15 ln(R*/h) + 0.9588) against the tangential relative velocity of
+// the contact points, with its torque, beyond contact and in overlap; not bounded by Coulomb (mu = 0.1)
+TEST(TwoGrains, TangentialLubrication)
+{
+  const double eta = 0.5, vy = 0.2, hmin = 0.01 * RSTAR;
+  for (int on : {1, 0}) {
+    Session s;
+    s.cmds(two_grains(1.0 - 1e-9) +
+           fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 "
+                       "viscosity 0.5 visc_t {}\n", on ? "yes" : "no"));
+    s.cmd("run 0 post no");
+    for (double x2 : {1.0 + 0.03, 1.0 + 1e-3, 1.0 - 1e-4}) {
+      s.cmd(fmt::format("set atom 2 x {:.17g} vy {} vx 0", x2, vy));
+      s.cmd("run 0 post no");
+      const double d = x2 - 1.0;
+      const double h = std::max(d, hmin);
+      const double ft = on ? 6 * PI * eta * RSTAR * (8.0 / 15.0 * std::log(RSTAR / h) + 0.9588) * vy : 0.0;
+      EXPECT_NEAR(f1(s, 1), ft, 1e-12 * std::fabs(ft) + 1e-300) << "d " << d;
+      // torque on grain 1: -(n x F_t) (R + d/2), n = -x
+      EXPECT_NEAR(t1(s, 2), ft * (0.5 + 0.5 * d), 1e-12 * std::fabs(ft) + 1e-300) << "d " << d;
+      // on grain 2 the same torque (lever arm of the same length, reaction force, opposite normal)
+      EXPECT_NEAR(s.lmp->atom->torque[s.lmp->atom->map(2)][2], ft * (0.5 + 0.5 * d), 1e-12 * std::fabs(ft) + 1e-300);
+      EXPECT_NEAR(s.lmp->atom->f[s.lmp->atom->map(2)][1], -ft, 1e-12 * std::fabs(ft) + 1e-300);
+      // grain 2 spinning so that the surface points facing each other move together (v_t = v - (R_i w_i
+      // + R_j w_j) x n = 0): no tangential force
+      s.cmd(fmt::format("set atom 2 omega 0 0 {:.17g}", 2.0 * vy));
+      s.cmd("run 0 post no");
+      EXPECT_NEAR(f1(s, 1), 0.0, 1e-14) << "d " << d;
+      s.cmd("set atom 2 omega 0 0 0");
+    }
+  }
+}
+
+// grains pulled apart from contact through a lubricated bridge (no friction, no damping): the kinetic
+// energy lost equals the capillary work to rupture plus the work of F_v, summed over the steps as
+// p11 v_n dt; the tallied energy does not contain F_v
+TEST(TwoGrains, LubricationWorkEqualsKineticEnergyLost)
+{
+  const double dt = 1e-5;
+  const int nsteps = 30000;
+  double ke0 = 0.0, ke1 = 0.0, work = 0.0, pe_visc = 0.0, pe_dry = 0.0;
+  for (int visc : {0, 1}) {
+    Session s;
+    s.cmds(two_grains(1.0 - 1e-9) +
+           fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3{}\n",
+                       visc ? " viscosity 0.005" : ""));
+    s.cmds("fix 1 all nve/sphere\ncompute pe all pe\ncompute pl all pair/local p11\n"
+           "compute fv all reduce sum c_pl inputs local\nvariable P equal c_fv*(vx[2]-vx[1])\n"
+           "thermo_style custom step pe ke c_fv\nthermo 100000\n");
+    s.cmd(fmt::format("timestep {}", dt));
+    // a state with the bridge open and the grains moving: pe at frozen positions, with or without F_v
+    s.cmd("run 0 post no");
+    s.cmd("set atom 2 x 1.02 vx 0.5");
+    s.cmd("run 0 post no");
+    (visc ? pe_visc : pe_dry) = s.eval("pe");
+    s.cmd("set atom 2 x 0.999999999 vx 0.5");
+    s.cmd("set atom 1 vx -0.5");
+    s.cmd("run 0 post no");
+    ke0 = s.eval("ke*atoms");
+    // the mean of P over the steps of the run (sampled at the end of each step)
+    s.cmd(fmt::format("fix W all ave/time 1 {} {} v_P", nsteps, nsteps));
+    s.cmd(fmt::format("run {} post no", nsteps));
+    ke1 = s.eval("ke*atoms");
+    EXPECT_EQ(s.eval("pe"), 0.0) << "bridge not ruptured";
+    work = s.eval("f_W") * nsteps * dt;
+    const double wcap = -GranularWet::capillary_energy(PI, 2e-3 / (PI * 0.5), 0.0, 0.1);
+    if (!visc) {
+      EXPECT_EQ(work, 0.0);
+      EXPECT_NEAR(ke0 - ke1, wcap, 1e-4 * wcap);
+    } else {
+      EXPECT_LT(work, -0.05 * ke0) << "the viscous loss is too small for the test to mean something";
+      EXPECT_NEAR(ke0 - ke1 - wcap, -work, 2e-3 * std::fabs(work));
+    }
+  }
+  EXPECT_EQ(pe_visc, pe_dry);
+  EXPECT_NE(pe_visc, 0.0);
+}
+
+// stability: a bridged pair at a gap below h_min (the largest viscous coefficient c_v = 6 pi eta R*^2/h_min
+// [..]^2), capillarity negligible, grains released with a small relative velocity. Velocity Verlet
+// multiplies the half-step velocity by 1 - dt c_v/m* per step: stable up to dt = 2 m*/c_v. The set-up
+// warning gives that limit
+TEST(TwoGrains, LargestStableTimestepWithViscosity)
+{
+  const double eta = 1.0, hmin = 0.01, V = 1e-3, v0 = 1e-8, meff = PI / 12.0;
+  const double cv = GranularWet::lubrication_coefficient(6.0 * PI * eta, RSTAR, V / (PI * RSTAR), hmin);
+  const double dtc = GranularWet::lubrication_stable_dt(meff, cv);
+  EXPECT_NEAR(cv, pitois(eta, RSTAR, V, hmin, 1.0), 1e-12 * cv);
+  for (double frac : {0.98, 1.02}) {
+    Session s;
+    s.cmds(two_grains(1.0 - 1e-9) +
+           "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1e-10 volume 1e-3 viscosity 1.0 "
+           "hmin 0.01\n");
+    s.cmd("run 0 post no");
+    s.cmds(fmt::format("set atom 2 x 1.005 vx {}\nfix 1 all nve/sphere\nthermo 100000\ntimestep {:.17g}\n", v0,
+                       frac * dtc));
+    // the set-up force uses the full-step v0: the first half kick leaves |1 - dt c_v/(2 m*)| v0, 0.02 v0 here
+    s.cmd("run 400 post no");
+    const double v = s.eval("vx[2]-vx[1]");
+    if (frac < 1.0) EXPECT_LT(std::fabs(v), 1e-2 * v0) << "dt = " << frac << " x 2 m*/c_v";
+    else EXPECT_GT(std::fabs(v), 100.0 * v0) << "dt = " << frac << " x 2 m*/c_v";
+    const double gap = s.eval("x[2]-x[1]") - 1.0;
+    EXPECT_GT(gap, 0.0);
+    EXPECT_LT(gap, hmin);
+  }
+  // the set-up warning names the limit
+  Session s;
+  const std::string log = fmt::format("/tmp/gw_viscdt_{}.log", getpid());
+  s.cmds(two_grains(1.0 - 1e-9) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1e-10 volume 1e-3 viscosity 1.0 "
+         "hmin 0.01\nthermo 100000\n");
+  s.cmd("log " + log);
+  for (double dt : {0.5 * dtc, 0.04 * dtc / 2.0}) {
+    s.cmd(fmt::format("timestep {:.17g}", dt));
+    s.cmd("run 0 post no");
+  }
+  s.cmd("log none");
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(log.c_str());
+  const std::string msg = fmt::format("of the shortest viscous time m*/c_v = {:.6g} of the lubricated bridges", dtc / 2);
+  EXPECT_THAT(text.str(), ::testing::HasSubstr(msg));
+  EXPECT_THAT(text.str(), ::testing::HasSubstr(fmt::format("unstable above 2 m*/c_v = {:.6g}", dtc)));
+  // once: only the first run (dt = 0.5 x the limit) warns, the second is below 0.05 m*/c_v
+  const auto first = text.str().find(msg);
+  EXPECT_EQ(text.str().find(msg, first + 1), std::string::npos);
+}
+
+// two types with viscosities 0.1 and 0.4 (h_min given for both): the 1-2 pair lubricates with the
+// geometric means, eta = 0.2 and h_min = sqrt(2e-3 x 8e-3) = 4e-3, as the other coefficients mix
+TEST(TwoGrains, LubricationMixing)
+{
+  Session s;
+  s.cmds("units lj\natom_style sphere\natom_modify map array sort 0 0\nboundary p p p\ncomm_modify vel yes\n"
+         "region box block -4 4 -4 4 -4 4\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0\n"
+         "create_atoms 2 single 0.999999999 0 0\nset atom * diameter 1.0 density 1.0\ntimestep 1e-5\n"
+         "pair_style wet/hertz/mindlin\n"
+         "pair_coeff 1 1 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.1 hmin 2e-3\n"
+         "pair_coeff 2 2 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 viscosity 0.4 hmin 8e-3\n");
+  s.cmd("run 0 post no");
+  for (double d : {2e-3, 0.02}) {
+    place_moving(s, 1.0 + d, 0.3);
+    const double gap = (1.0 + d) - 1.0;
+    const double fv = pitois(0.2, RSTAR, 1e-3, std::max(gap, 4e-3), 0.3);
+    EXPECT_NEAR(f1(s, 0) - maugis(PI, 1e-3, RSTAR, gap), fv, 1e-12 * fv) << "d " << d;
+  }
 }
