@@ -29,6 +29,7 @@ struct ContactInput {
   double w[3];                      // Ri wi + Rj wj
   double kn, kt, mu, zeta, xt, fcap, cvol, dvol, ratio;    // PairWetHertzMindlin::Param
   double visc, visct, hmin, hrel;                           // the meniscus viscosity (Param)
+  double ctot, ozero;               // coulomb total, overlap_cap zero (Param, as 0 or 1)
   double u[3], aprev;               // history
 };
 
@@ -46,10 +47,12 @@ struct alignas(64) ContactBatch {
   double kn[BATCH], kt[BATCH], mu[BATCH], zeta[BATCH], xt[BATCH], fcap[BATCH];
   double cvol[BATCH], dvol[BATCH], ratio[BATCH];
   double visc[BATCH], visct[BATCH], hmin[BATCH], hrel[BATCH];
+  // the model's choices (Param::coulomb, Param::overlap) as 0.0 or 1.0: selects, not branches
+  double ctot[BATCH], ozero[BATCH];
   // in and out: tangential displacement and contact radius of the last step (the history)
   double ux[BATCH], uy[BATCH], uz[BATCH], ac[BATCH];
   // out: force on i, torques on i and j; with EVFLAG also the normal force (contact part, >= 0),
-  // F0 of the bridge, the tangential force, the conservative energy, and the lubrication forces
+  // the bridge force acting in overlap (F0, or 0 with overlap_cap zero), the tangential force, the conservative energy, and the lubrication forces
   // of the bridge (normal, positive = repulsive, and tangential)
   double fx[BATCH], fy[BATCH], fz[BATCH];
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
@@ -86,6 +89,8 @@ struct alignas(64) ContactBatch {
     visct[k] = c.visct;
     hmin[k] = c.hmin;
     hrel[k] = c.hrel;
+    ctot[k] = c.ctot;
+    ozero[k] = c.ozero;
     ux[k] = c.u[0];
     uy[k] = c.u[1];
     uz[k] = c.u[2];
@@ -108,6 +113,7 @@ struct alignas(64) ContactBatch {
       dvol[k] = ratio[k] = 0.0;
       visc[k] = visct[k] = hmin[k] = 0.0;
       hrel[k] = 0.01;
+      ctot[k] = ozero[k] = 0.0;
       ux[k] = uy[k] = uz[k] = ac[k] = 0.0;
     }
   }
@@ -167,7 +173,8 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
   }
   double fntot = fn, f0 = 0.0, fvn = 0.0, hlub = 1.0;
   if (WET) {
-    f0 = b.fcap[k] * 2.0 * rstar;
+    // the bridge force in overlap: F0 = 2 pi Gamma cos(theta) R_h, or 0 (overlap_cap zero)
+    f0 = capillary_overlap_force(b.fcap[k] * 2.0 * rstar, b.ozero[k] != 0.0);
     fntot -= f0;
   }
   if (WET >= WET_VISC) {
@@ -189,7 +196,8 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     const double vtr1 = vt1 - (wr2 * nx - wr0 * nz);
     const double vtr2 = vt2 - (wr0 * ny - wr1 * nx);
     const double kt_eff = b.kt[k] * a_c;
-    const double fcrit = b.mu[k] * fn;
+    // the Coulomb bound mu N: N = F_N, or (coulomb total) the net normal force with the bridge
+    const double fcrit = b.mu[k] * (WET ? coulomb_normal_force(fn, f0, b.ctot[k] != 0.0) : fn);
 
     // (u.n)^2/|u|^2 before the rescale (which does not change it)
     const double un0 = ux * nx + uy * ny + uz * nz;
@@ -293,7 +301,8 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
       const bool ratio = b.ratio[k] != 0.0;
       const double c = ratio ? b.cvol[k] * rh * rh : b.cvol[k] / rh;
       const double drupt = ratio ? b.dvol[k] * rh : b.dvol[k];
-      e += capillary_energy(f0, c, -h, drupt);
+      // F0 itself (f0 is the force in overlap): the potential at d >= 0 does not depend on overlap_cap
+      e += capillary_energy(b.fcap[k] * rh, c, -h, drupt, b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
     }
     b.eng[k] = e;
   }

@@ -172,23 +172,50 @@ inline double rupture_distance(double volume, double theta = 0.0)
   return (1.0 + 0.5 * theta) * std::cbrt(volume);
 }
 
-// attractive bridge force magnitude at gap d (d <= 0: overlap, F0); the caller decides
-// whether the bridge is alive (formed at contact, d < D_rupt)
-inline double capillary_force(double f0, double c, double d)
+// The bridge force while the grains overlap is a choice of the model (pair_coeff overlap_cap):
+// OVERLAP_F0 keeps F0, as the paper does (the force at contact, continuous at d = 0);
+// OVERLAP_ZERO has no bridge force at d < 0 (the bridge still forms at contact and acts at
+// positive gaps), for a sensitivity study of that choice
+constexpr int OVERLAP_F0 = 0, OVERLAP_ZERO = 1;
+
+// the bridge force while the grains overlap (d < 0), written as a select so that the batch
+// kernel takes it without a branch
+inline double capillary_overlap_force(double f0, bool overlap_zero) { return overlap_zero ? 0.0 : f0; }
+
+// attractive bridge force magnitude at gap d (d < 0: overlap, capillary_overlap_force); the caller
+// decides whether the bridge is alive (formed at contact, d < D_rupt). At d = 0 both branches give F0
+inline double capillary_force(double f0, double c, double d, int overlap = OVERLAP_F0)
 {
-  if (d <= 0.0) return f0;
+  if (d < 0.0) return capillary_overlap_force(f0, overlap == OVERLAP_ZERO);
   return f0 * (1.0 - d / std::sqrt(d * d + c));
 }
 
-// potential of the bridge force, zero at rupture: U(d) = -int_d^D F ds (negative),
-// U = U(0) + F0 d inside overlap
-inline double capillary_energy(double f0, double c, double d, double drupt)
+// potential of the bridge force, zero at rupture: U(d) = -int_d^D F ds (negative); inside
+// overlap U = U(0) + F0 d (OVERLAP_F0), or U = U(0) (OVERLAP_ZERO: no force, a flat potential)
+inline double capillary_energy(double f0, double c, double d, double drupt, int overlap = OVERLAP_F0)
 {
   const double prim_d = (d > 0.0) ? d - std::sqrt(d * d + c) : -std::sqrt(c);
   const double prim_D = drupt - std::sqrt(drupt * drupt + c);
   double u = -f0 * (prim_D - prim_d);
-  if (d < 0.0) u += f0 * d;
+  if (d < 0.0) u += capillary_overlap_force(f0, overlap == OVERLAP_ZERO) * d;
   return u;
+}
+
+/* ---------------- the normal force that bounds friction ---------------- */
+
+// Which normal force N bounds friction, |F_T| <= mu N, is a choice of the model (pair_coeff coulomb):
+// COULOMB_CONTACT takes the repulsive contact force F_N (elastic + viscous, never tensile);
+// COULOMB_TOTAL the net normal force of the pair with the bridge's attraction F_cap (the force acting
+// in overlap), N = max(0, F_N - F_cap): a contact that its bridge pulls apart has no friction
+constexpr int COULOMB_CONTACT = 0, COULOMB_TOTAL = 1;
+
+// N for the Coulomb bound; fn >= 0 (normal_contact_force), fcap >= 0. A select and a max: for
+// COULOMB_CONTACT exactly fn, so that the default is bit-identical to the bound by F_N alone
+inline double coulomb_normal_force(double fn, double fcap, bool total)
+{
+  const double net = fn - fcap;
+  const double ntot = net > 0.0 ? net : 0.0;
+  return total ? ntot : fn;
 }
 
 // work needed to pull a bridge from contact to rupture: -U(0)

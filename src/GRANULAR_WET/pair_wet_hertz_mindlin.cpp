@@ -61,7 +61,8 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   vratio = nullptr;
   eta = hmin = nullptr;
   visc_t = nullptr;
-  restart_version = 2;
+  coulomb = overlap = nullptr;
+  restart_version = 3;
   param = nullptr;
   onerad = maxrad = nullptr;
   wet = friction = damping = 0;
@@ -113,6 +114,8 @@ PairWetHertzMindlin::~PairWetHertzMindlin()
     memory->destroy(eta);
     memory->destroy(hmin);
     memory->destroy(visc_t);
+    memory->destroy(coulomb);
+    memory->destroy(overlap);
     memory->destroy(param);
     delete[] onerad;
     delete[] maxrad;
@@ -139,6 +142,8 @@ void PairWetHertzMindlin::allocate()
   memory->create(eta, n, n, "pair:eta");
   memory->create(hmin, n, n, "pair:hmin");
   memory->create(visc_t, n, n, "pair:visc_t");
+  memory->create(coulomb, n, n, "pair:coulomb");
+  memory->create(overlap, n, n, "pair:overlap");
   memory->create(param, n, n, "pair:param");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
@@ -148,6 +153,8 @@ void PairWetHertzMindlin::allocate()
       vratio[i][j] = 0;
       eta[i][j] = hmin[i][j] = 0.0;
       visc_t[i][j] = 0;
+      coulomb[i][j] = COULOMB_CONTACT;
+      overlap[i][j] = OVERLAP_F0;
       param[i][j] = Param{};
     }
   onerad = new double[n];
@@ -194,7 +201,7 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 
 /* ----------------------------------------------------------------------
    pair_coeff I J E nu mu zeta [damp_t x] [gamma G] [volume V | vratio r] [theta deg]
-              [viscosity eta] [hmin h] [visc_t yes|no]
+              [viscosity eta] [hmin h] [visc_t yes|no] [coulomb contact|total] [overlap_cap F0|zero]
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
@@ -227,6 +234,7 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
 
   double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0, eta_one = 0.0, hmin_one = 0.0;
   int ratio_one = 0, have_vol = 0, visct_one = 0;
+  int coulomb_one = COULOMB_CONTACT, overlap_one = OVERLAP_F0;
   int iarg = 6;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -264,10 +272,20 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       if (val != "yes" && val != "no")
         error->all(FLERR, "Pair_coeff {}: visc_t must be yes or no, got {}", STYLE, val);
       visct_one = val == "yes";
+    } else if (key == "coulomb") {
+      const std::string val = arg[iarg + 1];
+      if (val != "contact" && val != "total")
+        error->all(FLERR, "Pair_coeff {}: coulomb must be contact or total, got {}", STYLE, val);
+      coulomb_one = val == "total" ? COULOMB_TOTAL : COULOMB_CONTACT;
+    } else if (key == "overlap_cap") {
+      const std::string val = arg[iarg + 1];
+      if (val != "F0" && val != "zero")
+        error->all(FLERR, "Pair_coeff {}: overlap_cap must be F0 or zero, got {}", STYLE, val);
+      overlap_one = val == "zero" ? OVERLAP_ZERO : OVERLAP_F0;
     } else
       error->all(FLERR,
                  "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta, viscosity, "
-                 "hmin, visc_t)", STYLE, key);
+                 "hmin, visc_t, coulomb, overlap_cap)", STYLE, key);
     iarg += 2;
   }
   if (gamma_one > 0.0 && !have_vol)
@@ -281,6 +299,11 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   if ((hmin_one > 0.0 || visct_one) && eta_one == 0.0)
     error->all(FLERR, "Pair_coeff {}: {} has no effect without a liquid viscosity: add viscosity eta > 0", STYLE,
                hmin_one > 0.0 ? "hmin" : "visc_t yes");
+  // both choices concern the bridge: on a dry pair they would silently do nothing
+  if ((coulomb_one != COULOMB_CONTACT || overlap_one != OVERLAP_F0) && gamma_one == 0.0)
+    error->all(FLERR, "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: add "
+               "gamma G > 0 and volume V (or vratio r)", STYLE,
+               coulomb_one != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -297,6 +320,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       eta[i][j] = eta_one;
       hmin[i][j] = hmin_one;
       visc_t[i][j] = visct_one;
+      coulomb[i][j] = coulomb_one;
+      overlap[i][j] = overlap_one;
       setflag[i][j] = 1;
       count++;
     }
@@ -406,6 +431,20 @@ void PairWetHertzMindlin::set_param(int i, int j)
                  "default 0.01 R*): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
     hmin[i][j] = sqrt(hmin[i][i] * hmin[j][j]);
     visc_t[i][j] = visc_t[i][i] & visc_t[j][j];
+    // the model's choices are not material properties that can be averaged: two wet types that
+    // make different choices need the pair's own line (a dry type has the defaults and no bridge)
+    if (gamma[i][i] > 0.0 && gamma[j][j] > 0.0) {
+      if (coulomb[i][i] != coulomb[j][j])
+        error->all(FLERR,
+                   "Pair {}: types {} and {} bound friction by different normal forces (coulomb contact vs "
+                   "total): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+      if (overlap[i][i] != overlap[j][j])
+        error->all(FLERR,
+                   "Pair {}: types {} and {} give different bridge forces in overlap (overlap_cap F0 vs "
+                   "zero): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+    }
+    coulomb[i][j] = gamma[i][j] > 0.0 ? coulomb[i][i] : COULOMB_CONTACT;
+    overlap[i][j] = gamma[i][j] > 0.0 ? overlap[i][i] : OVERLAP_F0;
   }
 
   Param p{};
@@ -436,6 +475,8 @@ void PairWetHertzMindlin::set_param(int i, int j)
   p.visct = visc_t[i][j] ? p.visc : 0.0;
   p.hmin = hmin[i][j];
   p.hrel = hmin[i][j] > 0.0 ? 0.0 : 0.01;
+  p.coulomb = p.fcap > 0.0 ? coulomb[i][j] : COULOMB_CONTACT;
+  p.overlap = p.fcap > 0.0 ? overlap[i][j] : OVERLAP_F0;
   if (p.fcap > 0.0 && !wet && allocated && fix_history)
     error->all(FLERR, "Pair {}: type pair {} {} became wet during a dry run (fix adapt?): give gamma > 0 "
                "before the run so that bridges are tracked", STYLE, i, j);
@@ -469,6 +510,8 @@ double PairWetHertzMindlin::init_one(int i, int j)
     eta[j][i] = eta[i][j];
     hmin[j][i] = hmin[i][j];
     visc_t[j][i] = visc_t[i][j];
+    coulomb[j][i] = coulomb[i][j];
+    overlap[j][i] = overlap[i][j];
   }
   double cut = maxrad[i] + maxrad[j];
   if (wet) {
@@ -598,6 +641,8 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
       b.visct[k] = p.visct;
       b.hmin[k] = p.hmin;
       b.hrel[k] = p.hrel;
+      b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
+      b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
     }
   }
 
@@ -701,7 +746,8 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
           bridge_geometry(p, rh, c, drupt);
           if (d < drupt) {
             const double f0 = p.fcap * rh;
-            double fpair = -capillary_force(f0, c, d) / r;
+            // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
+            double fpair = -capillary_force(f0, c, d, p.overlap) / r;
             const bool jown = NEWTON || j < nlocal;
             double fxp = 0.0, fyp = 0.0, fzp = 0.0;    // the non-central part (tangential lubrication)
             if (WET >= WET_VISC) {
@@ -755,7 +801,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
             }
             if (EVFLAG) {
               // the energy is the conservative bridge potential: the lubrication only dissipates
-              const double e = eflag_either ? capillary_energy(f0, c, d, drupt) : 0.0;
+              const double e = eflag_either ? capillary_energy(f0, c, d, drupt, p.overlap) : 0.0;
               if (WET >= WET_VISC_T)
                 ev_tally_xyz(i, j, nlocal, NEWTON, e, 0.0, fxp, fyp, fzp, delx, dely, delz);
               else
@@ -821,6 +867,8 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
           }
           if (WET) {
             b.fcap[k] = p.fcap;
+            b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
+            if (FRICTION) b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
             if (EVFLAG || WET >= WET_VISC) {
               b.cvol[k] = p.cvol;
               b.dvol[k] = p.dvol;
@@ -846,71 +894,17 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 }
 
 /* ----------------------------------------------------------------------
-   once per run, in setup: compare dt with the shortest contact time sqrt(m_eff / K_N)
-   of the contacts present (their overlaps reflect the current load), and with the viscous
-   time m_eff / c_v of the lubricated bridges present
+   the shortest contact time sqrt(m_eff / K_N) of the contacts present (their overlaps reflect the current
+   load) and the shortest viscous time m_eff / c_v of the lubricated bridges present (c_v at h_min, its
+   largest value: overlap or nearly), over all ranks (BIG: none). One scan for the set-up check and the
+   in-run check, so that both judge dt by the same times. Collective
 ------------------------------------------------------------------------- */
 
-void PairWetHertzMindlin::check_timestep()
+void PairWetHertzMindlin::shortest_times(double &tcontact, double &tvisc) const
 {
-  double tmin = BIG;
-  // largest lubrication coefficient of a bridge is the one at h_min (overlap or nearly)
-  double tvisc = BIG;
+  double tmin[2] = {BIG, BIG};
   int **touch = fix_history ? fix_history->firstflag : nullptr;
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double r = sqrt(dx * dx + dy * dy + dz * dz);
-      const double radsum = radius[i] + radius[j];
-      const Param &p = param[type[i]][type[j]];
-      if (wet >= WET_VISC && p.visc > 0.0 && (r < radsum || (touch && touch[i][jj]))) {
-        const double rs = radius[i] * radius[j] / radsum, rh = 2.0 * rs;
-        double c, drupt;
-        bridge_geometry(p, rh, c, drupt);
-        const double cv = lubrication_coefficient(p.visc, rs, c, p.hmin + p.hrel * rs);
-        tvisc = MIN(tvisc, rmass[i] * rmass[j] / (rmass[i] + rmass[j]) / cv);
-      }
-      if (r >= radsum) continue;
-      const double rstar = radius[i] * radius[j] / radsum;
-      const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - r)));
-      const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-      tmin = MIN(tmin, sqrt(meff / kN));
-    }
-  }
-  double tall;
-  MPI_Allreduce(&tmin, &tall, 1, MPI_DOUBLE, MPI_MIN, world);
-  dt_warned = 1;
-  if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
-                   "of the current contacts: use dt <= {:.6g}",
-                   STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
-  double tvall;
-  MPI_Allreduce(&tvisc, &tvall, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (tvall < BIG && update->dt > dt_fraction * tvall && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair {}: timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} of the "
-                   "lubricated bridges (c_v = 6 pi eta R*^2/h_min [bracket]^2; unstable above 2 m*/c_v = {:.6g}): "
-                   "use dt <= {:.6g}",
-                   STYLE, update->dt, dt_fraction, tvall, lubrication_stable_dt(1.0, 1.0 / tvall),
-                   dt_fraction * tvall);
-}
-
-/* ----------------------------------------------------------------------
-   during the run, every DT_CHECK_EVERY steps: the same comparison for the contacts present then
-   (formed or loaded after the start). Collective: every rank calls it on the same step
-------------------------------------------------------------------------- */
-
-void PairWetHertzMindlin::check_timestep_run()
-{
-  dt_next_check = update->ntimestep + DT_CHECK_EVERY;
-  double tmin = BIG;
+  const bool viscous = wet >= WET_VISC;
   double **x = atom->x;
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
@@ -922,22 +916,81 @@ void PairWetHertzMindlin::check_timestep_run()
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) continue;    // most neighbours: no square root
+      const bool contact = rsq < radsum * radsum;
+      // most neighbours are neither in contact nor bridged: no square root for them
+      if (!contact && !(viscous && touch && touch[i][jj])) continue;
+      const Param &p = param[type[i]][type[j]];
       const double rstar = radius[i] * radius[j] / radsum;
-      const double kN = hertz_stiffness(param[type[i]][type[j]].kn, sqrt(rstar * (radsum - sqrt(rsq))));
       const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-      tmin = MIN(tmin, sqrt(meff / kN));
+      if (viscous && p.visc > 0.0) {
+        double c, drupt;
+        bridge_geometry(p, 2.0 * rstar, c, drupt);
+        const double cv = lubrication_coefficient(p.visc, rstar, c, p.hmin + p.hrel * rstar);
+        tmin[1] = MIN(tmin[1], meff / cv);
+      }
+      if (contact) {
+        const double kN = hertz_stiffness(p.kn, sqrt(rstar * (radsum - sqrt(rsq))));
+        tmin[0] = MIN(tmin[0], sqrt(meff / kN));
+      }
     }
   }
-  double tall;
-  MPI_Allreduce(&tmin, &tall, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (!(tall < BIG && update->dt > dt_fraction * tall)) return;
+  double tall[2];
+  MPI_Allreduce(tmin, tall, 2, MPI_DOUBLE, MPI_MIN, world);
+  tcontact = tall[0];
+  tvisc = tall[1];
+}
+
+/* ----------------------------------------------------------------------
+   once per run, in setup: compare dt with the shortest contact time and viscous time
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_timestep()
+{
+  double tall, tvall;
+  shortest_times(tall, tvall);
+  dt_warned = 1;
+  if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
+                   "of the current contacts: use dt <= {:.6g}",
+                   STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
+  if (tvall < BIG && update->dt > dt_fraction * tvall && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair {}: timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} of the "
+                   "lubricated bridges (c_v = 6 pi eta R*^2/h_min [bracket]^2; unstable above 2 m*/c_v = {:.6g}): "
+                   "use dt <= {:.6g}",
+                   STYLE, update->dt, dt_fraction, tvall, lubrication_stable_dt(1.0, 1.0 / tvall),
+                   dt_fraction * tvall);
+}
+
+/* ----------------------------------------------------------------------
+   during the run, every DT_CHECK_EVERY steps: the same comparison for the contacts and lubricated
+   bridges present then (formed or loaded after the start). Collective: every rank calls it on the
+   same step. Warns once per run, for whichever time is exceeded first
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_timestep_run()
+{
+  dt_next_check = update->ntimestep + DT_CHECK_EVERY;
+  double tall, tvall;
+  shortest_times(tall, tvall);
+  const bool contact = tall < BIG && update->dt > dt_fraction * tall;
+  const bool viscous = tvall < BIG && update->dt > dt_fraction * tvall;
+  if (!contact && !viscous) return;
   dt_run_warned = 1;
-  if (comm->me == 0)
+  if (comm->me != 0) return;
+  if (contact)
     error->warning(FLERR,
                    "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
                    "= {:.6g} of the contacts at this step of the run: use dt <= {:.6g}",
                    STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
+  if (viscous)
+    error->warning(FLERR,
+                   "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} "
+                   "of the lubricated bridges at this step of the run (unstable above 2 m*/c_v = {:.6g}): use "
+                   "dt <= {:.6g}",
+                   STYLE, update->ntimestep, update->dt, dt_fraction, tvall,
+                   lubrication_stable_dt(1.0, 1.0 / tvall), dt_fraction * tvall);
 }
 
 /* ----------------------------------------------------------------------
@@ -1049,7 +1102,7 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
     if (wet && flag && r - radsum < drupt && p.fcap > 0.0) {
       const double d = r - radsum;
       svector[SV_BRIDGE] = 1.0;
-      svector[SV_FCAP] = capillary_force(p.fcap * rh, c, d);
+      svector[SV_FCAP] = capillary_force(p.fcap * rh, c, d, p.overlap);
       if (p.visc > 0.0) {
         // the kernel's lubrication of a bridge beyond contact, with the current velocities
         double **v = atom->v, **omega = atom->omega;
@@ -1068,7 +1121,7 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
         svector[SV_FVZ] = -ct * (dv[2] - vn * n[2] - (w[0] * n[1] - w[1] * n[0]));
       }
       fforce = (svector[SV_FVN] - svector[SV_FCAP]) / r;
-      return capillary_energy(p.fcap * rh, c, d, drupt);
+      return capillary_energy(p.fcap * rh, c, d, drupt, p.overlap);
     }
     return 0.0;
   }
@@ -1110,6 +1163,8 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   in.visct = p.visct;
   in.hmin = p.hmin;
   in.hrel = p.hrel;
+  in.ctot = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
+  in.ozero = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
   cb.set(0, in);
   contact_lane<WET_VISC_T, 1, 1, 1, 0>(cb, 0, 0.0);
 
@@ -1213,6 +1268,8 @@ void PairWetHertzMindlin::write_restart(FILE *fp)
         const double lub[2] = {eta[i][j], hmin[i][j]};
         fwrite(lub, sizeof(double), 2, fp);
         fwrite(&visc_t[i][j], sizeof(int), 1, fp);
+        const int choice[2] = {coulomb[i][j], overlap[i][j]};
+        fwrite(choice, sizeof(int), 2, fp);
       }
     }
 }
@@ -1228,6 +1285,8 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
       double vals[8], lub[2] = {0.0, 0.0};
+      // files before format 3 have the defaults of the model's choices
+      int choice[2] = {COULOMB_CONTACT, OVERLAP_F0};
       if (me == 0) {
         utils::sfread(FLERR, vals, sizeof(double), 8, fp, nullptr, error);
         utils::sfread(FLERR, &vratio[i][j], sizeof(int), 1, fp, nullptr, error);
@@ -1235,11 +1294,19 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
           utils::sfread(FLERR, lub, sizeof(double), 2, fp, nullptr, error);
           utils::sfread(FLERR, &visc_t[i][j], sizeof(int), 1, fp, nullptr, error);
         }
+        if (restart_version >= 3) utils::sfread(FLERR, choice, sizeof(int), 2, fp, nullptr, error);
       }
       MPI_Bcast(vals, 8, MPI_DOUBLE, 0, world);
       MPI_Bcast(&vratio[i][j], 1, MPI_INT, 0, world);
       MPI_Bcast(lub, 2, MPI_DOUBLE, 0, world);
       MPI_Bcast(&visc_t[i][j], 1, MPI_INT, 0, world);
+      MPI_Bcast(choice, 2, MPI_INT, 0, world);
+      if ((choice[0] != COULOMB_CONTACT && choice[0] != COULOMB_TOTAL) ||
+          (choice[1] != OVERLAP_F0 && choice[1] != OVERLAP_ZERO))
+        error->all(FLERR, "Pair {}: restart file has unknown coulomb/overlap_cap values {} {} for types {} {}: "
+                   "the file is corrupt", STYLE, choice[0], choice[1], i, j);
+      coulomb[i][j] = choice[0];
+      overlap[i][j] = choice[1];
       eta[i][j] = lub[0];
       hmin[i][j] = lub[1];
       E[i][j] = vals[0];
@@ -1253,9 +1320,10 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
     }
 }
 
-// Format 2 (with the viscosity) starts with the negative number -2; format 1 started with dt_fraction
-// (> 0), so that restart files written before the viscosity still read
-static constexpr double RESTART_FORMAT = 2.0;
+// The settings start with the negative number -format; files written before the tag (format 1) started
+// with dt_fraction (> 0), so that they still read. Format 2 added the viscosity (eta, hmin, visc_t),
+// format 3 the model's choices (coulomb, overlap_cap) per type pair
+static constexpr double RESTART_FORMAT = 3.0;
 
 void PairWetHertzMindlin::write_restart_settings(FILE *fp)
 {
@@ -1274,16 +1342,26 @@ void PairWetHertzMindlin::read_restart_settings(FILE *fp)
   }
   MPI_Bcast(&first, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
-  restart_version = first < 0.0 ? (int) std::lround(-first) : 1;
-  if (restart_version > (int) RESTART_FORMAT)
+  // the first value is a tag -N (N a whole number) or an untagged file's dt_fraction (> 0); anything else
+  // (NaN, an infinity, zero, a fraction below zero) is no layout this style wrote: not read as dt_fraction
+  if (!std::isfinite(first) || first == 0.0 || (first < 0.0 && first != std::floor(first)))
+    error->all(FLERR, "Pair {}: restart file starts with {} where a format tag (a negative whole number) or "
+               "dt_fraction (> 0) belongs: the file is corrupt or was not written by this pair style", STYLE, first);
+  if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
+    error->all(FLERR, "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
+               STYLE, dt_fraction);
+  // -first is a whole number here; compared as a double so that a huge tag cannot overflow the int
+  if (first < 0.0 && -first > RESTART_FORMAT)
     error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}", STYLE,
-               restart_version, (int) RESTART_FORMAT);
+               -first, (int) RESTART_FORMAT);
+  restart_version = first < 0.0 ? (int) std::lround(-first) : 1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double xt, double gamma,
-                             double volume, double theta, int ratio, double eta, double hmin, int visc_t)
+                             double volume, double theta, int ratio, double eta, double hmin, int visc_t,
+                             int coulomb, int overlap)
 {
   fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g} damp_t {:.17g}", E, nu, mu, zeta, xt);
   if (gamma > 0.0)
@@ -1292,6 +1370,9 @@ static void write_coeff_line(FILE *fp, double E, double nu, double mu, double ze
     fmt::print(fp, " viscosity {:.17g} visc_t {}", eta, visc_t ? "yes" : "no");
     if (hmin > 0.0) fmt::print(fp, " hmin {:.17g}", hmin);
   }
+  if (gamma > 0.0)
+    fmt::print(fp, " coulomb {} overlap_cap {}", coulomb == COULOMB_TOTAL ? "total" : "contact",
+               overlap == OVERLAP_ZERO ? "zero" : "F0");
   fputc('\n', fp);
 }
 
@@ -1300,7 +1381,7 @@ void PairWetHertzMindlin::write_data(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     fmt::print(fp, "{}", i);
     write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], xt[i][i], gamma[i][i], volume[i][i],
-                     theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i]);
+                     theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i], coulomb[i][i], overlap[i][i]);
   }
 }
 
@@ -1312,7 +1393,8 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
       if (i != j && E[i][j] == 0.0) continue;
       fmt::print(fp, "{} {}", i, j);
       write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j], volume[i][j],
-                       theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j]);
+                       theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j], coulomb[i][j],
+                       overlap[i][j]);
     }
 }
 
@@ -1321,5 +1403,5 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
 double PairWetHertzMindlin::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return n * n * (11.0 * sizeof(double) + 3.0 * sizeof(int) + sizeof(Param));
+  return n * n * (11.0 * sizeof(double) + 5.0 * sizeof(int) + sizeof(Param));
 }

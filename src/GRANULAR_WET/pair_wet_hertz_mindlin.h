@@ -65,6 +65,8 @@ class PairWetHertzMindlin : public Pair {
     double visct;    // 6 pi eta for the tangential lubrication (0: off)
     double hmin;     // lubrication gap floor h_min = hmin + hrel R* (hmin given, or hrel = 0.01)
     double hrel;
+    int coulomb;     // GranularWet::COULOMB_CONTACT or COULOMB_TOTAL: the N of |F_T| <= mu N
+    int overlap;     // GranularWet::OVERLAP_F0 or OVERLAP_ZERO: the bridge force in overlap
   };
 
  protected:
@@ -73,6 +75,7 @@ class PairWetHertzMindlin : public Pair {
   int **vratio;
   double **eta, **hmin;    // meniscus viscosity; h_min as given (0: the default 0.01 R*)
   int **visc_t;            // tangential lubrication on
+  int **coulomb, **overlap;    // the model's choices (Param::coulomb, Param::overlap)
   int restart_version;     // coefficient format of the restart file being read
   Param **param;
 
@@ -101,6 +104,7 @@ class PairWetHertzMindlin : public Pair {
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
   void check_timestep();
   void check_timestep_run();
+  void shortest_times(double &tcontact, double &tvisc) const;
   void check_physics();
 
   void allocate();
