@@ -185,13 +185,32 @@ std::string error_reading(const std::string &path, const std::string &after = ""
 
 TEST(BadInput, RestartFromAnotherVersion)
 {
-  // pair style: the format tag -1 before dt_fraction; a later format (another version of the style) is refused
+  // pair style: the format tag -3 before dt_fraction; a later format (another version of the style) is refused,
+  // and so is a first value that is neither a tag (a negative whole number) nor dt_fraction (> 0)
   {
     const std::string f = restart_of(two_grains(0.99) + wet_coeffs() + "run 0\n", "pair");
+    const std::string good = read_bytes(f);
     EXPECT_EQ(error_reading(f), "");    // as written: read
-    ASSERT_TRUE(patch(f, dbl(-1.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
+    ASSERT_TRUE(patch(f, dbl(-3.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
     EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file has coefficient "
-                                                           "format 7, this build reads up to [0-9]+"));
+                                                           "format 7, this build reads up to 3"));
+    for (double bad : {std::nan(""), -2.5, 0.0, -HUGE_VAL}) {
+      std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
+      ASSERT_TRUE(patch(f, dbl(-3.0) + dbl(0.05), dbl(bad) + dbl(0.05)));
+      EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file starts with "
+                                                             "\\S+ where a format tag .* belongs"))
+          << "first value " << bad;
+    }
+    // a tagged file whose dt_fraction is not a positive number
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
+    ASSERT_TRUE(patch(f, dbl(-3.0) + dbl(0.05), dbl(-3.0) + dbl(std::nan(""))));
+    EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("restart file has dt_fraction nan, not a positive number"));
+    // unknown values of the model's choices
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
+    // volume theta vratio eta hmin visc_t coulomb overlap_cap of the 1 1 pair
+    const std::string tail = dbl(1e-3) + dbl(0.0) + int_bytes(0) + dbl(0.0) + dbl(0.0) + int_bytes(0) + int_bytes(0);
+    ASSERT_TRUE(patch(f, tail + int_bytes(0), tail + int_bytes(5)));
+    EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("unknown coulomb/overlap_cap values 0 5 for types 1 1"));
     std::remove(f.c_str());
   }
   // fix sigma22/ly: the value count (15) after the record size (16 doubles)
@@ -214,8 +233,55 @@ TEST(BadInput, RestartFromAnotherVersion)
     const std::string f = restart_of(block, "stats");
     const std::string after = "variable x equal sin(step)\nfix st all flow/stats 1 10 v_x\n";
     EXPECT_EQ(error_reading(f, after), "");
-    ASSERT_TRUE(patch(f, dbl(20251213.0), dbl(20240101.0)));
+    ASSERT_TRUE(patch(f, dbl(20260520.0), dbl(20240101.0)));
     EXPECT_THAT(error_reading(f, after), ::testing::ContainsRegex("Fix flow/stats st: restart data has an unknown layout"));
     std::remove(f.c_str());
   }
+}
+
+// fix flow/stats reads as many samples as its record says it holds: a corrupt sample count is refused
+// (layout 2: against the record length stored after the magic; layout 1, without it, against the
+// largest record), and a layout-1 record (written before the length word) still reads
+TEST(BadInput, FlowStatsRestartSampleCount)
+{
+  const std::string block = std::string(STATS_SCENE) + "fix st all flow/stats 1 10 v_x\nrun 20\n";
+  const std::string after = "variable x equal sin(step)\nfix st all flow/stats 1 10 v_x\n";
+  const std::string f = restart_of(block, "stats_count");
+  const std::string good = read_bytes(f);
+  EXPECT_EQ(error_reading(f, after), "");
+  const auto at = good.find(dbl(20260520.0));
+  ASSERT_NE(at, std::string::npos);
+  auto value = [&](int k) {
+    double v;
+    std::memcpy(&v, good.data() + at + k * sizeof(double), sizeof v);
+    return v;
+  };
+  const double length = value(1), n = value(3);
+  ASSERT_EQ(value(2), 1.0);    // one quantity
+  ASSERT_GT(n, 10.0);
+  ASSERT_EQ(length, 8 + 3 * n);
+  int size;
+  std::memcpy(&size, good.data() + at - sizeof(int), sizeof size);
+  ASSERT_EQ(size, (int) (length * sizeof(double)));
+  for (double bad : {n + 1.0, n + 1e6, n - 1.0, -1.0, 2.5, std::nan(""), 1e300}) {
+    std::string bytes = good;
+    bytes.replace(at + 3 * sizeof(double), sizeof(double), dbl(bad));
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+    EXPECT_THAT(error_reading(f, after), ::testing::ContainsRegex("Fix flow/stats st: restart (record holds .* values, "
+                                                                  "but its .* samples of 1 quantities need|data has a "
+                                                                  "sample count of .*, not a whole number)"))
+        << "sample count " << bad;
+  }
+  // layout 1: the same record without the length word (and the record size 8 bytes less)
+  std::string old = good;
+  old.replace(at - sizeof(int), sizeof(int) + 2 * sizeof(double),
+              int_bytes(size - (int) sizeof(double)) + dbl(20251213.0));
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << old;
+  EXPECT_EQ(error_reading(f, after), "");
+  // layout 1 with a sample count beyond any record this fix writes
+  const auto at1 = old.find(dbl(20251213.0));
+  old.replace(at1 + 2 * sizeof(double), sizeof(double), dbl(1e12));
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << old;
+  EXPECT_THAT(error_reading(f, after), ::testing::ContainsRegex("restart data has a sample count of 1000000000000, not a whole number"));
+  std::remove(f.c_str());
 }

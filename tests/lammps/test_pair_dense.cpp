@@ -280,10 +280,10 @@ TEST(Dense, Avx512AndPortableLoopsAgree)
 
 // force = -dE/dx of the tallied energy (elastic + capillary, frozen history) at zero velocity,
 // with bridges in contact and beyond contact
-TEST(Dense, ForceIsMinusGradientOfEnergy)
+static void force_is_minus_gradient_of_energy(const std::string &coeffs)
 {
   Session s;
-  s.cmds(dense_box(3, 3, 3) + wet_coeffs());
+  s.cmds(dense_box(3, 3, 3) + coeffs);
   s.cmd("velocity all set 0 0 0");
   s.cmd("run 0 post no");    // bridges form at the contacts
   // open some contacts: their bridges live on beyond contact
@@ -303,3 +303,33 @@ TEST(Dense, ForceIsMinusGradientOfEnergy)
   EXPECT_LT(std::sqrt(s.eval("c_sdf") / s.eval("c_sff")), 1e-6);
 }
 
+
+TEST(Dense, ForceIsMinusGradientOfEnergy) { force_is_minus_gradient_of_energy(wet_coeffs()); }
+
+// with no bridge force in overlap the tallied bridge potential is flat there (U(0)): still -dE/dx
+TEST(Dense, ForceIsMinusGradientOfEnergyOverlapZero)
+{
+  force_is_minus_gradient_of_energy(wet_coeffs("overlap_cap zero"));
+}
+
+// the defaults of the model's choices: the keywords given explicitly change no bit of a sheared wet
+// run (with lubrication, so that every WET level's kernel is the one compared); each other choice does
+// change the forces, which shows the comparison can fail
+TEST(Dense, DefaultChoicesAreTheImplicitOnes)
+{
+  for (const std::string visc : {"", "viscosity 0.05 visc_t yes"}) {
+    Session a, b;
+    const Diff same = expect_same_forces(a, b, dense_box(5, 5, 5), wet_coeffs(visc),
+                                         wet_coeffs(visc + " coulomb contact overlap_cap F0"), 200);
+    EXPECT_EQ(same.force, 0.0) << visc;
+    EXPECT_EQ(same.torque, 0.0) << visc;
+  }
+  for (const std::string choice : {"coulomb total", "overlap_cap zero"}) {
+    Session a, b;
+    for (Session *s : {&a, &b}) s->cmds(dense_box(5, 5, 5));
+    a.cmds(wet_coeffs() + SHEAR);
+    b.cmds(wet_coeffs(choice) + SHEAR);
+    const Diff d = lockstep(a, b, 50);
+    EXPECT_GT(d.force + d.torque, 1e-6) << choice << " does not change the forces";
+  }
+}

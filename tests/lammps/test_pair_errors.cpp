@@ -2,6 +2,8 @@
 #include "lmp_session.h"
 #include "scenes.h"
 
+#include "atom.h"
+
 #include <gmock/gmock.h>
 #include <cstdio>
 #include <fstream>
@@ -172,4 +174,64 @@ TEST(PairErrors, MixingLubricationCutoffModes)
   EXPECT_LMP_ERROR(s, "run 0", "types 1 and 2 give the lubrication cut-off in different ways \\(hmin h vs the default");
   s.cmd("pair_coeff 1 2 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 viscosity 0.1");
   EXPECT_EQ(error_of(s, "run 0 post no"), "");
+}
+
+TEST(PairErrors, ChoiceKeywords)
+{
+  const std::string wet = "pair_coeff * * 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 ";
+  EXPECT_THAT(error_for_coeff(wet + "coulomb both"),
+              ::testing::ContainsRegex("Pair_coeff wet/hertz/mindlin: coulomb must be contact or total, got both"));
+  EXPECT_THAT(error_for_coeff(wet + "coulomb 1"), ::testing::ContainsRegex("coulomb must be contact or total, got 1"));
+  EXPECT_THAT(error_for_coeff(wet + "overlap_cap f0"),
+              ::testing::ContainsRegex("Pair_coeff wet/hertz/mindlin: overlap_cap must be F0 or zero, got f0"));
+  EXPECT_THAT(error_for_coeff(wet + "overlap_cap 0"), ::testing::ContainsRegex("overlap_cap must be F0 or zero, got 0"));
+  EXPECT_THAT(error_for_coeff(wet + "coulomb"), ::testing::ContainsRegex("[Mm]issing argument"));
+  EXPECT_THAT(error_for_coeff(wet + "overlap_cap"), ::testing::ContainsRegex("[Mm]issing argument"));
+  // on a dry pair the choices would do nothing; the defaults given explicitly are harmless
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 coulomb total"),
+              ::testing::ContainsRegex("coulomb total concerns the capillary bridge and has no effect on a dry pair"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 overlap_cap zero"),
+              ::testing::ContainsRegex("overlap_cap zero concerns the capillary bridge and has no effect on a dry pair"));
+  EXPECT_EQ(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 coulomb contact overlap_cap F0"), "");
+  EXPECT_EQ(error_for_coeff(wet + "coulomb total overlap_cap zero"), "");
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 colour 3"),
+              ::testing::ContainsRegex("allowed: .*visc_t, coulomb, overlap_cap\\)"));
+}
+
+// two wet types with different choices: no mixing (refused until the 1 2 pair is given); a dry type
+// mixes with a wet one whatever the wet one chose (the mixed pair is dry)
+TEST(PairErrors, MixingChoices)
+{
+  const std::string two_types =
+      "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\nregion b block -3 3 -3 3 -3 3\n"
+      "create_box 2 b\ncreate_atoms 1 single 0 0 0\ncreate_atoms 2 single 1 0 0\nset atom * diameter 1 density 1\n";
+  const std::string w = "1e5 0.3 0.3 0.1 gamma 1 volume 1e-3";
+  {
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " coulomb total\npair_coeff 2 2 " + w + "\n");
+    EXPECT_LMP_ERROR(s, "run 0", "types 1 and 2 bound friction by different normal forces \\(coulomb contact vs "
+                                 "total\\): set pair_coeff 1 2 explicitly");
+    s.cmd("pair_coeff 1 2 " + w + " coulomb total");
+    EXPECT_EQ(error_of(s, "run 0 post no"), "");
+  }
+  {
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + "\npair_coeff 2 2 " + w + " overlap_cap zero\n");
+    EXPECT_LMP_ERROR(s, "run 0", "types 1 and 2 give different bridge forces in overlap \\(overlap_cap F0 vs zero\\)");
+  }
+  {
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " coulomb total overlap_cap zero\npair_coeff 2 2 1e5 0.3 0.3 0.1\n");
+    EXPECT_EQ(error_of(s, "run 0 post no"), "");
+  }
+  {
+    // the same choice on both wet types mixes: the 1 2 pair has it
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " overlap_cap zero\npair_coeff 2 2 " + w + " overlap_cap zero\n");
+    s.cmd("set atom 2 x 0.999");
+    s.cmd("run 0 post no");
+    auto *a = s.lmp->atom;
+    // in overlap: Hertz alone (F_N > 0 pushes grain 1 to -x), no -F0
+    EXPECT_LT(a->f[a->map(1)][0], 0.0);
+  }
 }

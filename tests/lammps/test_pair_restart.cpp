@@ -160,3 +160,121 @@ TEST(PairRestart, LosingBridgesWouldShow)
   EXPECT_EQ(without.open, 0);
   std::remove(file.c_str());
 }
+
+// the model's choices come back from a restart file (format 3) and from write_data
+TEST(PairRestart, RunAfterReadRestartContinuesWithChoices)
+{
+  run_after_read_restart_continues(wet_coeffs("coulomb total overlap_cap zero"));
+}
+
+TEST(PairRestart, WriteDataKeepsChoices)
+{
+  const std::string file = fmt::format("/tmp/gw_data_choice_{}.data", getpid());
+  const std::string header = "units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n"
+                             "pair_style wet/hertz/mindlin\n";
+  Session a;
+  a.cmds(dense_box(3, 3, 3) + wet_coeffs("overlap_cap zero"));
+  a.cmd("run 0 post no");
+  a.cmd("write_data " + file);
+  {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_THAT(text.str(), ::testing::HasSubstr("volume 0.001 theta 0 coulomb contact overlap_cap zero\n"));
+  }
+  Session b, c;
+  b.cmds(header + "read_data " + file + "\nrun 0 post no\n");
+  c.cmds(header + "read_data " + file + "\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3\nrun 0 post no\n");
+  const auto ref = state(a), got = state(b), dflt = state(c);
+  double df = 0.0, ddefault = 0.0, fmax = 0.0;
+  for (const auto &[tag, r] : ref)
+    for (int k = 3; k < 6; k++) {
+      df = std::max(df, std::fabs(got.at(tag)[k] - r[k]));
+      ddefault = std::max(ddefault, std::fabs(dflt.at(tag)[k] - r[k]));
+      fmax = std::max(fmax, std::fabs(r[k]));
+    }
+  EXPECT_LT(df / fmax, 1e-12);    // positions through the text of the data file
+  EXPECT_GT(ddefault / fmax, 1e-6);
+  std::remove(file.c_str());
+}
+
+// Restart files of older builds still read: format 2 (tag -2, the viscosity, no choices), format 1 tagged
+// (-1) and untagged (dt_fraction first; neither viscosity nor choices). They are made here from a format-3
+// file by removing what the older layouts lack; read, they give the forces of the session that wrote
+// them (whose coefficients all older formats can hold), and the choices are the defaults
+namespace {
+
+std::string bytes_of(const std::string &path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+std::string dbl(double v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
+std::string int_bytes(int v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
+
+// replace the one occurrence of `from` (it must occur exactly once) by `to`
+bool replace_once(std::string &bytes, const std::string &from, const std::string &to)
+{
+  const auto at = bytes.find(from);
+  if (at == std::string::npos || bytes.find(from, at + 1) != std::string::npos) return false;
+  bytes.replace(at, from.size(), to);
+  return true;
+}
+
+}    // namespace
+
+TEST(PairRestart, ReadsOlderFormats)
+{
+  const std::string file = fmt::format("/tmp/gw_restart_old_{}.bin", getpid());
+  for (const std::string visc : {"viscosity 0.05 hmin 2e-3 visc_t yes", ""}) {
+    Session a;
+    a.cmds(dense_box(3, 3, 3) + wet_coeffs(visc) + "velocity all set 0 0 0\n");
+    a.cmd("run 0 post no");
+    a.cmd("write_restart " + file);
+    const std::string v3 = bytes_of(file);
+    const double eta = visc.empty() ? 0.0 : 0.05, hmin = visc.empty() ? 0.0 : 2e-3;
+    const std::string lub = dbl(eta) + dbl(hmin) + int_bytes(visc.empty() ? 0 : 1);
+    const std::string choices = int_bytes(0) + int_bytes(0);
+    const std::string head = dbl(-3.0) + dbl(0.05);
+    // format 2: tag -2, no choices; format 1: tag -1 or none, and no lubrication values either
+    std::vector<std::pair<std::string, std::string>> olds;
+    std::string v2 = v3;
+    ASSERT_TRUE(replace_once(v2, head, dbl(-2.0) + dbl(0.05)));
+    ASSERT_TRUE(replace_once(v2, dbl(1e-3) + dbl(0.0) + int_bytes(0) + lub + choices,
+                             dbl(1e-3) + dbl(0.0) + int_bytes(0) + lub));
+    olds.emplace_back("format 2", v2);
+    if (visc.empty()) {
+      std::string v1 = v3, v0;
+      ASSERT_TRUE(replace_once(v1, dbl(1e-3) + dbl(0.0) + int_bytes(0) + lub + choices,
+                               dbl(1e-3) + dbl(0.0) + int_bytes(0)));
+      v0 = v1;
+      ASSERT_TRUE(replace_once(v1, head, dbl(-1.0) + dbl(0.05)));
+      ASSERT_TRUE(replace_once(v0, head, dbl(0.05)));
+      olds.emplace_back("format 1", v1);
+      olds.emplace_back("untagged", v0);
+    }
+    const auto ref = state(a);
+    for (const auto &[name, bytes] : olds) {
+      std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+      Session b;
+      b.cmd("read_restart " + file);
+      b.cmd("atom_modify sort 0 0");
+      b.cmd("run 0 post no");
+      const auto got = state(b);
+      ASSERT_EQ(got.size(), ref.size()) << name;
+      double df = 0.0;
+      for (const auto &[tag, r] : ref)
+        for (int k = 3; k < 6; k++) df = std::max(df, std::fabs(got.at(tag)[k] - r[k]));
+      EXPECT_EQ(df, 0.0) << name << (visc.empty() ? "" : " with viscosity");
+      // what the file gives back, written out again: the defaults of the choices
+      const std::string data = file + ".data";
+      b.cmd("write_data " + data);
+      EXPECT_THAT(bytes_of(data), ::testing::HasSubstr("coulomb contact overlap_cap F0")) << name;
+      if (!visc.empty()) EXPECT_THAT(bytes_of(data), ::testing::HasSubstr("viscosity 0.05")) << name;
+      std::remove(data.c_str());
+    }
+  }
+  std::remove(file.c_str());
+}

@@ -421,3 +421,95 @@ TEST(TwoGrains, LubricationMixing)
     EXPECT_NEAR(f1(s, 0) - maugis(PI, 1e-3, RSTAR, gap), fv, 1e-12 * fv) << "d " << d;
   }
 }
+
+/* ---------------- the model's choices: coulomb contact|total, overlap_cap F0|zero ---------------- */
+
+namespace {
+
+// slide the contact at overlap h (grain 2 spinning about z) until the spring has reached the Coulomb
+// cone; returns |F_T| (force on grain 1 along y)
+double sliding_force(const std::string &extra, double h, double &fnormal)
+{
+  Session s;
+  s.cmds(two_grains(1.0 - h) + "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.0 gamma 1.0 volume 1e-3 " +
+         extra + "\n");
+  s.cmd("set atom 2 omega 0 0 0.2");
+  s.cmd("thermo 1000000");
+  // spring stiffness K_T a_c, slip R w dt = 1e-6 per step: 4000 steps reach a force of ~ 8 G* a_c 4e-3 > mu F_N
+  s.cmd("run 4000 post no");
+  fnormal = -f1(s, 0);
+  return std::fabs(f1(s, 1));
+}
+
+}    // namespace
+
+// The Coulomb bound with a bridge at a contact: coulomb contact slides at mu F_N whatever the bridge,
+// coulomb total at mu (F_N - F0), and not at all (|F_T| = 0) when the bridge outpulls the contact force
+TEST(TwoGrains, CoulombBoundWithBridge)
+{
+  const double mu = 0.3, f0 = PI;
+  for (double h : {3e-3, 1e-3}) {
+    const double fn = KN * std::sqrt(RSTAR * h) * h;    // F_N: 6.0 (> F0) and 1.16 (< F0)
+    double fx = 0.0;
+    const double ft_contact = sliding_force("", h, fx);
+    EXPECT_NEAR(fx, fn - f0, 1e-9 * fn) << "h = " << h;    // the grains do not move: no damping, no spin of 1
+    EXPECT_NEAR(ft_contact, mu * fn, 1e-9 * fn) << "h = " << h;
+    EXPECT_EQ(sliding_force("coulomb contact", h, fx), ft_contact) << "explicit default";
+    const double ft_total = sliding_force("coulomb total", h, fx);
+    EXPECT_NEAR(ft_total, mu * std::max(0.0, fn - f0), 1e-9 * fn) << "h = " << h;
+    if (fn < f0) EXPECT_EQ(ft_total, 0.0);
+  }
+}
+
+// overlap_cap: the bridge force in overlap is F0 (default) or zero; at positive gaps the two agree
+// (the bridge formed at contact in both), and the bridge ruptures at D_rupt in both
+TEST(TwoGrains, OverlapCapForce)
+{
+  Session a, z;
+  const std::string coeff = "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3";
+  a.cmds(two_grains(1.05) + coeff + "\n");
+  z.cmds(two_grains(1.05) + coeff + " overlap_cap zero\n");
+  const double f0 = PI;
+  for (double h : {1e-6, 1e-4, 1e-3}) {
+    place(a, 1.0 - h);
+    place(z, 1.0 - h);
+    const double hh = 1.0 - (1.0 - h), fel = KN * std::sqrt(RSTAR * hh) * hh;
+    EXPECT_NEAR(-f1(a, 0), fel - f0, 1e-12 * f0) << "h = " << h;
+    EXPECT_NEAR(-f1(z, 0), fel, 1e-12 * f0) << "h = " << h;
+  }
+  for (double d : {1e-4, 0.01, 0.05}) {
+    place(a, 1.0 + d);
+    place(z, 1.0 + d);
+    EXPECT_GT(f1(a, 0), 0.0);
+    EXPECT_EQ(f1(z, 0), f1(a, 0)) << "d = " << d;
+  }
+  place(z, 1.0 + 0.1 + 1e-9);
+  EXPECT_EQ(f1(z, 0), 0.0);
+}
+
+// the tallied energy is the potential of the force with overlap_cap zero (flat bridge potential in
+// overlap): -dE/dx2 = F_x on grain 2, in overlap and beyond contact, by central differences
+TEST(TwoGrains, OverlapZeroEnergyIsPotentialOfForce)
+{
+  Session s;
+  s.cmds(two_grains(1.0 - 1e-3) +
+         "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 1e-3 overlap_cap zero\n");
+  s.cmds("compute pe all pe\nthermo_style custom step pe\n");
+  s.cmd("run 0 post no");    // the bridge forms
+  auto energy = [&](double x2) {
+    place(s, x2);
+    return s.eval("pe*atoms");
+  };
+  for (double x2 : {1.0 - 2e-3, 1.0 - 1e-4, 1.0 + 1e-3, 1.0 + 0.03}) {
+    const double e = 1e-7;
+    const double dEdx = (energy(x2 + e) - energy(x2 - e)) / (2 * e);
+    place(s, x2);
+    const double f2 = s.lmp->atom->f[s.lmp->atom->map(2)][0];
+    EXPECT_NEAR(-dEdx, f2, 1e-5 * std::max(1.0, std::fabs(f2))) << "x2 = " << x2;
+  }
+  // in overlap the bridge adds the constant U(0): E = Hertz energy + U(0)
+  place(s, 1.0 - 1e-3);
+  const double h = 1.0 - (1.0 - 1e-3);
+  const double u0 = GranularWet::capillary_energy(PI, 2e-3 / (PI * 0.5), 0.0, 0.1);
+  EXPECT_NEAR(s.eval("pe*atoms"), GranularWet::hertz_energy(KN, std::sqrt(RSTAR * h), h) + u0, 1e-10);
+}

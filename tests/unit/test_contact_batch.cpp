@@ -49,6 +49,9 @@ Contact random_contact(std::mt19937 &gen, int n)
   c.visct = (n % 9 == 1) ? c.visc : 0.0;
   c.hmin = (n % 5 == 2) ? 2e-3 : 0.0;
   c.hrel = (n % 5 == 2) ? 0.0 : 0.01;
+  // the model's choices on some bridges: friction bounded by the net normal force, no force in overlap
+  c.ctot = (c.fcap > 0.0 && n % 4 == 1) ? 1.0 : 0.0;
+  c.ozero = (c.fcap > 0.0 && n % 5 == 3) ? 1.0 : 0.0;
   // history: none (new contact), small sticking spring, or a large one (slides); loading or unloading
   const double umag = (n % 8 == 0) ? 0.0 : std::pow(10.0, -7.0 + 4.0 * U(gen));
   for (int k = 0; k < 3; k++) c.u[k] = umag * sym(1);
@@ -57,7 +60,7 @@ Contact random_contact(std::mt19937 &gen, int n)
 }
 
 struct Result {
-  double f[3], ti[3], tj[3], fn, f0, ft[3], u[3], ac, eng, fvn, fvt[3];
+  double f[3], ti[3], tj[3], fn, f0, ft[3], u[3], ac, eng, fvn, fvt[3], fcrit;
   bool sliding;
 };
 
@@ -76,13 +79,14 @@ Result reference(const Contact &c, bool update)
   const double vn = c.v[0] * n[0] + c.v[1] * n[1] + c.v[2] * n[2];
   const double cdamp = damping_coefficient(c.zeta, meff, hertz_stiffness(c.kn, a_c));
   const double fn = normal_contact_force(fel, cdamp, vn);
-  const double f0 = capillary_f0(c.fcap / (2.0 * PI), 2.0 * rstar);
+  const double F0 = capillary_f0(c.fcap / (2.0 * PI), 2.0 * rstar);
+  const double f0 = capillary_force(F0, 1.0, -h, c.ozero != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);    // in overlap
   const double wxn[3] = {c.w[1] * n[2] - c.w[2] * n[1], c.w[2] * n[0] - c.w[0] * n[2],
                          c.w[0] * n[1] - c.w[1] * n[0]};
   double vtr[3];
   for (int k = 0; k < 3; k++) vtr[k] = c.v[k] - vn * n[k] - wxn[k];
   const double kt_eff = c.kt * a_c;
-  const double fcrit = c.mu * fn;
+  const double fcrit = c.mu * coulomb_normal_force(fn, f0, c.ctot != 0.0);
   double u[3] = {c.u[0], c.u[1], c.u[2]};
   mindlin_rescale_displacement(u, a_c, c.aprev);
   if (update) {
@@ -115,7 +119,8 @@ Result reference(const Contact &c, bool update)
   out.ac = a_c;
   out.sliding = t.sliding;
   const double drupt = c.ratio ? c.dvol * rh : c.dvol;
-  out.eng = hertz_energy(c.kn, a_c, h) + mindlin_energy(kt_eff, u) + capillary_energy(f0, cc, -h, drupt);
+  out.eng = hertz_energy(c.kn, a_c, h) + mindlin_energy(kt_eff, u) + capillary_energy(F0, cc, -h, drupt, c.ozero != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+  out.fcrit = fcrit;
   return out;
 }
 
@@ -145,6 +150,7 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
   ContactBatch b;
   b.reset();
   int sliding = 0, sticking = 0, unloading = 0, total = 0, lubricated = 0, tangential = 0;
+  int pulled = 0, netbound = 0, nooverlap = 0;    // coulomb total with N = 0 and with 0 < N < F_N; overlap_cap zero
   for (int round = 0; round < 40; round++) {
     Contact c[BATCH];
     for (int k = 0; k < BATCH; k++) {
@@ -176,6 +182,10 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
       sliding += ref.sliding;
       sticking += !ref.sliding && c[k].mu > 0.0 && ref.u[0] != 0.0;
       unloading += ref.ac < c[k].aprev;
+      const bool bounded = c[k].ctot != 0.0 && c[k].mu > 0.0;
+      pulled += bounded && ref.fcrit == 0.0 && ref.fn > 0.0;
+      netbound += bounded && ref.fcrit > 0.0 && ref.fcrit < c[k].mu * ref.fn;
+      nooverlap += c[k].ozero != 0.0 && ref.f0 == 0.0;
     }
   }
   // the random set covers the branches of the law
@@ -184,6 +194,9 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
   EXPECT_GT(unloading, 100);
   EXPECT_GT(lubricated, 200);
   EXPECT_GT(tangential, 50);
+  EXPECT_GT(pulled, 20);
+  EXPECT_GT(netbound, 20);
+  EXPECT_GT(nooverlap, 50);
 }
 
 }    // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace GranularWet;
@@ -86,6 +87,42 @@ TEST(Capillary, EnergyIsPotentialOfForce)
     const double dUdd = (capillary_energy(f0, c, d + e, D) - capillary_energy(f0, c, d - e, D)) / (2 * e);
     EXPECT_NEAR(dUdd, capillary_force(f0, c, d), 1e-6) << "d = " << d;
   }
+}
+
+// overlap_cap zero: no force while the grains overlap, the Maugis force at d >= 0 unchanged (F0 at d = 0),
+// and a potential that stays the integral of the force (flat at U(0) in overlap, continuous at contact)
+TEST(Capillary, OverlapZeroForceAndPotential)
+{
+  const double f0 = capillary_f0(GAMMA, RH), c = capillary_c(V, RH), D = rupture_distance(V);
+  EXPECT_EQ(capillary_force(f0, c, -1e-3, OVERLAP_ZERO), 0.0);
+  EXPECT_EQ(capillary_force(f0, c, -1e-3, OVERLAP_F0), f0);
+  EXPECT_EQ(capillary_force(f0, c, 0.0, OVERLAP_ZERO), f0);
+  for (double d : {0.0, 1e-4, 0.01, 0.05}) {
+    EXPECT_EQ(capillary_force(f0, c, d, OVERLAP_ZERO), capillary_force(f0, c, d)) << "d = " << d;
+    EXPECT_EQ(capillary_energy(f0, c, d, D, OVERLAP_ZERO), capillary_energy(f0, c, d, D)) << "d = " << d;
+  }
+  const double u0 = capillary_energy(f0, c, 0.0, D);
+  EXPECT_LT(u0, 0.0);
+  EXPECT_EQ(capillary_energy(f0, c, -0.01, D, OVERLAP_ZERO), u0);
+  EXPECT_NEAR(capillary_energy(f0, c, -0.01, D, OVERLAP_F0), u0 - 0.01 * f0, 1e-15);
+  for (int mode : {OVERLAP_F0, OVERLAP_ZERO})
+    for (double d : {-0.01, -1e-4, 1e-4, 0.01}) {
+      const double e = 1e-7;
+      const double dUdd = (capillary_energy(f0, c, d + e, D, mode) - capillary_energy(f0, c, d - e, D, mode)) / (2 * e);
+      EXPECT_NEAR(dUdd, capillary_force(f0, c, d, mode), 1e-6) << "mode " << mode << " d = " << d;
+    }
+}
+
+// coulomb contact bounds friction by F_N exactly (whatever the bridge); coulomb total by max(0, F_N - F_cap)
+TEST(Coulomb, NormalForceOfTheBound)
+{
+  for (double fn : {0.0, 0.3, 1.7, 12.5})
+    for (double fcap : {0.0, 1.0, 3.0}) {
+      EXPECT_EQ(coulomb_normal_force(fn, fcap, false), fn);
+      EXPECT_EQ(coulomb_normal_force(fn, fcap, true), std::max(0.0, fn - fcap)) << fn << " " << fcap;
+    }
+  EXPECT_EQ(coulomb_normal_force(2.0, 3.0, true), 0.0);    // pulled apart by the bridge: no friction
+  EXPECT_EQ(coulomb_normal_force(5.0, 3.0, true), 2.0);
 }
 
 TEST(Hertz, EqualGrainsRouxForm)
