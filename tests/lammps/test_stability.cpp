@@ -100,6 +100,37 @@ TEST(Stability, TimestepWarningForContactsFormedDuringTheRun)
   EXPECT_NEAR(fine.eval("lx"), 1.9, 1e-9);
 }
 
+// The in-run check includes the viscous time m*/c_v of the lubricated bridges, as the set-up check does.
+// The bridges form at contact during the squeeze (none at the start: the set-up check is silent). With
+// eta = 1, c_v at h_min = 0.01 R* is about 6 pi eta R*^2/h_min = 471 and m*/c_v = 5.6e-4: dt = 1e-4 exceeds
+// 1/20 of it (still stable, below 2 m*/c_v), while it stays below 1/20 of the contact time at every overlap
+// of the squeeze (2.3e-4 at overlap 0.05): only the viscous time can warn. eta = 1e-3 is silent.
+TEST(Stability, TimestepWarningForBridgesLubricatedDuringTheRun)
+{
+  auto wet_squeeze = [](double eta) {
+    std::string in = squeezed_pair(1e-4);
+    const std::string dry = "pair_coeff * * 1e5 0.3 0.3 0.2\n";
+    in.replace(in.find(dry), dry.size(),
+               fmt::format("pair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3 viscosity {}\n", eta));
+    return in;
+  };
+  Session viscous;
+  viscous.cmds(wet_squeeze(1.0));
+  const std::string log = log_of(viscous, "run 2000");
+  EXPECT_THAT(log, Not(HasSubstr("of the lubricated bridges (c_v")));    // set-up: no bridge yet
+  EXPECT_THAT(log, Not(HasSubstr("shortest contact time")));
+  EXPECT_THAT(log, ContainsRegex("at step [0-9]+, timestep 0.0001 exceeds 0.05 of the shortest viscous time m\\*/c_v "
+                                 "= [0-9.e-]+ of the lubricated bridges at this step of the run \\(unstable above "
+                                 "2 m\\*/c_v = [0-9.e-]+\\)"));
+  const auto first = log.find("of the lubricated bridges at this step");
+  EXPECT_EQ(log.find("of the lubricated bridges at this step", first + 1), std::string::npos);
+
+  Session thin;
+  thin.cmds(wet_squeeze(1e-3));
+  EXPECT_THAT(log_of(thin, "run 2000"), Not(HasSubstr("exceeds")));
+  EXPECT_NEAR(thin.eval("lx"), 1.9, 1e-9);
+}
+
 // ----------------------------------------------------------------------------------------------------------
 // 2. fix dt/reset and the timestep command between runs without init: the tangential spring grows by
 // v_t dt with the dt of each step. Two grains in contact (overlap 0.01), one moving tangentially at v_t,
