@@ -333,3 +333,19 @@ TEST(Dense, DefaultChoicesAreTheImplicitOnes)
     EXPECT_GT(d.force + d.torque, 1e-6) << choice << " does not change the forces";
   }
 }
+
+// two atom types with the same coefficients run the kernel's per-contact gather of the parameters
+// (one type: set once for all lanes); with the non-default choices both give the same forces
+TEST(Dense, ChoicesGatheredPerContactWithTwoTypes)
+{
+  for (const std::string choice : {"coulomb total", "overlap_cap zero", "coulomb total overlap_cap zero"}) {
+    Session one, two;
+    one.cmds(dense_box(5, 5, 5) + wet_coeffs(choice) + SHEAR);
+    two.cmds(dense_box(5, 5, 5, 4128, 2) + wet_coeffs(choice) + SHEAR);
+    two.cmd("group t2 type 2");
+    EXPECT_GT(two.eval("count(t2)"), 100.0);    // both types present
+    const Diff d = lockstep(one, two, 100);
+    EXPECT_LT(d.force, 1e-14) << choice;
+    EXPECT_LT(d.torque, 1e-14) << choice;
+  }
+}
