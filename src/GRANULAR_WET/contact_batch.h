@@ -52,8 +52,9 @@ struct alignas(64) ContactBatch {
   // in and out: tangential displacement and contact radius of the last step (the history)
   double ux[BATCH], uy[BATCH], uz[BATCH], ac[BATCH];
   // out: force on i, torques on i and j; with EVFLAG also the normal force (contact part, >= 0),
-  // the bridge force acting in overlap (F0, or 0 with overlap_cap zero), the tangential force, the conservative energy, and the lubrication forces
-  // of the bridge (normal, positive = repulsive, and tangential)
+  // the bridge force acting in overlap (F0, or 0 with overlap_cap zero), the tangential force, the
+  // conservative energy, and the lubrication forces of the bridge (normal, positive = repulsive, and
+  // tangential)
   double fx[BATCH], fy[BATCH], fz[BATCH];
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
