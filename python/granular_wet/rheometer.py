@@ -120,3 +120,12 @@ def settings_for(cell, I, Pstar, H, a, rho, Gamma, mu=None, definition="paper"):
     sigma22 = Pstar * capillary_force_scale(Gamma, a) / a ** 2
     gamma_dot = I * math.sqrt(sigma22 / rho) / a
     return inverse(cell, sigma22, gamma_dot, H, None if mu is None else mu * sigma22, definition)
+
+
+def viscosity_number(eta, Pstar, a, rho, Gamma):
+    """Liquid viscosity eta (Pa s) in the units of the simulations (a = 1, rho = 1, sigma22 = 1):
+    eta* = eta / (sigma22 tau0) = eta / (a sqrt(rho sigma22)), with sigma22 = P* F0 / a^2 the normal
+    stress at which beads of diameter a (m), density rho (kg/m^3) wetted by a liquid of surface
+    tension Gamma (N/m) are sheared at the reduced pressure P*."""
+    sigma22 = Pstar * capillary_force_scale(Gamma, a) / a ** 2
+    return eta / (a * math.sqrt(rho * sigma22))

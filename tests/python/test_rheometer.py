@@ -82,3 +82,13 @@ def test_reduced_numbers_by_hand():
     # settings_for inverts it
     Fn, om, Tq = rh.settings_for("A1", I, P, H, 5e-4, 1050.0, 0.047, mu=mu)
     assert (Fn, om, Tq) == pytest.approx((FN, OMEGA, T), rel=1e-10)
+
+
+def test_viscosity_number_by_hand():
+    # the paper's experiment: a = 500 um, rho = 1050 kg/m^3, Gamma = 47 mN/m, eta = 0.5 Pa s
+    # P* = 2: sigma22 = 2 pi 0.047 / 5e-4 = 590.62 Pa, a sqrt(rho sigma22) = 5e-4 sqrt(620150) = 0.39375 Pa s
+    from granular_wet import rheometer
+    assert rheometer.viscosity_number(0.5, 2.0, 5e-4, 1050.0, 0.047) == pytest.approx(0.5 / 0.39375, rel=2e-4)
+    # eta* falls as 1/sqrt(P*)
+    r = rheometer.viscosity_number(0.5, 3.0, 5e-4, 1050.0, 0.047) / rheometer.viscosity_number(0.5, 2.0, 5e-4, 1050.0, 0.047)
+    assert r == pytest.approx((2.0 / 3.0) ** 0.5, rel=1e-12)
