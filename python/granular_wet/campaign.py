@@ -137,6 +137,20 @@ def _paper(pstar, I, kind):
     return None
 
 
+def _tolerance(r, tol_mu=0.01, tol_phi=0.002):
+    """'yes', or 'no' with the reason: a value without a plateau (its error bar a lower bound), or
+    above the tolerance (the point script's defaults, tol_mu and tol_phi)."""
+    if r.get("met_tolerance"):
+        return "yes"
+    why = []
+    for k, tol, lab in (("mu", tol_mu, "mu*"), ("phi", tol_phi, "Phi")):
+        if r.get(k + "_plateau") is False:
+            why.append("%s: no plateau" % lab)
+        elif r.get(k + "_err") is not None and r[k + "_err"] > tol:
+            why.append("%s: error > %g" % (lab, tol))
+    return "no (%s)" % ", ".join(why) if why else "no"
+
+
 def _rst_table(header, lines):
     widths = [max(len(str(x)) for x in col) for col in zip(header, *lines)]
     sep = "  ".join("=" * w for w in widths)
@@ -157,7 +171,7 @@ def tables(rows, pending):
         lines.append([flowcurve.pstar_label(ps).replace("P* = ", ""), "%.4g" % r["I"],
                       _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
                       _pm(r.get("Z"), None, 2), "%.2f" % (r.get("strain") or 0), "%.0f" % (r.get("cpu_s") or 0),
-                      "yes" if r.get("met_tolerance") else "no",
+                      _tolerance(r),
                       " / ".join(x for x in sim if x) if sim else "", " / ".join(exp) if exp else ""])
     out.append(".. rubric:: Finished points (N = 1000, kappa = 1e4)\n\n")
     out.append(_rst_table(head, lines) if lines else "No point has finished yet.\n")
