@@ -364,35 +364,99 @@ SENS_COLUMNS = ["Pstar", "I", "N", "zeta", "kappa", "dt", "variant", "mu", "mu_e
                 "Z_err", "open", "open_err", "nb", "met_tolerance", "strain", "tag"]
 
 
-def sensitivity_rows(grid, points_dir, base_grid, base_dir):
-    """The one-factor-at-a-time study: its points, and the campaign's default points at the same
-    (P*, I) as the reference ('default')."""
-    rows, _ = load(grid, points_dir)
-    keys = {(str(r["Pstar_target"]), float(r["I_target"])) for r in rows}
+def study_rows(grid, points_dir, base_grid, base_dir):
+    """A study beside the campaign: its finished points (variant = the tag after the first '_'),
+    and the campaign's default points at the same (P*, I) as the reference ('default')."""
+    rows, pending = load(grid, points_dir)
+    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
+    keys = {(str(p["Pstar"]), float(p["I"])) for p in points.values()}
     base, _ = load(base_grid, base_dir)
+    rows = [dict(r, variant=r["tag"].split("_", 2)[-1]) for r in rows]
     rows += [dict(b, variant="default") for b in base if not b["variant"]
              and (str(b["Pstar_target"]), float(b["I_target"])) in keys]
-    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
     for r in rows:
         p = points.get(r["tag"], {})
         r["zeta"] = float(p.get("zeta", 0.2))
         r["dt"] = float(p.get("dtfrac", 0.0267)) * 0.6 / math.sqrt(r["kappa"])
-        if r["variant"] != "default":
-            r["variant"] = r["tag"].split("_", 1)[1] if "_" in r["tag"] else r["tag"]
         r["Pstar"] = r["Pstar_target"]
-        r["I"] = r.get("I", r["I_target"])
-    return rows
+    return rows, pending
 
 
-def write_sensitivity(path, rows):
+def study_table(rows, pending):
+    """rst: each variant beside the default point at its (P*, I), with the difference and its error."""
+    ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
+    lines = []
+    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), float(r["I_target"]),
+                                         r["variant"] != "default", r["variant"])):
+        d = ref.get((str(r["Pstar"]), float(r["I_target"])))
+        diff = "--"
+        if d is not None and r is not d:
+            diff = _pm(r["mu"] - d["mu"], math.hypot(r["mu_err"], d["mu_err"]))
+        lines.append([flowcurve.pstar_label(r["Pstar"]).replace("P* = ", ""), "%.4g" % r["I"], r["variant"],
+                      _pm(r.get("mu"), r.get("mu_err")), diff, _pm(r.get("phi"), r.get("phi_err"), 4),
+                      "%.2f" % r["Z"] if r.get("Z") is not None else "--",
+                      "%.2f" % r["open"] if r.get("open") is not None else "--",
+                      "%.0f" % (r.get("cpu_s") or 0), _tolerance(r)])
+    out = _rst_table(["P*", "I", "variant", "mu*", "mu* - default", "Phi", "Z", "share open", "CPU (s)", "tol"],
+                     lines) if lines else "No point of this study has finished yet.\n"
+    if pending:
+        out += "\nNot finished yet: %s.\n" % ", ".join(
+            "%s (strain %.2f)" % (p["tag"], p["strain"]) if p.get("strain") is not None else p["tag"]
+            for p in pending)
+    return out
+
+
+def figure_viscosity(rows, path):
+    """mu*(I) and Phi(I) with and without the lubrication of the bridges, per P*, with the paper's points."""
+    if not rows:
+        return None
+    from . import plots
+    plt = plots._plt()
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    groups = {}
+    for r in rows:
+        groups.setdefault((float(r["Pstar"]), "viscous" if "visc" in r["variant"] and "hmin" not in r["variant"]
+                           else r["variant"]), []).append(r)
+    colors = {}
+    for (ps, var), rs in sorted(groups.items()):
+        if var not in ("viscous", "default"):
+            continue
+        rs = sorted(rs, key=lambda r: r["I"])
+        c = colors.setdefault(ps, "C%d" % len(colors))
+        kw = dict(color=c, capsize=3, marker="o" if var == "viscous" else "s", ls="-" if var == "viscous" else "--",
+                  label="P* = %g, %s" % (ps, "with lubrication" if var == "viscous" else "without"))
+        a1.errorbar([r["I"] for r in rs], [r["mu"] for r in rs], yerr=[r["mu_err"] for r in rs], **kw)
+        a2.errorbar([r["I"] for r in rs], [r["phi"] for r in rs], yerr=[r["phi_err"] for r in rs], **kw)
+    for pt in paperdata.WET_POINTS:
+        m = "s" if pt["kind"] == "simulation" else "^"
+        a1.plot(pt["I"], pt["mu"], m, mfc="none", ms=9, color=colors.get(pt["Pstar"], "k"))
+        a2.plot(pt["I"], pt["phi"], m, mfc="none", ms=9, color=colors.get(pt["Pstar"], "k"))
+    plots.flow_axes(a1, a2)
+    a1.legend(fontsize=7)
+    fig.suptitle("viscous bridges (the paper's oil, 0.5 Pa s) against inviscid ones; open marks: the paper at I = 1e-3")
+    fig.tight_layout()
+    return plots._save(fig, path)
+
+
+def study(grid, points_dir, base_grid, base_dir, csv_path, inc_path, png_path=None, stream=sys.stdout):
+    rows, pending = study_rows(grid, points_dir, base_grid, base_dir)
+    for f in (csv_path, inc_path):
+        os.makedirs(os.path.dirname(os.path.abspath(f)), exist_ok=True)
     import csv
     import io
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(SENS_COLUMNS)
-    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), r["variant"] != "default", r["variant"])):
+    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), float(r["I_target"]),
+                                         r["variant"] != "default", r["variant"])):
         w.writerow([_csv(r.get(c)) for c in SENS_COLUMNS])
-    flowcurve.atomic_write_text(path, buf.getvalue())
+    flowcurve.atomic_write_text(csv_path, buf.getvalue())
+    flowcurve.atomic_write_text(inc_path, ".. This file is generated by python3 -m granular_wet.campaign; do not edit.\n\n"
+                                + study_table(rows, pending))
+    stream.write("%s: %d points, %d not finished\n%s\n" % (csv_path, len(rows), len(pending), inc_path))
+    if png_path and figure_viscosity(rows, png_path):
+        stream.write("%s\n" % png_path)
+    return 0
 
 
 def main(argv=None):
@@ -407,19 +471,21 @@ def main(argv=None):
     p.add_argument("--csv", default=os.path.join(results, "flow_curves.csv"), help="summary table to write")
     p.add_argument("--doc", default=os.path.join(root, "doc"), help="folder of the rst tables and PNG figures")
     p.add_argument("--print", action="store_true", help="print the tables")
-    p = sub.add_parser("sensitivity", help="the one-factor study beside the campaign's default points")
-    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "sensitivity.json"))
-    p.add_argument("--points", default=os.path.join(results, "sensitivity"))
-    p.add_argument("--base-grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
-    p.add_argument("--base-points", default=os.path.join(results, "campaign"))
-    p.add_argument("--csv", default=os.path.join(results, "sensitivity.csv"))
+    for name, what in (("sensitivity", "the one-factor study of the quasistatic point"),
+                       ("viscosity", "flow curves with the lubrication of the bridges")):
+        p = sub.add_parser(name, help=what + ", beside the campaign's default points")
+        p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", name + ".json"))
+        p.add_argument("--points", default=os.path.join(results, name))
+        p.add_argument("--base-grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+        p.add_argument("--base-points", default=os.path.join(results, "campaign"))
+        p.add_argument("--csv", default=os.path.join(results, name + ".csv"))
+        p.add_argument("--doc", default=os.path.join(root, "doc"))
     a = ap.parse_args(argv)
     try:
-        if a.cmd == "sensitivity":
-            rows = sensitivity_rows(a.grid, a.points, a.base_grid, a.base_points)
-            write_sensitivity(a.csv, rows)
-            sys.stdout.write("%s: %d points\n" % (a.csv, len(rows)))
-            return 0
+        if a.cmd in ("sensitivity", "viscosity"):
+            return study(a.grid, a.points, a.base_grid, a.base_points, a.csv,
+                         os.path.join(a.doc, "flow_curves_%s.inc" % a.cmd),
+                         os.path.join(a.doc, "flow_curves_viscosity.png") if a.cmd == "viscosity" else None)
         return report(a.grid, a.points, a.csv, a.doc, show=a.print)
     except (OSError, ValueError) as e:
         sys.stderr.write("python3 -m granular_wet.campaign: error: %s\n" % e)

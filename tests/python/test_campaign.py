@@ -90,3 +90,30 @@ def test_report_tables_and_csv(tmp_path):
     assert "0.270 +- 0.003" in text
     assert "I0.001_P3" in text and "1.30" in text and "0.310 +- 0.020" in text
     assert (doc / "flow_curves.png").stat().st_size > 1000
+
+
+def test_study_beside_the_default_points(tmp_path):
+    # a study (here: lubricated bridges) against the campaign's default points at the same (P*, I)
+    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig", "Z": "v_Z"}
+    base = tmp_path / "campaign.json"
+    base.write_text(json.dumps({"mode": "checkpoint", "columns": cols,
+                                "points": [{"I": 0.01, "Pstar": 2.0}, {"I": 0.1, "Pstar": 2.0}]}))
+    grid = tmp_path / "visc.json"
+    grid.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "points": [
+        {"I": 0.01, "Pstar": 2.0, "tag": "I0.01_P2_visc", "pair_extra": "viscosity 1.27", "dtfrac": 0.01335},
+        {"I": 0.1, "Pstar": 2.0, "tag": "I0.1_P2_visc", "pair_extra": "viscosity 1.27"}]}))
+    write_point(str(tmp_path / "c"), "I0.01_P2", vals(0.39, 0.602))
+    write_point(str(tmp_path / "c"), "I0.1_P2", vals(0.42, 0.593))
+    write_point(str(tmp_path / "v"), "I0.01_P2_visc", vals(0.45, 0.600))
+    doc = tmp_path / "doc"
+    campaign.study(str(grid), str(tmp_path / "v"), str(base), str(tmp_path / "c"), str(tmp_path / "s.csv"),
+                   str(doc / "study.inc"), str(doc / "visc.png"), stream=open(os.devnull, "w"))
+    with open(tmp_path / "s.csv") as f:
+        rows = list(csv.DictReader(f))
+    # every (P*, I) of the study gets its default point, also where the study's point has not finished
+    assert [r["variant"] for r in rows] == ["default", "visc", "default"]
+    assert float(rows[1]["dt"]) == pytest.approx(0.01335 * 0.6 / 100.0)
+    text = (doc / "study.inc").read_text()
+    # the difference to the default with the combined error, and the unfinished point named
+    assert "0.060 +- 0.006" in text and "I0.1_P2_visc" in text
+    assert (doc / "visc.png").stat().st_size > 1000
