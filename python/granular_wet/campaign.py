@@ -465,7 +465,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="python3 -m granular_wet.campaign", description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
     p = sub.add_parser("report", help="CSV summary, rst tables and PNG figures from the results")
-    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+    default_grid = os.path.join(root, "examples", "flow_curves", "campaign.json")
+    p.add_argument("--grid", default=default_grid)
     results = os.path.join(root, "examples", "flow_curves", "results")
     p.add_argument("--points", default=os.path.join(results, "campaign"), help="the sweep's output folder")
     p.add_argument("--csv", default=os.path.join(results, "flow_curves.csv"), help="summary table to write")
@@ -486,7 +487,16 @@ def main(argv=None):
             return study(a.grid, a.points, a.base_grid, a.base_points, a.csv,
                          os.path.join(a.doc, "flow_curves_%s.inc" % a.cmd),
                          os.path.join(a.doc, "flow_curves_viscosity.png") if a.cmd == "viscosity" else None)
-        return report(a.grid, a.points, a.csv, a.doc, show=a.print)
+        rc = report(a.grid, a.points, a.csv, a.doc, show=a.print)
+        if a.grid == default_grid:
+            # the campaign's report also regenerates the studies beside it
+            for name in ("sensitivity", "viscosity"):
+                g = os.path.join(root, "examples", "flow_curves", name + ".json")
+                if os.path.exists(g):
+                    study(g, os.path.join(results, name), a.grid, a.points, os.path.join(results, name + ".csv"),
+                          os.path.join(a.doc, "flow_curves_%s.inc" % name),
+                          os.path.join(a.doc, "flow_curves_viscosity.png") if name == "viscosity" else None)
+        return rc
     except (OSError, ValueError) as e:
         sys.stderr.write("python3 -m granular_wet.campaign: error: %s\n" % e)
         return 2
