@@ -1,9 +1,13 @@
 # GRANULAR_WET: a LAMMPS plugin for wet granular materials in shear flow.
 # Build against one LAMMPS version: its source tree (LAMMPS_SOURCE_DIR, for the internal headers a
 # plugin needs) and its installed package (CMAKE_PREFIX_PATH, for liblammps and its compile flags).
-# tools/setup.sh does all of this; see doc/Build.rst.
+# tools/setup.sh does all of this; see doc/Build_granular_wet.rst.
 cmake_minimum_required(VERSION 3.16)
-project(GRANULAR_WET VERSION 0.1.0 LANGUAGES C CXX)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are not supported: use a build folder, e.g. cmake -S . -B build "
+    "(tools/setup.sh does), and remove the CMakeCache.txt and CMakeFiles/ just made here")
+endif()
+project(GRANULAR_WET VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -66,12 +70,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 # ---------------------------------------------------------------- the plugin
-file(GLOB GW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET/*.cpp)
+set(GW_SOURCES
+  compute_flow_linearity.cpp
+  compute_flow_stress.cpp
+  fix_flow_stats.cpp
+  fix_sigma22_ly.cpp
+  granularwetplugin.cpp
+  pair_wet_hertz_mindlin.cpp)
+list(TRANSFORM GW_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET/)
 add_library(granularwetplugin MODULE ${GW_SOURCES})
 set_target_properties(granularwetplugin PROPERTIES PREFIX "" SUFFIX ".so")
-target_include_directories(granularwetplugin PRIVATE
-  ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET ${LAMMPS_SOURCE_DIR}/src ${LAMMPS_SOURCE_DIR}/src/GRANULAR
-  ${LAMMPS_SOURCE_DIR}/src/EXTRA-FIX)
+target_include_directories(granularwetplugin PRIVATE ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET ${LAMMPS_SOURCE_DIR}/src)
 # LAMMPS's own compile definitions (integer sizes, ...) without linking liblammps: lmp resolves the symbols
 target_compile_definitions(granularwetplugin PRIVATE
   $<TARGET_PROPERTY:LAMMPS::lammps,INTERFACE_COMPILE_DEFINITIONS>

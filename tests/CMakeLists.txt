@@ -3,8 +3,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Open MPI's settings (root, oversubscription) come from the environment: build/env.sh, which
+# tools/test.sh sources before ctest
 set(GW_TEST_ENV
-  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1" "OMPI_MCA_mpi_yield_when_idle=1"
   "PYTHONPATH=${CMAKE_SOURCE_DIR}/python" "GRANULAR_WET_PLUGIN=$<TARGET_FILE:granularwetplugin>"
   "GRANULAR_WET_BUILD=${CMAKE_BINARY_DIR}" "PATH=${LAMMPS_DIR}/../../../bin:$ENV{PATH}")
 
@@ -50,8 +51,14 @@ foreach(src ${MPI_SOURCES})
 endforeach()
 
 # ---------------- python (Debian's pytest through /usr/bin/python3)
+# a Python with numpy, matplotlib and pytest (tools/setup.sh passes Debian's); by default the one found
+set(GRANULAR_WET_PYTHON "$ENV{GRANULAR_WET_PYTHON}" CACHE FILEPATH "Python interpreter for the python tests")
+if(NOT GRANULAR_WET_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(GRANULAR_WET_PYTHON "${Python3_EXECUTABLE}" CACHE FILEPATH "Python interpreter for the python tests" FORCE)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python)
   add_test(NAME python.pytest
-    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    COMMAND ${GRANULAR_WET_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT "${GW_TEST_ENV}" TIMEOUT 1800)
 endif()

@@ -122,6 +122,7 @@ build_plugin() {
   cmake -S "$ROOT" -B "$BUILD" -D CMAKE_BUILD_TYPE=Release \
     -D LAMMPS_SOURCE_DIR="$LMP_HOME/src" -D CMAKE_PREFIX_PATH="$LMP_HOME/install" \
     -D GRANULAR_WET_LAMMPS_VERSION="$LAMMPS_VERSION" -D GRANULAR_WET_TESTS="${GRANULAR_WET_TESTS:-ON}" \
+    -D GRANULAR_WET_PYTHON=/usr/bin/python3 \
     >"$BUILD/configure.log" 2>&1 \
     || { cat "$BUILD/configure.log" >&2; die "plugin configure failed" 4; }
   if ! cmake --build "$BUILD" -j "$JOBS" >"$BUILD/build.log" 2>&1; then

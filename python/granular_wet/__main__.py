@@ -1,5 +1,5 @@
 # GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
-"""Command-line tools: python3 -m granular_wet <command> ...  (see doc/python.rst).
+"""Command-line tools: python3 -m granular_wet <command> ...  (see doc/granular_wet_python.rst).
 
   reduce      time averages with error bars of thermo columns of a log
   flowplot    mu*(I) and Phi(I) from a flow-curve CSV

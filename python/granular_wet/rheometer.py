@@ -7,7 +7,7 @@ gamma_dot = 3 Re omega / (4 H [1 - (Ri/Re)^3])     (7c, as printed; see shear_ra
 
 7a: a uniform shear stress over the annulus Ri < r < Re gives the torque
 T = int sigma12 r 2 pi r dr = (2 pi / 3) sigma12 (Re^3 - Ri^3); the extracted text reads
-3T / (2 Re^3 [...]), which is a torque per volume, not a stress: the pi was lost. doc/python.rst.
+3T / (2 Re^3 [...]), which is a torque per volume, not a stress: the pi was lost. doc/granular_wet_python.rst.
 """
 import math
 from dataclasses import dataclass

@@ -11,7 +11,7 @@ job ended with status 0 and its output was reduced. Failed points are recorded (
 DIR/failures.json), never given a result, retried on the next invocation; the exit status is then
 nonzero. --jobs runs that many points at once. At the end DIR/flowcurve.csv and DIR/flowcurve.png.
 
-Two kinds of grid (doc/python.rst):
+Two kinds of grid (doc/granular_wet_python.rst):
 - "mode": "log" (default): a point is one uninterrupted LAMMPS run, reduced from its log; a killed
   point starts again from nothing on the next invocation.
 - "mode": "checkpoint": the input script checkpoints itself (restart file and statistics state) and

@@ -18,7 +18,8 @@
 // - Stability: with affine deformation an elastic packing answers d sigma = -kappa_eff sigma d ln L_y with
 //   kappa_eff ~ 0.25 kappa for Hertz contacts (kappa = (E/(1-nu^2)/sigma22)^(2/3)). The explicit update every
 //   interval Dt then has the loop gain  g = kappa_eff * Dt / (tau * tau0): the error decays monotonically for g < 1
-//   and is stable for g < 2 (smoothing lowers the bound, see max_gain()).
+//   and is stable for g < 2 (smoothing lowers the bound). The update is implicit in the viscous answer of the
+//   contact damping (rate_law, step), which removes the step-to-step alternation that answer causes.
 // The loop state lives in State; Params holds the dimensionless parameters.
 #ifndef GRANULAR_WET_STRESS_CONTROL_H
 #define GRANULAR_WET_STRESS_CONTROL_H
@@ -76,10 +77,14 @@ inline double smooth(const Params &p, State &s, double sigma, double dt_c, doubl
   return s.sigma_f;
 }
 
-// the law: d ln L_y/dt for the smoothed stress, bounded by maxrate/tau0
-inline double log_rate(const Params &p, double sigma_f, double sigma_t, double t0)
+// the law, implicit in the viscous answer eta_b of the stress to the rate (see step()):
+//   d ln L_y/dt = (sigma_f/sigma_t - 1 + eta_b rate) / (eta + eta_b),  eta = tau tau0,
+// bounded by maxrate/tau0; eta_b = 0 is the plain law (sigma_f - sigma_t)/(sigma_t tau tau0)
+inline double rate_law(const Params &p, double sigma_f, double sigma_t, double t0, double eta_b = 0.0,
+                       double rate = 0.0)
 {
-  const double r = (sigma_f - sigma_t) / (sigma_t * p.tau * t0);
+  const double eta = p.tau * t0;
+  const double r = (sigma_f / sigma_t - 1.0 + eta_b * rate) / (eta + eta_b);
   const double rmax = p.maxrate / t0;
   return std::clamp(r, -rmax, rmax);
 }
@@ -109,56 +114,10 @@ inline double step(const Params &p, State &s, double sigma, double sigma_t, doub
 {
   update_feedthrough(p, s, sigma / sigma_t, t0);
   smooth(p, s, sigma, dt_c, t0);
-  const double eta = p.tau * t0;
-  const double r = (s.sigma_f / sigma_t - 1.0 + s.eta_b * s.rate) / (eta + s.eta_b);
-  const double rmax = p.maxrate / t0;
-  const double rnew = std::clamp(r, -rmax, rmax);
+  const double rnew = rate_law(p, s.sigma_f, sigma_t, t0, s.eta_b, s.rate);
   s.drate = rnew - s.rate;
   s.rate = rnew;
   return s.rate;
-}
-
-// stiffness of an affinely deformed Hertz packing in units of sigma22: -d ln sigma22 / d ln L_y ~ 0.9 a/h with
-// h/a ~ 3.9/kappa at coordination 6, Phi 0.6 (an estimate; sheared packings are softer)
-inline double hertz_kappa_eff(double kappa) { return 0.25 * kappa; }
-
-// loop gain of the explicit update for an elastic plant of stiffness kappa_eff, interval dt_c
-inline double loop_gain(const Params &p, double kappa_eff, double dt_c, double t0)
-{
-  return kappa_eff * dt_c / (p.tau * t0);
-}
-
-// largest loop gain with a non-oscillating response. With smoothing weight w = dt_c/(tavg tau0 + dt_c) the loop
-//   f' = (1-w) f + w s,  s' = s - g f'   (s: stress error, f: its smoothed value)
-// has real eigenvalues (no oscillation) for g <= [2 (1 - sqrt(1-w)) - w] / w  (= 1 for w = 1, ~ w/4 for w << 1)
-// and is stable for g < 2 (2-w)/w.
-inline double max_gain(const Params &p, double dt_c, double t0)
-{
-  const double w = weight(p, dt_c, t0);
-  if (w >= 1.0) return 1.0;
-  return (2.0 * (1.0 - std::sqrt(1.0 - w)) - w) / w;
-}
-
-// Viscous feedthrough. The fix changes the streaming velocity of all grains at once when it changes the rate,
-// so contact damping answers instantly: sigma22 = sigma_el - eta_b d ln L_y/dt with eta_b ~ 0.6 kappa_eff t_c
-// sigma22 (t_c: Hertz contact time; measured on wet packings). Without smoothing the update every step then
-// alternates with the ratio eta_b/eta (eta = sigma_t tau tau0) per step: sustained for eta_b/eta >= 1. With the
-// smoothing weight w the alternation is absent when w (1 + eta_b/eta) <= 1.
-inline double feedthrough_ratio(const Params &p, double eta_b_over_sigma, double t0)
-{
-  return eta_b_over_sigma / (p.tau * t0);
-}
-inline bool feedthrough_monotone(const Params &p, double eta_b_over_sigma, double dt_c, double t0)
-{
-  return weight(p, dt_c, t0) * (1.0 + feedthrough_ratio(p, eta_b_over_sigma, t0)) <= 1.0;
-}
-
-// smallest tau for which the loop gain stays within max_gain for an elastic plant kappa_eff
-inline double min_tau(const Params &p, double kappa_eff, double dt_c, double t0)
-{
-  Params q = p;
-  q.tau = 1.0;
-  return loop_gain(q, kappa_eff, dt_c, t0) / max_gain(p, dt_c, t0);
 }
 
 }    // namespace StressControl

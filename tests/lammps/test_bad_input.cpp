@@ -185,11 +185,13 @@ std::string error_reading(const std::string &path, const std::string &after = ""
 
 TEST(BadInput, RestartFromAnotherVersion)
 {
-  // pair style: the format tag -1 before dt_fraction; a later format (another version of the style) is refused
+  // pair style: the format tag -N before dt_fraction; a later format (another version of the style) is refused
   {
     const std::string f = restart_of(two_grains(0.99) + wet_coeffs() + "run 0\n", "pair");
     EXPECT_EQ(error_reading(f), "");    // as written: read
-    ASSERT_TRUE(patch(f, dbl(-1.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
+    bool patched = false;    // whichever format this build writes (below 7)
+    for (int tag = 1; tag < 7 && !patched; tag++) patched = patch(f, dbl(-tag) + dbl(0.05), dbl(-7.0) + dbl(0.05));
+    ASSERT_TRUE(patched);
     EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file has coefficient "
                                                            "format 7, this build reads up to [0-9]+"));
     std::remove(f.c_str());

@@ -8,18 +8,27 @@
 
 namespace SC = GranularWet::StressControl;
 
+namespace {
+// the test plant: stiffness of an affinely deformed Hertz packing in units of sigma22,
+// -d ln sigma22 / d ln L_y ~ 0.9 a/h with h/a ~ 3.9/kappa at coordination 6, Phi 0.6 (an estimate;
+// sheared packings are softer), and the loop gain of the plain law on it per control interval dt_c
+double hertz_kappa_eff(double kappa) { return 0.25 * kappa; }
+double loop_gain(const SC::Params &p, double kappa_eff, double dt_c, double t0) { return kappa_eff * dt_c / (p.tau * t0); }
+}    // namespace
+
 TEST(StressControl, LawAndBound)
 {
   SC::Params p;    // tau 10, maxrate 0.1
   EXPECT_DOUBLE_EQ(SC::tau0(2.0, 4.0, 1.0), 4.0);
   // (sigma - target) / (target tau tau0)
-  EXPECT_DOUBLE_EQ(SC::log_rate(p, 1.01, 1.0, 1.0), 0.001);
-  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.99, 1.0, 2.0), -0.0005);
-  // bounded by maxrate / tau0
-  EXPECT_DOUBLE_EQ(SC::log_rate(p, 100.0, 1.0, 1.0), 0.1);
-  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.0, 1.0, 0.5), -0.2);    // -1/(10*0.5) = -0.2 = -maxrate/tau0
-  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.0, 1.0, 0.1), -1.0);    // -1/(10*0.1) = -1 = -maxrate/tau0
-  EXPECT_DOUBLE_EQ(SC::log_rate(p, 0.0, 1.0, 2.0), -0.05);   // within the bound 0.05
+  EXPECT_DOUBLE_EQ(SC::rate_law(p, 1.01, 1.0, 1.0), 0.001);
+  EXPECT_DOUBLE_EQ(SC::rate_law(p, 0.99, 1.0, 2.0), -0.0005);
+  // bounded by maxrate / tau0; with the viscous answer eta_b the implicit form
+  EXPECT_DOUBLE_EQ(SC::rate_law(p, 1.01, 1.0, 1.0, 5.0, 0.002), (0.01 + 5.0 * 0.002) / 15.0);
+  EXPECT_DOUBLE_EQ(SC::rate_law(p, 100.0, 1.0, 1.0), 0.1);
+  EXPECT_DOUBLE_EQ(SC::rate_law(p, 0.0, 1.0, 0.5), -0.2);    // -1/(10*0.5) = -0.2 = -maxrate/tau0
+  EXPECT_DOUBLE_EQ(SC::rate_law(p, 0.0, 1.0, 0.1), -1.0);    // -1/(10*0.1) = -1 = -maxrate/tau0
+  EXPECT_DOUBLE_EQ(SC::rate_law(p, 0.0, 1.0, 2.0), -0.05);   // within the bound 0.05
 }
 
 TEST(StressControl, Smoothing)
@@ -42,19 +51,6 @@ TEST(StressControl, Smoothing)
   q.tavg = 0.1;
   EXPECT_DOUBLE_EQ(SC::smoothing_time(q, 3.0), 0.8);
   EXPECT_DOUBLE_EQ(SC::weight(q, 0.1, 3.0), 0.1 / 0.9);
-}
-
-TEST(StressControl, MaxGain)
-{
-  SC::Params p;
-  p.nsmooth = 0.0;
-  EXPECT_DOUBLE_EQ(SC::max_gain(p, 1e-3, 1.0), 1.0);
-  p.tavg = 1.0;
-  const double w = 1e-3 / (1.0 + 1e-3);
-  EXPECT_NEAR(SC::max_gain(p, 1e-3, 1.0), w / 4.0, 0.1 * w / 4.0);
-  SC::Params n;
-  n.nsmooth = 0.0;
-  EXPECT_NEAR(SC::min_tau(n, 2500.0, 2e-4, 1.0), 0.5, 1e-12);
 }
 
 // An elastic-plastic-viscous plant: affine stiffness kappa_eff, stress relaxing at fixed L to a flow value that
@@ -89,11 +85,11 @@ TEST(StressControl, DefaultConvergesOverKappaRange)
   for (double nc : {20.0, 50.0})
   for (double visc : {0.0, 0.6, 1.2}) {
     SC::Params p;
-    const double keff = SC::hertz_kappa_eff(kappa);
+    const double keff = hertz_kappa_eff(kappa);
     const double tc = 0.6 / std::sqrt(kappa);
     const double dt = tc / nc;
     p.dt = dt;
-    EXPECT_LT(SC::loop_gain(p, keff, dt, 1.0), 1.0) << "kappa " << kappa;
+    EXPECT_LT(loop_gain(p, keff, dt, 1.0), 1.0) << "kappa " << kappa;
     const double eta_b = visc * keff * tc;
     for (double s0 : {1.3, 0.7}) {
       const double beta = 40.0;
