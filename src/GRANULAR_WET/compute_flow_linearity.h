@@ -10,6 +10,12 @@
    See doc/compute_flow_linearity.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(flow/linearity,ComputeFlowLinearity);
+// clang-format on
+#else
+
 #ifndef LMP_COMPUTE_FLOW_LINEARITY_H
 #define LMP_COMPUTE_FLOW_LINEARITY_H
 
@@ -42,4 +48,5 @@ class ComputeFlowLinearity : public Compute {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

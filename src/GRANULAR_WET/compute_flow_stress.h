@@ -9,6 +9,12 @@
    neighbor list (see compute_flow_stress.cpp for why not an occasional one). See doc/compute_flow_stress.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(flow/stress,ComputeFlowStress);
+// clang-format on
+#else
+
 #ifndef LMP_COMPUTE_FLOW_STRESS_H
 #define LMP_COMPUTE_FLOW_STRESS_H
 
@@ -51,4 +57,5 @@ class ComputeFlowStress : public Compute {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

@@ -7,6 +7,12 @@
    See doc/fix_flow_stats.rst. The statistics live in flow_stats.h.
 ------------------------------------------------------------------------- */
 
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(flow/stats,FixFlowStats);
+// clang-format on
+#else
+
 #ifndef LMP_FIX_FLOW_STATS_H
 #define LMP_FIX_FLOW_STATS_H
 
@@ -85,4 +91,5 @@ class FixFlowStats : public Fix {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif

@@ -4,6 +4,12 @@
    Lees-Edwards machinery (fix deform ... xy ... remap v, comm_modify vel yes). See doc/fix_sigma22_ly.rst.
 ------------------------------------------------------------------------- */
 
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sigma22/ly,FixSigma22Ly);
+// clang-format on
+#else
+
 #ifndef LMP_FIX_SIGMA22_LY_H
 #define LMP_FIX_SIGMA22_LY_H
 
@@ -75,4 +81,5 @@ class FixSigma22Ly : public Fix {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif
