@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 
-from . import flowcurve, logs, paperdata, sweep
+from . import flowcurve, logs, paperdata, stats, sweep
 
 #: Leading columns of flow_curves.csv (the campaign's summary); the others follow.
 CSV_COLUMNS = ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain", "cpu_s", "met_tolerance"]
@@ -459,6 +459,70 @@ def study(grid, points_dir, base_grid, base_dir, csv_path, inc_path, png_path=No
     return 0
 
 
+def error_cost_rows(grid, points_dir, n_points=14):
+    """Error bar of mu* and Phi against CPU time for each finished point of a grid: the block
+    transform of growing prefixes of the steady series (fix flow/stats's series file), each prefix's
+    cost being the point's CPU time (segments.json) prorated by the samples up to its end, transient
+    and preparation included (a uniform cost per sample: the same scene throughout)."""
+    rows, _ = load(grid, points_dir)
+    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
+    out = []
+    for r in rows:
+        d = os.path.join(points_dir, r["tag"])
+        ser = logs.read_flow_series(os.path.join(d, "series.txt"))
+        n_all = ser["step"].size
+        cpu = r.get("cpu_s") or 0.0
+        cost = cpu * np.arange(1, n_all + 1) / n_all
+        steady = ser["steady"]
+        dstrain = float(np.median(np.diff(ser["strain"]))) if n_all > 1 else float("nan")
+        item = {"tag": r["tag"], "Pstar": r["Pstar_target"], "I": r["I_target"], "N": r["N"],
+                "cpu_s": cpu, "steady_strain": r.get("strain"), "sample_strain": dstrain}
+        for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
+            c, e, pl = flowcurve.error_vs_cost(ser[key][steady], cost[steady], n_points=n_points, progress=False)
+            item[name] = (c, e, pl)
+            # tau_int of the whole steady series, in strain
+            item[name + "_tau_strain"] = stats.tau_int(ser[key][steady]) * dstrain
+        out.append(item)
+    return out
+
+
+def figure_error_cost(items, path):
+    if not items:
+        return None
+    from . import plots
+    plt = plots._plt()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, name, lab in ((axes[0], "mu", r"error of $\mu^*$"), (axes[1], "phi", r"error of $\Phi$")):
+        for k, it in enumerate(sorted(items, key=lambda i: (str(i["Pstar"]), i["N"]))):
+            c, e, pl = it[name]
+            col = "C%d" % k
+            lab_pt = "%s, N = %d" % (flowcurve.pstar_label(it["Pstar"]), it["N"])
+            ax.loglog(c, e, "-", color=col, lw=0.8)
+            ax.loglog(c[pl], e[pl], "o", color=col, ms=4, label=lab_pt)
+            ax.loglog(c[~pl], e[~pl], "x", color=col, ms=4)
+            ax.loglog(c, e[-1] * np.sqrt(c[-1] / c), ":", color=col, lw=0.6)
+        ax.set_xlabel("CPU time (s, one core)")
+        ax.set_ylabel(lab)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("block-transform error against CPU time (o: plateau, x: lower bound; dotted: cost^-1/2)")
+    fig.tight_layout()
+    return plots._save(fig, path)
+
+
+def error_cost_table(items):
+    lines = []
+    for it in sorted(items, key=lambda i: (flowcurve.pstar_sort_key(i["Pstar"]), float(i["I"]), i["N"])):
+        row = [flowcurve.pstar_label(it["Pstar"]).replace("P* = ", ""), "%g" % float(it["I"]), "%d" % it["N"],
+               "%.0f" % it["cpu_s"], "%.2f" % (it["steady_strain"] or 0)]
+        for name in ("mu", "phi"):
+            c, e, pl = it[name]
+            row += ["%.2g%s" % (e[-1], "" if pl[-1] else " (no plateau)"), "%.3f" % it[name + "_tau_strain"]]
+        lines.append(row)
+    return _rst_table(["P*", "I", "N", "CPU (s)", "steady strain", "error mu*", "tau_int mu* (strain)",
+                       "error Phi", "tau_int Phi (strain)"], lines) if lines else "No finished point yet.\n"
+
+
 def main(argv=None):
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(os.path.dirname(here))
@@ -481,8 +545,22 @@ def main(argv=None):
         p.add_argument("--base-points", default=os.path.join(results, "campaign"))
         p.add_argument("--csv", default=os.path.join(results, name + ".csv"))
         p.add_argument("--doc", default=os.path.join(root, "doc"))
+    p = sub.add_parser("errorcost", help="error bars against CPU time of a grid's finished points")
+    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+    p.add_argument("--points", default=os.path.join(results, "campaign"))
+    p.add_argument("--doc", default=os.path.join(root, "doc"))
+    p.add_argument("--name", default="error_vs_cost", help="stem of the table (.inc) and figure (.png)")
     a = ap.parse_args(argv)
     try:
+        if a.cmd == "errorcost":
+            items = error_cost_rows(a.grid, a.points)
+            os.makedirs(a.doc, exist_ok=True)
+            flowcurve.atomic_write_text(os.path.join(a.doc, a.name + ".inc"),
+                                        ".. This file is generated by python3 -m granular_wet.campaign errorcost; "
+                                        "do not edit.\n\n" + error_cost_table(items))
+            f = figure_error_cost(items, os.path.join(a.doc, a.name + ".png"))
+            sys.stdout.write("%s\n%s\n" % (os.path.join(a.doc, a.name + ".inc"), f or "no figure (no finished point)"))
+            return 0
         if a.cmd in ("sensitivity", "viscosity"):
             return study(a.grid, a.points, a.base_grid, a.base_points, a.csv,
                          os.path.join(a.doc, "flow_curves_%s.inc" % a.cmd),

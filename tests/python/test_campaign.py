@@ -117,3 +117,28 @@ def test_study_beside_the_default_points(tmp_path):
     # the difference to the default with the combined error, and the unfinished point named
     assert "0.060 +- 0.006" in text and "I0.1_P2_visc" in text
     assert (doc / "visc.png").stat().st_size > 1000
+
+
+def test_error_against_cpu_time(tmp_path):
+    # a finished point whose series is white noise after a transient: the error of its prefixes falls as
+    # cost^-1/2, the cost being the point's CPU time prorated by samples; tau_int in strain ~ one sample
+    import numpy as np
+    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig"}
+    grid = tmp_path / "g.json"
+    grid.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "points": [{"I": 0.01, "Pstar": "dry"}]}))
+    out = tmp_path / "p"
+    write_point(str(out), "I0.01_Pdry", vals(0.26, 0.59))
+    rng = np.random.default_rng(5)
+    n, cut = 8192, 1000
+    with open(out / "I0.01_Pdry" / "series.txt", "w") as f:
+        f.write("# fix flow/stats st: raw series (steady = 0: discarded transient)\n# step strain steady v_mu v_Phi\n")
+        for k in range(n):
+            f.write("%d %.10g %d %.17g %.17g\n" % (10 * k, 1e-3 * k, k >= cut, 0.26 + 0.01 * rng.standard_normal(),
+                                                    0.59 + 0.001 * rng.standard_normal()))
+    items = campaign.error_cost_rows(str(grid), str(out))
+    assert len(items) == 1
+    c, e, pl = items[0]["mu"]
+    assert c[-1] == pytest.approx(100.0) and c[0] == pytest.approx(100.0 * (cut + 64) / n)  # prorated CPU
+    assert pl[-1] and e[-1] == pytest.approx(0.01 / np.sqrt(n - cut), rel=0.15)
+    assert items[0]["mu_tau_strain"] == pytest.approx(1e-3, rel=0.3)
+    assert "dry" in campaign.error_cost_table(items)
