@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 
-from . import flowcurve, logs, paperdata, sweep
+from . import flowcurve, logs, paperdata, stats, sweep
 
 #: Leading columns of flow_curves.csv (the campaign's summary); the others follow.
 CSV_COLUMNS = ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain", "cpu_s", "met_tolerance"]
@@ -137,6 +137,20 @@ def _paper(pstar, I, kind):
     return None
 
 
+def _tolerance(r, tol_mu=0.01, tol_phi=0.002):
+    """'yes', or 'no' with the reason: a value without a plateau (its error bar a lower bound), or
+    above the tolerance (the point script's defaults, tol_mu and tol_phi)."""
+    if r.get("met_tolerance"):
+        return "yes"
+    why = []
+    for k, tol, lab in (("mu", tol_mu, "mu*"), ("phi", tol_phi, "Phi")):
+        if r.get(k + "_plateau") is False:
+            why.append("%s: no plateau" % lab)
+        elif r.get(k + "_err") is not None and r[k + "_err"] > tol:
+            why.append("%s: error > %g" % (lab, tol))
+    return "no (%s)" % ", ".join(why) if why else "no"
+
+
 def _rst_table(header, lines):
     widths = [max(len(str(x)) for x in col) for col in zip(header, *lines)]
     sep = "  ".join("=" * w for w in widths)
@@ -157,7 +171,7 @@ def tables(rows, pending):
         lines.append([flowcurve.pstar_label(ps).replace("P* = ", ""), "%.4g" % r["I"],
                       _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
                       _pm(r.get("Z"), None, 2), "%.2f" % (r.get("strain") or 0), "%.0f" % (r.get("cpu_s") or 0),
-                      "yes" if r.get("met_tolerance") else "no",
+                      _tolerance(r),
                       " / ".join(x for x in sim if x) if sim else "", " / ".join(exp) if exp else ""])
     out.append(".. rubric:: Finished points (N = 1000, kappa = 1e4)\n\n")
     out.append(_rst_table(head, lines) if lines else "No point has finished yet.\n")
@@ -350,35 +364,174 @@ SENS_COLUMNS = ["Pstar", "I", "N", "zeta", "kappa", "dt", "variant", "mu", "mu_e
                 "Z_err", "open", "open_err", "nb", "met_tolerance", "strain", "tag"]
 
 
-def sensitivity_rows(grid, points_dir, base_grid, base_dir):
-    """The one-factor-at-a-time study: its points, and the campaign's default points at the same
-    (P*, I) as the reference ('default')."""
-    rows, _ = load(grid, points_dir)
-    keys = {(str(r["Pstar_target"]), float(r["I_target"])) for r in rows}
+def study_rows(grid, points_dir, base_grid, base_dir):
+    """A study beside the campaign: its finished points (variant = the tag after the first '_'),
+    and the campaign's default points at the same (P*, I) as the reference ('default')."""
+    rows, pending = load(grid, points_dir)
+    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
+    keys = {(str(p["Pstar"]), float(p["I"])) for p in points.values()}
     base, _ = load(base_grid, base_dir)
+    rows = [dict(r, variant=r["tag"].split("_", 2)[-1]) for r in rows]
     rows += [dict(b, variant="default") for b in base if not b["variant"]
              and (str(b["Pstar_target"]), float(b["I_target"])) in keys]
-    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
     for r in rows:
         p = points.get(r["tag"], {})
         r["zeta"] = float(p.get("zeta", 0.2))
         r["dt"] = float(p.get("dtfrac", 0.0267)) * 0.6 / math.sqrt(r["kappa"])
-        if r["variant"] != "default":
-            r["variant"] = r["tag"].split("_", 1)[1] if "_" in r["tag"] else r["tag"]
         r["Pstar"] = r["Pstar_target"]
-        r["I"] = r.get("I", r["I_target"])
-    return rows
+    return rows, pending
 
 
-def write_sensitivity(path, rows):
+def study_table(rows, pending):
+    """rst: each variant beside the default point at its (P*, I), with the difference and its error."""
+    ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
+    lines = []
+    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), float(r["I_target"]),
+                                         r["variant"] != "default", r["variant"])):
+        d = ref.get((str(r["Pstar"]), float(r["I_target"])))
+        diff = "--"
+        if d is not None and r is not d:
+            diff = _pm(r["mu"] - d["mu"], math.hypot(r["mu_err"], d["mu_err"]))
+        lines.append([flowcurve.pstar_label(r["Pstar"]).replace("P* = ", ""), "%.4g" % r["I"], r["variant"],
+                      _pm(r.get("mu"), r.get("mu_err")), diff, _pm(r.get("phi"), r.get("phi_err"), 4),
+                      "%.2f" % r["Z"] if r.get("Z") is not None else "--",
+                      "%.2f" % r["open"] if r.get("open") is not None else "--",
+                      "%.0f" % (r.get("cpu_s") or 0), _tolerance(r)])
+    out = _rst_table(["P*", "I", "variant", "mu*", "mu* - default", "Phi", "Z", "share open", "CPU (s)", "tol"],
+                     lines) if lines else "No point of this study has finished yet.\n"
+    if pending:
+        out += "\nNot finished yet: %s.\n" % ", ".join(
+            "%s (strain %.2f)" % (p["tag"], p["strain"]) if p.get("strain") is not None else p["tag"]
+            for p in pending)
+    return out
+
+
+def figure_viscosity(rows, path):
+    """mu*(I) and Phi(I) with and without the lubrication of the bridges, per P*, with the paper's points."""
+    if not rows:
+        return None
+    from . import plots
+    plt = plots._plt()
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    groups = {}
+    for r in rows:
+        groups.setdefault((float(r["Pstar"]), "viscous" if "visc" in r["variant"] and "hmin" not in r["variant"]
+                           else r["variant"]), []).append(r)
+    colors = {}
+    for (ps, var), rs in sorted(groups.items()):
+        if var not in ("viscous", "default"):
+            continue
+        rs = sorted(rs, key=lambda r: r["I"])
+        c = colors.setdefault(ps, "C%d" % len(colors))
+        kw = dict(color=c, capsize=3, marker="o" if var == "viscous" else "s", ls="-" if var == "viscous" else "--",
+                  label="P* = %g, %s" % (ps, "with lubrication" if var == "viscous" else "without"))
+        a1.errorbar([r["I"] for r in rs], [r["mu"] for r in rs], yerr=[r["mu_err"] for r in rs], **kw)
+        a2.errorbar([r["I"] for r in rs], [r["phi"] for r in rs], yerr=[r["phi_err"] for r in rs], **kw)
+    for pt in paperdata.WET_POINTS:
+        m = "s" if pt["kind"] == "simulation" else "^"
+        a1.plot(pt["I"], pt["mu"], m, mfc="none", ms=9, color=colors.get(pt["Pstar"], "k"))
+        a2.plot(pt["I"], pt["phi"], m, mfc="none", ms=9, color=colors.get(pt["Pstar"], "k"))
+    plots.flow_axes(a1, a2)
+    a1.legend(fontsize=7)
+    fig.suptitle("viscous bridges (the paper's oil, 0.5 Pa s) against inviscid ones; open marks: the paper at I = 1e-3")
+    fig.tight_layout()
+    return plots._save(fig, path)
+
+
+def study(grid, points_dir, base_grid, base_dir, csv_path, inc_path, png_path=None, stream=sys.stdout):
+    rows, pending = study_rows(grid, points_dir, base_grid, base_dir)
+    for f in (csv_path, inc_path):
+        os.makedirs(os.path.dirname(os.path.abspath(f)), exist_ok=True)
     import csv
     import io
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(SENS_COLUMNS)
-    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), r["variant"] != "default", r["variant"])):
+    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), float(r["I_target"]),
+                                         r["variant"] != "default", r["variant"])):
         w.writerow([_csv(r.get(c)) for c in SENS_COLUMNS])
-    flowcurve.atomic_write_text(path, buf.getvalue())
+    flowcurve.atomic_write_text(csv_path, buf.getvalue())
+    flowcurve.atomic_write_text(inc_path, ".. This file is generated by python3 -m granular_wet.campaign; do not edit.\n\n"
+                                + study_table(rows, pending))
+    stream.write("%s: %d points, %d not finished\n%s\n" % (csv_path, len(rows), len(pending), inc_path))
+    if png_path and figure_viscosity(rows, png_path):
+        stream.write("%s\n" % png_path)
+    return 0
+
+
+def error_cost_rows(grid, points_dir, n_points=14):
+    """Error bar of mu* and Phi against CPU time for each finished point of a grid: the block
+    transform of growing prefixes of the steady series (fix flow/stats's series file), each prefix's
+    cost being the point's CPU time (segments.json) prorated by the samples up to its end, transient
+    and preparation included (a uniform cost per sample: the same scene throughout)."""
+    rows, _ = load(grid, points_dir)
+    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
+    out = []
+    for r in rows:
+        d = os.path.join(points_dir, r["tag"])
+        ser = logs.read_flow_series(os.path.join(d, "series.txt"))
+        n_all = ser["step"].size
+        cpu = r.get("cpu_s") or 0.0
+        cost = cpu * np.arange(1, n_all + 1) / n_all
+        steady = ser["steady"]
+        dstrain = float(np.median(np.diff(ser["strain"]))) if n_all > 1 else float("nan")
+        item = {"tag": r["tag"], "Pstar": r["Pstar_target"], "I": r["I_target"], "N": r["N"],
+                "cpu_s": cpu, "steady_strain": r.get("strain"), "sample_strain": dstrain}
+        for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
+            c, e, pl = flowcurve.error_vs_cost(ser[key][steady], cost[steady], n_points=n_points, progress=False)
+            item[name] = (c, e, pl)
+            # tau_int of the whole steady series, in strain
+            item[name + "_tau_strain"] = stats.tau_int(ser[key][steady]) * dstrain
+        out.append(item)
+    return out
+
+
+def figure_error_cost(items, path):
+    if not items:
+        return None
+    from . import plots
+    plt = plots._plt()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, name, lab in ((axes[0], "mu", r"error of $\mu^*$"), (axes[1], "phi", r"error of $\Phi$")):
+        for k, it in enumerate(sorted(items, key=lambda i: (str(i["Pstar"]), i["N"]))):
+            c, e, pl = it[name]
+            col = "C%d" % k
+            lab_pt = "%s, N = %d" % (flowcurve.pstar_label(it["Pstar"]), it["N"])
+            ax.loglog(c, e, "-", color=col, lw=0.8)
+            ax.loglog(c[pl], e[pl], "o", color=col, ms=4, label=lab_pt)
+            ax.loglog(c[~pl], e[~pl], "x", color=col, ms=4)
+            ax.loglog(c, e[-1] * np.sqrt(c[-1] / c), ":", color=col, lw=0.6)
+        ax.set_xlabel("CPU time (s, one core)")
+        ax.set_ylabel(lab)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("block-transform error against CPU time (o: plateau, x: lower bound; dotted: cost^-1/2)")
+    fig.tight_layout()
+    return plots._save(fig, path)
+
+
+def error_cost_table(items):
+    lines = []
+    for it in sorted(items, key=lambda i: (flowcurve.pstar_sort_key(i["Pstar"]), float(i["I"]), i["N"])):
+        row = [flowcurve.pstar_label(it["Pstar"]).replace("P* = ", ""), "%g" % float(it["I"]), "%d" % it["N"],
+               "%.0f" % it["cpu_s"], "%.2f" % (it["steady_strain"] or 0)]
+        for name in ("mu", "phi"):
+            c, e, pl = it[name]
+            row += ["%.2g%s" % (e[-1], "" if pl[-1] else " (no plateau)"), "%.3f" % it[name + "_tau_strain"]]
+        lines.append(row)
+    return _rst_table(["P*", "I", "N", "CPU (s)", "steady strain", "error mu*", "tau_int mu* (strain)",
+                       "error Phi", "tau_int Phi (strain)"], lines) if lines else "No finished point yet.\n"
+
+
+def write_error_cost(grid, points_dir, doc, name, stream=sys.stdout):
+    items = error_cost_rows(grid, points_dir) if os.path.isdir(points_dir) else []
+    os.makedirs(doc, exist_ok=True)
+    inc = os.path.join(doc, name + ".inc")
+    flowcurve.atomic_write_text(inc, ".. This file is generated by python3 -m granular_wet.campaign errorcost; "
+                                "do not edit.\n\n" + error_cost_table(items))
+    f = figure_error_cost(items, os.path.join(doc, name + ".png"))
+    stream.write("%s\n%s\n" % (inc, f or "(no finished point: no figure)"))
+    return 0
 
 
 def main(argv=None):
@@ -387,26 +540,49 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog="python3 -m granular_wet.campaign", description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
     p = sub.add_parser("report", help="CSV summary, rst tables and PNG figures from the results")
-    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+    default_grid = os.path.join(root, "examples", "flow_curves", "campaign.json")
+    p.add_argument("--grid", default=default_grid)
     results = os.path.join(root, "examples", "flow_curves", "results")
     p.add_argument("--points", default=os.path.join(results, "campaign"), help="the sweep's output folder")
     p.add_argument("--csv", default=os.path.join(results, "flow_curves.csv"), help="summary table to write")
     p.add_argument("--doc", default=os.path.join(root, "doc"), help="folder of the rst tables and PNG figures")
     p.add_argument("--print", action="store_true", help="print the tables")
-    p = sub.add_parser("sensitivity", help="the one-factor study beside the campaign's default points")
-    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "sensitivity.json"))
-    p.add_argument("--points", default=os.path.join(results, "sensitivity"))
-    p.add_argument("--base-grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
-    p.add_argument("--base-points", default=os.path.join(results, "campaign"))
-    p.add_argument("--csv", default=os.path.join(results, "sensitivity.csv"))
+    for name, what in (("sensitivity", "the one-factor study of the quasistatic point"),
+                       ("viscosity", "flow curves with the lubrication of the bridges")):
+        p = sub.add_parser(name, help=what + ", beside the campaign's default points")
+        p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", name + ".json"))
+        p.add_argument("--points", default=os.path.join(results, name))
+        p.add_argument("--base-grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+        p.add_argument("--base-points", default=os.path.join(results, "campaign"))
+        p.add_argument("--csv", default=os.path.join(results, name + ".csv"))
+        p.add_argument("--doc", default=os.path.join(root, "doc"))
+    p = sub.add_parser("errorcost", help="error bars against CPU time of a grid's finished points")
+    p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"))
+    p.add_argument("--points", default=os.path.join(results, "campaign"))
+    p.add_argument("--doc", default=os.path.join(root, "doc"))
+    p.add_argument("--name", default="error_vs_cost", help="stem of the table (.inc) and figure (.png)")
     a = ap.parse_args(argv)
     try:
-        if a.cmd == "sensitivity":
-            rows = sensitivity_rows(a.grid, a.points, a.base_grid, a.base_points)
-            write_sensitivity(a.csv, rows)
-            sys.stdout.write("%s: %d points\n" % (a.csv, len(rows)))
-            return 0
-        return report(a.grid, a.points, a.csv, a.doc, show=a.print)
+        if a.cmd == "errorcost":
+            return write_error_cost(a.grid, a.points, a.doc, a.name)
+        if a.cmd in ("sensitivity", "viscosity"):
+            return study(a.grid, a.points, a.base_grid, a.base_points, a.csv,
+                         os.path.join(a.doc, "flow_curves_%s.inc" % a.cmd),
+                         os.path.join(a.doc, "flow_curves_viscosity.png") if a.cmd == "viscosity" else None)
+        rc = report(a.grid, a.points, a.csv, a.doc, show=a.print)
+        if a.grid == default_grid:
+            write_error_cost(a.grid, a.points, a.doc, "error_vs_cost")
+            g = os.path.join(root, "examples", "flow_curves", "errorcost.json")
+            if os.path.exists(g):
+                write_error_cost(g, os.path.join(results, "errorcost"), a.doc, "error_vs_cost_N")
+            # the campaign's report also regenerates the studies beside it
+            for name in ("sensitivity", "viscosity"):
+                g = os.path.join(root, "examples", "flow_curves", name + ".json")
+                if os.path.exists(g):
+                    study(g, os.path.join(results, name), a.grid, a.points, os.path.join(results, name + ".csv"),
+                          os.path.join(a.doc, "flow_curves_%s.inc" % name),
+                          os.path.join(a.doc, "flow_curves_viscosity.png") if name == "viscosity" else None)
+        return rc
     except (OSError, ValueError) as e:
         sys.stderr.write("python3 -m granular_wet.campaign: error: %s\n" % e)
         return 2

@@ -90,3 +90,55 @@ def test_report_tables_and_csv(tmp_path):
     assert "0.270 +- 0.003" in text
     assert "I0.001_P3" in text and "1.30" in text and "0.310 +- 0.020" in text
     assert (doc / "flow_curves.png").stat().st_size > 1000
+
+
+def test_study_beside_the_default_points(tmp_path):
+    # a study (here: lubricated bridges) against the campaign's default points at the same (P*, I)
+    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig", "Z": "v_Z"}
+    base = tmp_path / "campaign.json"
+    base.write_text(json.dumps({"mode": "checkpoint", "columns": cols,
+                                "points": [{"I": 0.01, "Pstar": 2.0}, {"I": 0.1, "Pstar": 2.0}]}))
+    grid = tmp_path / "visc.json"
+    grid.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "points": [
+        {"I": 0.01, "Pstar": 2.0, "tag": "I0.01_P2_visc", "pair_extra": "viscosity 1.27", "dtfrac": 0.01335},
+        {"I": 0.1, "Pstar": 2.0, "tag": "I0.1_P2_visc", "pair_extra": "viscosity 1.27"}]}))
+    write_point(str(tmp_path / "c"), "I0.01_P2", vals(0.39, 0.602))
+    write_point(str(tmp_path / "c"), "I0.1_P2", vals(0.42, 0.593))
+    write_point(str(tmp_path / "v"), "I0.01_P2_visc", vals(0.45, 0.600))
+    doc = tmp_path / "doc"
+    campaign.study(str(grid), str(tmp_path / "v"), str(base), str(tmp_path / "c"), str(tmp_path / "s.csv"),
+                   str(doc / "study.inc"), str(doc / "visc.png"), stream=open(os.devnull, "w"))
+    with open(tmp_path / "s.csv") as f:
+        rows = list(csv.DictReader(f))
+    # every (P*, I) of the study gets its default point, also where the study's point has not finished
+    assert [r["variant"] for r in rows] == ["default", "visc", "default"]
+    assert float(rows[1]["dt"]) == pytest.approx(0.01335 * 0.6 / 100.0)
+    text = (doc / "study.inc").read_text()
+    # the difference to the default with the combined error, and the unfinished point named
+    assert "0.060 +- 0.006" in text and "I0.1_P2_visc" in text
+    assert (doc / "visc.png").stat().st_size > 1000
+
+
+def test_error_against_cpu_time(tmp_path):
+    # a finished point whose series is white noise after a transient: the error of its prefixes falls as
+    # cost^-1/2, the cost being the point's CPU time prorated by samples; tau_int in strain ~ one sample
+    import numpy as np
+    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig"}
+    grid = tmp_path / "g.json"
+    grid.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "points": [{"I": 0.01, "Pstar": "dry"}]}))
+    out = tmp_path / "p"
+    write_point(str(out), "I0.01_Pdry", vals(0.26, 0.59))
+    rng = np.random.default_rng(5)
+    n, cut = 8192, 1000
+    with open(out / "I0.01_Pdry" / "series.txt", "w") as f:
+        f.write("# fix flow/stats st: raw series (steady = 0: discarded transient)\n# step strain steady v_mu v_Phi\n")
+        for k in range(n):
+            f.write("%d %.10g %d %.17g %.17g\n" % (10 * k, 1e-3 * k, k >= cut, 0.26 + 0.01 * rng.standard_normal(),
+                                                    0.59 + 0.001 * rng.standard_normal()))
+    items = campaign.error_cost_rows(str(grid), str(out))
+    assert len(items) == 1
+    c, e, pl = items[0]["mu"]
+    assert c[-1] == pytest.approx(100.0) and c[0] == pytest.approx(100.0 * (cut + 64) / n)  # prorated CPU
+    assert pl[-1] and e[-1] == pytest.approx(0.01 / np.sqrt(n - cut), rel=0.15)
+    assert items[0]["mu_tau_strain"] == pytest.approx(1e-3, rel=0.3)
+    assert "dry" in campaign.error_cost_table(items)
