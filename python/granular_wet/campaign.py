@@ -12,6 +12,8 @@ DOC/flow_curves_*.png. Nothing is computed here that the
 points did not measure: means and error bars are those of fix flow/stats.
 """
 import argparse
+import csv
+import io
 import json
 import math
 import os
@@ -19,7 +21,7 @@ import sys
 
 import numpy as np
 
-from . import flowcurve, logs, paperdata, stats, sweep
+from . import flowcurve, logs, paperdata, plots, stats, sweep
 
 #: Leading columns of flow_curves.csv (the campaign's summary); the others follow.
 CSV_COLUMNS = ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain", "cpu_s", "met_tolerance"]
@@ -65,7 +67,7 @@ def load(grid_path, out):
                         prog[name], prog[name + "_err"], prog[name + "_plateau"] = e["mean"], e["error"], e["plateau"]
             except (OSError, ValueError, KeyError):
                 pass
-            segs = [s for s in _segments(d)]
+            segs = _segments(d)
             prog["cpu_s"] = sum(s.get("cpu_s", 0.0) for s in segs)
             prog["started"] = bool(segs)
             pending.append(prog)
@@ -97,17 +99,20 @@ def _segments(d):
         return []
 
 
-def write_csv(path, rows):
-    cols = CSV_COLUMNS + [c for c in EXTRA_COLUMNS if any(c in r for r in rows)] + ["variant"]
-    import csv
-    import io
+def write_rows(path, cols, rows):
+    """CSV of the rows (dicts) in the given column order, written atomically."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(cols)
-    for r in sorted(rows, key=lambda r: (r["variant"], flowcurve.pstar_sort_key(r["Pstar_target"]),
-                                         float(r["I_target"]))):
+    for r in rows:
         w.writerow([_csv(r.get(c)) for c in cols])
     flowcurve.atomic_write_text(path, buf.getvalue())
+
+
+def write_csv(path, rows):
+    cols = CSV_COLUMNS + [c for c in EXTRA_COLUMNS if any(c in r for r in rows)] + ["variant"]
+    write_rows(path, cols, sorted(rows, key=lambda r: (r["variant"], flowcurve.pstar_sort_key(r["Pstar_target"]),
+                                                       float(r["I_target"]))))
 
 
 def _csv(v):
@@ -220,13 +225,7 @@ def tables(rows, pending):
     return "".join(out)
 
 
-def _plt():
-    from . import plots
-    return plots._plt()
-
-
 def figure_flow_curves(rows, path):
-    from . import plots
     main = [dict(r, Pstar=r["Pstar_target"]) for r in rows if not r["variant"]]
     if not main:
         return None
@@ -240,7 +239,7 @@ def figure_stock(rows, path):
     stock = sorted([r for r in rows if r.get("model") == "stock"], key=lambda r: r["I"])
     if not ours and not stock:
         return None
-    plt = _plt()
+    plt = plots._plt()
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
     for rs, lab, m in ((ours, "wet/hertz/mindlin + fix sigma22/ly", "o"),
                        (stock, "stock granular + fix deform/pressure", "s")):
@@ -249,7 +248,6 @@ def figure_stock(rows, path):
             a1.errorbar(I, [r["mu"] for r in rs], yerr=[r["mu_err"] for r in rs], marker=m, capsize=3, label=lab)
             a2.errorbar(I, [r["phi"] for r in rs], yerr=[r["phi_err"] for r in rs], marker=m, capsize=3, label=lab)
     a1.axhline(paperdata.DRY_MU_QUASISTATIC, color="gray", ls=":", label="paper, dry quasistatic")
-    from . import plots
     plots.flow_axes(a1, a2)
     a1.legend(fontsize=8)
     fig.suptitle("dry flow curve: this package against stock LAMMPS on the same scene")
@@ -263,7 +261,7 @@ def figure_badetti(rows, path):
     dry = sorted([r for r in main if flowcurve.is_dry(r["Pstar_target"])], key=lambda r: r["I"])
     if not wet:
         return None
-    plt = _plt()
+    plt = plots._plt()
     fig, ax = plt.subplots(figsize=(6, 4.5))
     if dry:
         ax.errorbar([r["I"] for r in dry], [r["mu"] for r in dry], yerr=[r["mu_err"] for r in dry], color="k",
@@ -282,12 +280,10 @@ def figure_badetti(rows, path):
     ax.legend(fontsize=8)
     ax.set_title("contact part of the stress against the dry flow curve")
     fig.tight_layout()
-    from . import plots
     return plots._save(fig, path)
 
 
 def figure_time_series(point_dir, path, title):
-    from . import plots
     s = logs.read_flow_series(os.path.join(point_dir, "series.txt"))
     strain = s["strain"]
     series = {r"$\sigma_{22}$": s["v_sig"], r"$\sigma_{12} = \mu^*\sigma_{22}$": s["v_mu"] * s["v_sig"],
@@ -309,7 +305,7 @@ def figure_profiles(point_dir, path, title, n_curves=6):
     if nb == 0:
         return None
     picks = np.unique(np.linspace(0, nb - 1, n_curves).astype(int))
-    plt = _plt()
+    plt = plots._plt()
     fig, ax = plt.subplots(figsize=(5.5, 4.5))
     for k in picks:
         yy, vv, cc = np.asarray(y[k]), np.asarray(vx[k]), np.asarray(count[k])
@@ -326,7 +322,6 @@ def figure_profiles(point_dir, path, title, n_curves=6):
     ax.legend(fontsize=7)
     ax.set_title(title)
     fig.tight_layout()
-    from . import plots
     return plots._save(fig, path)
 
 
@@ -410,7 +405,6 @@ def figure_viscosity(rows, path):
     """mu*(I) and Phi(I) with and without the lubrication of the bridges, per P*, with the paper's points."""
     if not rows:
         return None
-    from . import plots
     plt = plots._plt()
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
     groups = {}
@@ -442,15 +436,9 @@ def study(grid, points_dir, base_grid, base_dir, csv_path, inc_path, png_path=No
     rows, pending = study_rows(grid, points_dir, base_grid, base_dir)
     for f in (csv_path, inc_path):
         os.makedirs(os.path.dirname(os.path.abspath(f)), exist_ok=True)
-    import csv
-    import io
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(SENS_COLUMNS)
-    for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), float(r["I_target"]),
-                                         r["variant"] != "default", r["variant"])):
-        w.writerow([_csv(r.get(c)) for c in SENS_COLUMNS])
-    flowcurve.atomic_write_text(csv_path, buf.getvalue())
+    write_rows(csv_path, SENS_COLUMNS, sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]),
+                                                                float(r["I_target"]), r["variant"] != "default",
+                                                                r["variant"])))
     flowcurve.atomic_write_text(inc_path, ".. This file is generated by python3 -m granular_wet.campaign; do not edit.\n\n"
                                 + study_table(rows, pending))
     stream.write("%s: %d points, %d not finished\n%s\n" % (csv_path, len(rows), len(pending), inc_path))
@@ -489,7 +477,6 @@ def error_cost_rows(grid, points_dir, n_points=14):
 def figure_error_cost(items, path):
     if not items:
         return None
-    from . import plots
     plt = plots._plt()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, name, lab in ((axes[0], "mu", r"error of $\mu^*$"), (axes[1], "phi", r"error of $\Phi$")):
