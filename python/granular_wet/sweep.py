@@ -498,9 +498,6 @@ class Sweep:
         for j in jobs:
             self.update_segment(j, "interrupted")  # it continues from its last checkpoint
 
-    # backwards-compatible name
-    terminate_child = terminate_children
-
     def can_start(self):
         left = self.time_left()
         # a fresh checkpointed point needs time for its preparation, or that work is lost
