@@ -16,6 +16,7 @@ if(UNIT_SOURCES)
   target_include_directories(unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET)
   target_link_libraries(unit_tests PRIVATE GTest::gtest GTest::gtest_main PkgConfig::FFTW3)
   target_compile_options(unit_tests PRIVATE ${GW_FP_FLAGS})    # the batch loop as the plugin compiles it
+  target_compile_definitions(unit_tests PRIVATE GRANULAR_WET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(unit_tests TEST_PREFIX "unit." PROPERTIES ENVIRONMENT "${GW_TEST_ENV}")
 endif()
 

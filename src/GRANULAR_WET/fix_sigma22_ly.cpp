@@ -122,13 +122,8 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
 
-  // another fix already changing L_y (fixes defined later are caught by Domain::init)
-  for (auto &ifix : modify->get_fix_list())
-    if (ifix != this && (ifix->box_change & BOX_CHANGE_Y))
-      error->all(FLERR,
-                 "Fix {} changes L_y, but fix {} (style {}) also changes L_y: remove its y/pressure "
-                 "setting or use fix {} alone",
-                 STYLE, ifix->id, ifix->style, STYLE);
+  // another fix already changing L_y (those defined later: init())
+  for (auto &ifix : modify->get_fix_list()) refuse_other_ly_fix(ifix);
 
   box_change |= BOX_CHANGE_Y;
   no_change_box = 1;
@@ -166,6 +161,19 @@ int FixSigma22Ly::setmask()
   return mask;
 }
 
+/* ----------------------------------------------------------------------
+   one fix only may move L_y: the others' y/pressure or barostat settings would fight this one
+------------------------------------------------------------------------- */
+
+void FixSigma22Ly::refuse_other_ly_fix(Fix *ifix)
+{
+  if (ifix != this && (ifix->box_change & BOX_CHANGE_Y))
+    error->all(FLERR,
+               "Fix {} changes L_y, but fix {} (style {}) also changes L_y: remove its y/pressure "
+               "setting or use fix {} alone",
+               STYLE, ifix->id, ifix->style, STYLE);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixSigma22Ly::init()
@@ -184,9 +192,7 @@ void FixSigma22Ly::init()
   }
 
   for (auto &ifix : modify->get_fix_list()) {
-    if (ifix != this && (ifix->box_change & BOX_CHANGE_Y))
-      error->all(FLERR, "Fix {} changes L_y, but fix {} (style {}) also changes L_y", STYLE, ifix->id,
-                 ifix->style);
+    refuse_other_ly_fix(ifix);
     // a yz tilt would tie the z box vector to L_y: the affine y motion would shear z as well
     if (ifix->box_change & BOX_CHANGE_YZ)
       error->all(FLERR, "Fix {} requires the yz tilt to stay 0, but fix {} (style {}) changes yz", STYLE,

@@ -54,6 +54,7 @@ class FixSigma22Ly : public Fix {
   };
 
  private:
+  void refuse_other_ly_fix(Fix *);
   GranularWet::StressControl::Params par;
   GranularWet::StressControl::State st;
 

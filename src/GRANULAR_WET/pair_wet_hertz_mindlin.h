@@ -2,6 +2,12 @@
    GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
 ------------------------------------------------------------------------- */
 
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(wet/hertz/mindlin,PairWetHertzMindlin);
+// clang-format on
+#else
+
 #ifndef LMP_PAIR_WET_HERTZ_MINDLIN_H
 #define LMP_PAIR_WET_HERTZ_MINDLIN_H
 
@@ -114,4 +120,5 @@ class PairWetHertzMindlin : public Pair {
 
 }    // namespace LAMMPS_NS
 
+#endif
 #endif
