@@ -24,8 +24,8 @@ P*  I        mu*             mu*_c           dry mu*  sigma22_c  sigma22_cap  br
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.001_P3          default       1.10           0.346 +- 0.005  0.6054 +- 0.0002  1569
-I0.01_P3           default       not started    --              --                89
+I0.001_P3          default       1.50           0.347 +- 0.003  0.6053 +- 0.0002  1944
+I0.01_P3           default       2.80           0.344 +- 0.004  0.6067 +- 0.0003  466
 I0.1_P2            default       not started    --              --                0
 I0.03_P2           default       not started    --              --                0
 I0.01_P2           default       not started    --              --                0
