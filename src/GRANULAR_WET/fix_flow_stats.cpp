@@ -324,9 +324,7 @@ bigint FixFlowStats::next_sample_step() const
 void FixFlowStats::track_strain()
 {
   if (!domain->triclinic) return;
-  double d = domain->xy - xy_prev;
-  // a box flip of fix deform changes xy by a multiple of L_x: it is not strain
-  if (domain->xprd > 0.0) d -= domain->xprd * std::round(d / domain->xprd);
+  const double d = FS::tilt_increment(domain->xy - xy_prev, domain->xprd);
   if (domain->yprd > 0.0) strain += d / domain->yprd;
   xy_prev = domain->xy;
 }

@@ -12,6 +12,8 @@
 
 #include "fix_sigma22_ly.h"
 
+#include "flow_stats.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "compute.h"
@@ -364,10 +366,7 @@ void FixSigma22Ly::end_of_step()
 
   // shear bookkeeping: the tilt change since the last step (unwrapped across flips)
   if (domain->triclinic) {
-    double dxy = domain->xy - xy_prev;
-    const double xprd = domain->xprd;
-    while (dxy > 0.5 * xprd) dxy -= xprd;
-    while (dxy < -0.5 * xprd) dxy += xprd;
+    const double dxy = GranularWet::FlowStats::tilt_increment(domain->xy - xy_prev, domain->xprd);
     gdot = dxy / (dt * domain->yprd);
     xy_prev = domain->xy;
   } else
