@@ -2,6 +2,8 @@
 #ifndef GRANULAR_WET_TEST_SCENES_H
 #define GRANULAR_WET_TEST_SCENES_H
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "fmt/format.h"
@@ -83,6 +85,18 @@ inline std::string dry_coeffs(const std::string &extra = "")
 {
   return "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.2 " + extra + "\n";
 }
+
+// raw bytes of a (restart) file, and the bytes of a double or an int, to make restart files of other layouts
+inline std::string file_bytes(const std::string &path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+inline std::string dbl(double v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
+inline std::string int_bytes(int v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
+
 
 }    // namespace gwtest
 

@@ -144,21 +144,12 @@ TEST(BadInput, EveryCaseGivesItsError)
 // The files are made here by writing a restart and changing the layout marks in it.
 namespace {
 
-std::string read_bytes(const std::string &path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
 
-std::string dbl(double v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
-std::string int_bytes(int v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
 
 // replace the first occurrence of the byte sequence `from` in the file by `to` (same length)
 bool patch(const std::string &path, const std::string &from, const std::string &to)
 {
-  std::string bytes = read_bytes(path);
+  std::string bytes = file_bytes(path);
   const auto at = bytes.find(from);
   if (at == std::string::npos || from.size() != to.size()) return false;
   bytes.replace(at, from.size(), to);
@@ -189,7 +180,7 @@ TEST(BadInput, RestartFromAnotherVersion)
   // and so is a first value that is neither a tag (a negative whole number) nor dt_fraction (> 0)
   {
     const std::string f = restart_of(two_grains(0.99) + wet_coeffs() + "run 0\n", "pair");
-    const std::string good = read_bytes(f);
+    const std::string good = file_bytes(f);
     EXPECT_EQ(error_reading(f), "");    // as written: read
     ASSERT_TRUE(patch(f, dbl(-3.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
     EXPECT_THAT(error_reading(f), ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file has coefficient "
@@ -247,7 +238,7 @@ TEST(BadInput, FlowStatsRestartSampleCount)
   const std::string block = std::string(STATS_SCENE) + "fix st all flow/stats 1 10 v_x\nrun 20\n";
   const std::string after = "variable x equal sin(step)\nfix st all flow/stats 1 10 v_x\n";
   const std::string f = restart_of(block, "stats_count");
-  const std::string good = read_bytes(f);
+  const std::string good = file_bytes(f);
   EXPECT_EQ(error_reading(f, after), "");
   const auto at = good.find(dbl(20260520.0));
   ASSERT_NE(at, std::string::npos);

@@ -108,37 +108,37 @@ TEST(PairRestart, RunAfterReadRestartContinuesWithViscosity)
   run_after_read_restart_continues(wet_coeffs("viscosity 0.05 hmin 2e-3 visc_t yes"));
 }
 
-// write_data writes the viscosity keywords; read back, the forces of a run 0 are those of the original
-TEST(PairRestart, WriteDataKeepsViscosity)
+// write_data writes the keywords `extra` as `expect` says; read back, the forces of a run 0 are those of the
+// original, and the same data with the default coefficients instead give other forces (the test can fail)
+void write_data_keeps(const std::string &extra, const std::string &expect)
 {
-  const std::string file = fmt::format("/tmp/gw_data_{}.data", getpid());
+  const std::string file = fmt::format("/tmp/gw_data_{}_{}.data", getpid(), std::hash<std::string>{}(extra));
   const std::string header = "units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n"
                              "pair_style wet/hertz/mindlin\n";
   Session a;
-  a.cmds(dense_box(3, 3, 3) + wet_coeffs("viscosity 0.05 hmin 2e-3 visc_t yes"));
+  a.cmds(dense_box(3, 3, 3) + wet_coeffs(extra));
   a.cmd("run 0 post no");
   a.cmd("write_data " + file);
-  {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    EXPECT_THAT(text.str(), ::testing::HasSubstr("viscosity 0.050000000000000003 visc_t yes hmin 0.002"));
-  }
+  EXPECT_THAT(file_bytes(file), ::testing::HasSubstr(expect));
   Session b, c;
   b.cmds(header + "read_data " + file + "\nrun 0 post no\n");
-  // the same data without the viscosity keywords must give other forces (the comparison can fail)
   c.cmds(header + "read_data " + file + "\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3\nrun 0 post no\n");
-  const auto ref = state(a), got = state(b), dry = state(c);
-  double df = 0.0, ddry = 0.0, fmax = 0.0;
+  const auto ref = state(a), got = state(b), dflt = state(c);
+  double df = 0.0, ddefault = 0.0, fmax = 0.0;
   for (const auto &[tag, r] : ref)
     for (int k = 3; k < 6; k++) {
       df = std::max(df, std::fabs(got.at(tag)[k] - r[k]));
-      ddry = std::max(ddry, std::fabs(dry.at(tag)[k] - r[k]));
+      ddefault = std::max(ddefault, std::fabs(dflt.at(tag)[k] - r[k]));
       fmax = std::max(fmax, std::fabs(r[k]));
     }
-  EXPECT_LT(df / fmax, 1e-12);
-  EXPECT_GT(ddry / fmax, 1e-6);
+  EXPECT_LT(df / fmax, 1e-12);    // positions through the text of the data file
+  EXPECT_GT(ddefault / fmax, 1e-6);
   std::remove(file.c_str());
+}
+
+TEST(PairRestart, WriteDataKeepsViscosity)
+{
+  write_data_keeps("viscosity 0.05 hmin 2e-3 visc_t yes", "viscosity 0.050000000000000003 visc_t yes hmin 0.002");
 }
 
 // a restart without the bridges would differ: a fresh history (no bridges beyond contact) gives
@@ -169,33 +169,7 @@ TEST(PairRestart, RunAfterReadRestartContinuesWithChoices)
 
 TEST(PairRestart, WriteDataKeepsChoices)
 {
-  const std::string file = fmt::format("/tmp/gw_data_choice_{}.data", getpid());
-  const std::string header = "units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n"
-                             "pair_style wet/hertz/mindlin\n";
-  Session a;
-  a.cmds(dense_box(3, 3, 3) + wet_coeffs("overlap_cap zero"));
-  a.cmd("run 0 post no");
-  a.cmd("write_data " + file);
-  {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    EXPECT_THAT(text.str(), ::testing::HasSubstr("volume 0.001 theta 0 coulomb contact overlap_cap zero\n"));
-  }
-  Session b, c;
-  b.cmds(header + "read_data " + file + "\nrun 0 post no\n");
-  c.cmds(header + "read_data " + file + "\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3\nrun 0 post no\n");
-  const auto ref = state(a), got = state(b), dflt = state(c);
-  double df = 0.0, ddefault = 0.0, fmax = 0.0;
-  for (const auto &[tag, r] : ref)
-    for (int k = 3; k < 6; k++) {
-      df = std::max(df, std::fabs(got.at(tag)[k] - r[k]));
-      ddefault = std::max(ddefault, std::fabs(dflt.at(tag)[k] - r[k]));
-      fmax = std::max(fmax, std::fabs(r[k]));
-    }
-  EXPECT_LT(df / fmax, 1e-12);    // positions through the text of the data file
-  EXPECT_GT(ddefault / fmax, 1e-6);
-  std::remove(file.c_str());
+  write_data_keeps("overlap_cap zero", "volume 0.001 theta 0 coulomb contact overlap_cap zero\n");
 }
 
 // Restart files of older builds still read: format 2 (tag -2, the viscosity, no choices), format 1 tagged
@@ -204,15 +178,6 @@ TEST(PairRestart, WriteDataKeepsChoices)
 // them (whose coefficients all older formats can hold), and the choices are the defaults
 namespace {
 
-std::string bytes_of(const std::string &path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
-std::string dbl(double v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
-std::string int_bytes(int v) { return std::string(reinterpret_cast<const char *>(&v), sizeof v); }
 
 // replace the one occurrence of `from` (it must occur exactly once) by `to`
 bool replace_once(std::string &bytes, const std::string &from, const std::string &to)
@@ -233,7 +198,7 @@ TEST(PairRestart, ReadsOlderFormats)
     a.cmds(dense_box(3, 3, 3) + wet_coeffs(visc) + "velocity all set 0 0 0\n");
     a.cmd("run 0 post no");
     a.cmd("write_restart " + file);
-    const std::string v3 = bytes_of(file);
+    const std::string v3 = file_bytes(file);
     const double eta = visc.empty() ? 0.0 : 0.05, hmin = visc.empty() ? 0.0 : 2e-3;
     const std::string lub = dbl(eta) + dbl(hmin) + int_bytes(visc.empty() ? 0 : 1);
     const std::string choices = int_bytes(0) + int_bytes(0);
@@ -271,8 +236,8 @@ TEST(PairRestart, ReadsOlderFormats)
       // what the file gives back, written out again: the defaults of the choices
       const std::string data = file + ".data";
       b.cmd("write_data " + data);
-      EXPECT_THAT(bytes_of(data), ::testing::HasSubstr("coulomb contact overlap_cap F0")) << name;
-      if (!visc.empty()) EXPECT_THAT(bytes_of(data), ::testing::HasSubstr("viscosity 0.05")) << name;
+      EXPECT_THAT(file_bytes(data), ::testing::HasSubstr("coulomb contact overlap_cap F0")) << name;
+      if (!visc.empty()) EXPECT_THAT(file_bytes(data), ::testing::HasSubstr("viscosity 0.05")) << name;
       std::remove(data.c_str());
     }
   }
