@@ -28,16 +28,17 @@ CSV_COLUMNS = ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain
 EXTRA_COLUMNS = ["model", "kappa", "Pstar_target", "I_target", "Z_err", "sig", "sig_err", "muc", "muc_err",
                  "nb", "nb_err", "open", "open_err", "s22c", "s12c", "s22cap", "s12cap", "lin_rms",
                  "lin_flag", "mu_plateau", "phi_plateau", "wall_s", "segments", "tag"]
-DEFAULTS = {"N": 1000, "kappa": 1.0e4, "model": "ours"}
+#: The point script's defaults (examples/flow_curves/in.flow_point) that the tables compare against.
+DEFAULTS = {"N": 1000, "kappa": 1.0e4, "model": "ours", "zeta": 0.2, "dtfrac": 0.0267}
 
 
 def _variant_of(p):
     parts = []
-    if p.get("model", "ours") != "ours":
+    if p.get("model", DEFAULTS["model"]) != DEFAULTS["model"]:
         parts.append(str(p["model"]))
-    if int(p.get("N", 1000)) != 1000:
+    if int(p.get("N", DEFAULTS["N"])) != DEFAULTS["N"]:
         parts.append("N %d" % int(p["N"]))
-    if float(p.get("kappa", 1e4)) != 1e4:
+    if float(p.get("kappa", DEFAULTS["kappa"])) != DEFAULTS["kappa"]:
         parts.append("kappa %g" % float(p["kappa"]))
     for k in ("zeta", "dtfrac", "pair_extra"):
         if k in p:
@@ -371,8 +372,8 @@ def study_rows(grid, points_dir, base_grid, base_dir):
              and (str(b["Pstar_target"]), float(b["I_target"])) in keys]
     for r in rows:
         p = points.get(r["tag"], {})
-        r["zeta"] = float(p.get("zeta", 0.2))
-        r["dt"] = float(p.get("dtfrac", 0.0267)) * 0.6 / math.sqrt(r["kappa"])
+        r["zeta"] = float(p.get("zeta", DEFAULTS["zeta"]))
+        r["dt"] = float(p.get("dtfrac", DEFAULTS["dtfrac"])) * 0.6 / math.sqrt(r["kappa"])
         r["Pstar"] = r["Pstar_target"]
     return rows, pending
 
