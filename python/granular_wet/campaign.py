@@ -40,7 +40,7 @@ def _variant_of(p):
         parts.append("N %d" % int(p["N"]))
     if float(p.get("kappa", DEFAULTS["kappa"])) != DEFAULTS["kappa"]:
         parts.append("kappa %g" % float(p["kappa"]))
-    for k in ("zeta", "dtfrac", "pair_extra"):
+    for k in ("zeta", "dtfrac", "pair_extra", "s22_extra"):
         if k in p:
             parts.append("%s %s" % (k, p[k]))
     return ", ".join(parts)
