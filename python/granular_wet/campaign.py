@@ -356,6 +356,8 @@ def report(grid, points_dir, csv_path, doc, stream=sys.stdout, show=False):
     return 0
 
 
+#: Studies beside the campaign: examples/flow_curves/<name>.json, results/<name>/, doc/flow_curves_<name>.inc
+STUDIES = ("sensitivity", "viscosity", "controller")
 SENS_COLUMNS = ["Pstar", "I", "N", "zeta", "kappa", "dt", "variant", "mu", "mu_err", "phi", "phi_err", "Z", "cpu_s",
                 "Z_err", "open", "open_err", "nb", "met_tolerance", "strain", "tag"]
 
@@ -536,7 +538,8 @@ def main(argv=None):
     p.add_argument("--doc", default=os.path.join(root, "doc"), help="folder of the rst tables and PNG figures")
     p.add_argument("--print", action="store_true", help="print the tables")
     for name, what in (("sensitivity", "the one-factor study of the quasistatic point"),
-                       ("viscosity", "flow curves with the lubrication of the bridges")):
+                       ("viscosity", "flow curves with the lubrication of the bridges"),
+                       ("controller", "fix sigma22/ly's response time and control interval")):
         p = sub.add_parser(name, help=what + ", beside the campaign's default points")
         p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", name + ".json"))
         p.add_argument("--points", default=os.path.join(results, name))
@@ -553,18 +556,19 @@ def main(argv=None):
     try:
         if a.cmd == "errorcost":
             return write_error_cost(a.grid, a.points, a.doc, a.name)
-        if a.cmd in ("sensitivity", "viscosity"):
+        if a.cmd in STUDIES:
             return study(a.grid, a.points, a.base_grid, a.base_points, a.csv,
                          os.path.join(a.doc, "flow_curves_%s.inc" % a.cmd),
                          os.path.join(a.doc, "flow_curves_viscosity.png") if a.cmd == "viscosity" else None)
         rc = report(a.grid, a.points, a.csv, a.doc, show=a.print)
         if a.grid == default_grid:
             write_error_cost(a.grid, a.points, a.doc, "error_vs_cost")
-            g = os.path.join(root, "examples", "flow_curves", "errorcost.json")
-            if os.path.exists(g):
-                write_error_cost(g, os.path.join(results, "errorcost"), a.doc, "error_vs_cost_N")
+            for name, stem in (("errorcost", "error_vs_cost_N"), ("controller", "error_vs_cost_controller")):
+                g = os.path.join(root, "examples", "flow_curves", name + ".json")
+                if os.path.exists(g):
+                    write_error_cost(g, os.path.join(results, name), a.doc, stem)
             # the campaign's report also regenerates the studies beside it
-            for name in ("sensitivity", "viscosity"):
+            for name in STUDIES:
                 g = os.path.join(root, "examples", "flow_curves", name + ".json")
                 if os.path.exists(g):
                     study(g, os.path.join(results, name), a.grid, a.points, os.path.join(results, name + ".csv"),
