@@ -357,7 +357,7 @@ def report(grid, points_dir, csv_path, doc, stream=sys.stdout, show=False):
 
 
 #: Studies beside the campaign: examples/flow_curves/<name>.json, results/<name>/, doc/flow_curves_<name>.inc
-STUDIES = ("sensitivity", "viscosity", "controller")
+STUDIES = ("sensitivity", "viscosity", "controller", "bias")
 SENS_COLUMNS = ["Pstar", "I", "N", "zeta", "kappa", "dt", "variant", "mu", "mu_err", "phi", "phi_err", "Z", "cpu_s",
                 "Z_err", "open", "open_err", "nb", "met_tolerance", "strain", "tag"]
 
@@ -483,10 +483,10 @@ def figure_error_cost(items, path):
     plt = plots._plt()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, name, lab in ((axes[0], "mu", r"error of $\mu^*$"), (axes[1], "phi", r"error of $\Phi$")):
-        for k, it in enumerate(sorted(items, key=lambda i: (str(i["Pstar"]), i["N"]))):
+        for k, it in enumerate(sorted(items, key=lambda i: (str(i["Pstar"]), i["N"], i["tag"]))):
             c, e, pl = it[name]
             col = "C%d" % k
-            lab_pt = "%s, N = %d" % (flowcurve.pstar_label(it["Pstar"]), it["N"])
+            lab_pt = "%s: %s, I = %g, N = %d" % (it["tag"], flowcurve.pstar_label(it["Pstar"]), float(it["I"]), it["N"])
             ax.loglog(c, e, "-", color=col, lw=0.8)
             ax.loglog(c[pl], e[pl], "o", color=col, ms=4, label=lab_pt)
             ax.loglog(c[~pl], e[~pl], "x", color=col, ms=4)
@@ -502,14 +502,14 @@ def figure_error_cost(items, path):
 
 def error_cost_table(items):
     lines = []
-    for it in sorted(items, key=lambda i: (flowcurve.pstar_sort_key(i["Pstar"]), float(i["I"]), i["N"])):
-        row = [flowcurve.pstar_label(it["Pstar"]).replace("P* = ", ""), "%g" % float(it["I"]), "%d" % it["N"],
+    for it in sorted(items, key=lambda i: (flowcurve.pstar_sort_key(i["Pstar"]), float(i["I"]), i["N"], i["tag"])):
+        row = [it["tag"], flowcurve.pstar_label(it["Pstar"]).replace("P* = ", ""), "%g" % float(it["I"]), "%d" % it["N"],
                "%.0f" % it["cpu_s"], "%.2f" % (it["steady_strain"] or 0)]
         for name in ("mu", "phi"):
             c, e, pl = it[name]
             row += ["%.2g%s" % (e[-1], "" if pl[-1] else " (no plateau)"), "%.3f" % it[name + "_tau_strain"]]
         lines.append(row)
-    return _rst_table(["P*", "I", "N", "CPU (s)", "steady strain", "error mu*", "tau_int mu* (strain)",
+    return _rst_table(["point", "P*", "I", "N", "CPU (s)", "steady strain", "error mu*", "tau_int mu* (strain)",
                        "error Phi", "tau_int Phi (strain)"], lines) if lines else "No finished point yet.\n"
 
 
@@ -539,7 +539,8 @@ def main(argv=None):
     p.add_argument("--print", action="store_true", help="print the tables")
     for name, what in (("sensitivity", "the one-factor study of the quasistatic point"),
                        ("viscosity", "flow curves with the lubrication of the bridges"),
-                       ("controller", "fix sigma22/ly's response time and control interval")):
+                       ("controller", "fix sigma22/ly's response time and control interval"),
+                       ("bias", "the time step and the stiffness against the campaign's point")):
         p = sub.add_parser(name, help=what + ", beside the campaign's default points")
         p.add_argument("--grid", default=os.path.join(root, "examples", "flow_curves", name + ".json"))
         p.add_argument("--points", default=os.path.join(results, name))
