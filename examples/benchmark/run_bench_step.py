@@ -15,7 +15,7 @@ variant, the seconds per atom-step of each part (median over the repetitions), a
 ours_dry/stock_dry (target <= 0.6), ours_wet/ours_dry (<= 1.3), (ours_dry - bare_dry)/ours_dry (<= 0.05).
 
     /usr/bin/python3 examples/benchmark/run_bench_step.py [--N 4000] [--I 0.01] [--nsteps 5000] [--reps 3]
-        [--np 1] [--out runs/bench_step] [--save results.txt]
+        [--np 1] [--s22-extra 'every 10'] [--out runs/bench_step] [--save results.txt]
 (after `source build/env.sh`). Exit status 1 when a target is missed."""
 import argparse
 import os
@@ -107,7 +107,8 @@ def time_variant(a, plugin, name, restart, rep):
     else:
         shutil.copyfile(restart, os.path.join(d, "point.restart"))
         log = launch(["lmp", "-in", POINT, "-log", "log.lammps", "-var", "plugin", plugin, "-var", "N", str(a.N),
-                      "-var", "I", str(a.I), "-var", "bench", str(a.nsteps)] + VARIANTS[name], a.np, d, "log.lammps")
+                      "-var", "I", str(a.I), "-var", "bench", str(a.nsteps)] + VARIANTS[name]
+                     + (["-var", "s22_extra", a.s22_extra] if a.s22_extra else []), a.np, d, "log.lammps")
     return parse_timing(log)
 
 
@@ -119,6 +120,7 @@ def main():
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--np", type=int, default=1)
     ap.add_argument("--out", default="runs/bench_step")
+    ap.add_argument("--s22-extra", default="", help="fix sigma22/ly keywords of the timed runs, e.g. 'every 10'")
     ap.add_argument("--plugin", default=None)
     ap.add_argument("--save", default=None, help="also write the report to this file")
     a = ap.parse_args()
@@ -137,8 +139,8 @@ def main():
     sys.stderr.write("\n")
     lines = ["whole-step benchmark: N = %d, I = %g, %d steps per run, %d MPI rank(s), %d repetitions (median)"
              % (a.N, a.I, a.nsteps, a.np, a.reps),
-             "command: /usr/bin/python3 examples/benchmark/run_bench_step.py --N %d --I %g --nsteps %d --reps %d --np %d"
-             % (a.N, a.I, a.nsteps, a.reps, a.np), "",
+             "command: /usr/bin/python3 examples/benchmark/run_bench_step.py --N %d --I %g --nsteps %d --reps %d --np %d%s"
+             % (a.N, a.I, a.nsteps, a.reps, a.np, " --s22-extra '%s'" % a.s22_extra if a.s22_extra else ""), "",
              "%-10s %9s | %s | %7s %7s" % ("variant", "us/at-st", " ".join("%7s" % p for p in PARTS), "neighs", "builds")]
     med = {}
     for n in names:
