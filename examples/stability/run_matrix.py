@@ -6,17 +6,22 @@
 
 For every case (stiffness kappa, reduced pressure P* or dry, inertial number I, bridge volume V/a^3, and
 the polydisperse packings of diameter ratio 2 and 3) a short sheared run of a small dense packing, from a
-packing prepared once per kappa (in.prepare: dry, compressed under shear by fix sigma22/ly), checks:
+packing prepared once per kappa and diameter ratio (in.prepare: dry, compressed from a loose lattice
+under shear at I = 0.1 by fix sigma22/ly for 25 tau0), checks:
 
 * no LAMMPS error, no NaN, no lost atom;
 * the largest overlap h_max (compute pair/local, every nsteps/50 steps) within FACTOR x h_ref, where h_ref
-  is the Hertz overlap of the mean load or of a collision at the shear velocity, whichever is larger:
+  is the Hertz overlap of the mean load or of a collision, whichever is larger:
     h_static/a = (3 F_ref/(sigma22 a^2))^(2/3) / kappa,  F_ref = pi sigma22 a^2/(Phi Z) + F0,  Phi Z = 2.4,
-    h_coll/a   = (15 pi I^2/48)^(2/5) kappa^(-3/5)   (m* v^2/2 = (2/5) F h at v = I a/tau0, equal grains);
+    h_coll/a   = (15 pi v^2/48)^(2/5) kappa^(-3/5)   (m* v^2/2 = (2/5) F h, equal grains of diameter a),
+  v = max(I a/tau0, sqrt(2 KE_max/m)): the shear velocity or the largest rms speed of the grains (the
+  packings are prepared at I = 0.1, so that the runs at I = 1e-3 start with the fluctuations of I = 0.1);
+  this is a physics check of the base run (reported, not part of the stability verdict);
 * no blow-up: the peculiar kinetic energy per grain (compute temp/deform) below KE_MAX times its scale,
   the larger of its value at the start and m (I L_y/tau0)^2/2 (a grain moving with the shear velocity across
-  the cell); and for a ladder rung, the mean over the second half below KE_HEAT times that of the base run
-  (no numerical heating);
+  the cell); and for a ladder rung, the mean over its second half below KE_HEAT times that of the base run
+  over the same time window (no numerical heating; both start from the same packing), and h_max below
+  OV_GROW times that of the base run (or FACTOR h_ref);
 * sigma22 held: the mean of sigma22 over the second half of the run within S22_TOL of the target (with
   the drift of L_y, which the controller turns into a bias sigma_t T tau0 dlnL_y/dt, reported beside it).
 
@@ -54,11 +59,12 @@ KAPPAS = [1e3, 1e4, 1e5, 1e6]
 PSTARS = [0.1, 1.0, 10.0]
 VOLUMES = [1e-4, 1e-3, 1e-2, 5e-2]
 INERTIAL = [1e-3, 0.1, 0.5]
-LADDER = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5]
+LADDER = [0.02, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
 BASE = 0.05
 FACTOR = 5.0          # allowed h_max / h_ref
 KE_MAX = 10.0         # allowed peculiar kinetic energy per grain / its scale (below)
 KE_HEAT = 3.0         # allowed mean kinetic energy of a ladder rung / that of the base run
+OV_GROW = 3.0         # allowed largest overlap of a ladder rung / that of the base run (or FACTOR h_ref)
 S22_TOL = 0.05        # sigma22 held: |mean/target - 1| <= 5 %
 TAU = 10.0            # fix sigma22/ly default response time
 # run lengths: strain STRAIN[I] at the base dtfrac, clamped to [NMIN, NMAX] steps; ladder rungs
@@ -101,14 +107,13 @@ def plugin():
 
 
 def packing(kappa, ratio):
-    """restart file of the packing at kappa (prepared on first use: fresh at 1e3, then chained)"""
+    """restart file of the packing at kappa (prepared on first use)"""
     path = os.path.join(WORK, "prep_k%s_r%s.restart" % (fmt(kappa), fmt(ratio)))
     if os.path.exists(path):
         return path
-    prev = KAPPAS[KAPPAS.index(kappa) - 1] if kappa != KAPPAS[0] else None
+    # each kappa from the loose lattice (a packing of a softer kappa, run at the stiffer one, stores
+    # (kappa'/kappa)^(1/2) times the elastic energy it can dissipate and explodes to a gas)
     args = ["-var", "kappa", repr(kappa), "-var", "ratio", repr(ratio), "-var", "out", path + ".tmp"]
-    if prev is not None:
-        args += ["-var", "from", packing(prev, ratio), "-var", "time", "3"]
     log = path + ".log"
     t0 = time.time()
     r = subprocess.run(["lmp", "-in", os.path.join(HERE, "in.prepare"), "-var", "plugin", plugin(),
@@ -121,10 +126,18 @@ def packing(kappa, ratio):
     return path
 
 
-def h_ref(c):
+def grain_mass(c):
+    return math.pi / 6 * 2 * (1 + c["ratio"] ** 2) / (1 + c["ratio"]) ** 2     # rho <d^3> pi/6
+
+
+def h_ref(c, ke_max=None):
+    """the Hertz overlap of the load or of a collision, whichever is larger (module docstring)"""
     f0 = 0.0 if c["Pstar"] == "dry" else 1.0 / c["Pstar"]
     hs = (3.0 * (math.pi / 2.4 + f0)) ** (2.0 / 3.0) / c["kappa"]
-    hc = (15.0 * math.pi * c["I"] ** 2 / 48.0) ** 0.4 * c["kappa"] ** -0.6
+    v = c["I"]
+    if ke_max is not None and math.isfinite(ke_max):
+        v = max(v, math.sqrt(2.0 * ke_max / grain_mass(c)))
+    hc = (15.0 * math.pi * v ** 2 / 48.0) ** 0.4 * c["kappa"] ** -0.6
     return max(hs, hc)
 
 
@@ -192,10 +205,12 @@ def run_case(c, dtfrac, nsteps, nchunk, tau, tag, base=None):
     n0 = rows[0][2] if rows else None
     out["N"] = n0
     if rows:
-        s0, g0 = rows[0][0], rows[0][11]       # the packing's restart step and strain
+        s0, g0, t0r = rows[0][0], rows[0][11], rows[0][1]       # the packing's restart step, strain, time
         for row in rows:
             row[0] -= s0
+            row[1] -= t0r
             row[11] -= g0
+        out["series"] = [[row[1], row[7]] for row in rows]       # time, kinetic energy per grain
         last = rows[-1]
         out["steps_done"] = int(last[0])
         out["strain"] = last[11]
@@ -207,7 +222,7 @@ def run_case(c, dtfrac, nsteps, nchunk, tau, tag, base=None):
         out["ke_max"] = max(row[7] for row in fin) if fin else float("nan")
         half = [row for row in fin if row[0] >= last[0] / 2 and row[0] > 0]
         # kinetic energy scale: that of the start, or of a grain moving at the shear velocity across the cell
-        mgrain = math.pi / 6 * 2 * (1 + c["ratio"] ** 2) / (1 + c["ratio"]) ** 2     # rho <d^3> pi/6
+        mgrain = grain_mass(c)
         out["ke_scale"] = max(rows[0][7], 0.5 * mgrain * (c["I"] * rows[0][5]) ** 2)
         if half:
             out["ke_mean"] = sum(row[7] for row in half) / len(half)
@@ -220,28 +235,57 @@ def run_case(c, dtfrac, nsteps, nchunk, tau, tag, base=None):
     if tcs:
         out["tc_min"] = min(tcs)
         out["dt_over_tc"] = dt / min(tcs)
-    out["href"] = h_ref(c)
-    reason = None
-    if rc == "timeout":
-        reason = "timeout"
-    elif errors:
-        reason = "error: " + errors[0][:160]
-    elif rc != 0:
-        reason = "crash (rc %s) %s" % (rc, stderr.strip().splitlines()[-1][:120] if stderr.strip() else "")
-    elif not rows or out.get("steps_done", 0) < nsteps:
-        reason = "incomplete (%s of %d steps)" % (out.get("steps_done"), nsteps)
-    elif out["nan"]:
-        reason = "nan"
-    elif out["lost"] > 0:
-        reason = "lost %d atoms" % out["lost"]
-    elif not out["hmax"] <= FACTOR * out["href"]:
-        reason = "overlap %.3g x h_ref" % (out["hmax"] / out["href"])
-    elif not out["ke_max"] <= KE_MAX * out["ke_scale"]:
-        reason = "kinetic energy %.3g per grain (%.3g x its scale)" % (out["ke_max"], out["ke_max"] / out["ke_scale"])
-    elif base is not None and base.get("ke_mean") and not out["ke_mean"] <= KE_HEAT * base["ke_mean"]:
-        reason = "heating: mean kinetic energy %.3g x that at dtfrac %g" % (out["ke_mean"] / base["ke_mean"], base["dtfrac"])
-    out["fail"] = reason
+    out["href"] = h_ref(c, out.get("ke_max"))
+    out["rc"] = rc
+    out["stderr_tail"] = stderr.strip().splitlines()[-1][:120] if stderr.strip() else ""
+    out["fail"] = verdict(out, base)
+    out["overlap_ok"] = out.get("hmax") is not None and out["hmax"] <= FACTOR * out["href"]
     return out
+
+
+def base_ke(base, out):
+    """the base run's mean kinetic energy over the time window of the rung's second half (both start from
+    the same packing, whose kinetic energy relaxes after the change of I and of the law), or over the
+    base's second half when the base run is shorter"""
+    ser = base.get("series")
+    t1 = out["series"][-1][0] if out.get("series") else None
+    if ser and t1 and ser[-1][0] >= t1:
+        win = [k for t, k in ser if t1 / 2 <= t <= t1 and t > 0]
+        if win:
+            return sum(win) / len(win)
+    return base.get("ke_mean")
+
+
+def verdict(out, base=None):
+    """why run `out` is not stable (None: stable). A base run (base None) is judged by the blow-up checks
+    alone: no error, NaN, lost atom, kinetic energy beyond KE_MAX x its scale; its largest overlap against
+    FACTOR h_ref is the separate physics check overlap_ok. A ladder rung (base: the base run) also must
+    keep its overlap bounded, h_max <= max(FACTOR h_ref, OV_GROW h_max(base)), and not heat up (mean kinetic
+    energy of its second half <= KE_HEAT x that of the base run)"""
+    rc = out.get("rc", 0)
+    if rc == "timeout":
+        return "timeout"
+    if out["errors"]:
+        return "error: " + out["errors"][0][:160]
+    if rc != 0:
+        return "crash (rc %s) %s" % (rc, out.get("stderr_tail", ""))
+    if out.get("steps_done", 0) < out["nsteps"]:
+        return "incomplete (%s of %d steps)" % (out.get("steps_done"), out["nsteps"])
+    if out["nan"]:
+        return "nan"
+    if out["lost"] > 0:
+        return "lost %d atoms" % out["lost"]
+    if not out["ke_max"] <= KE_MAX * out["ke_scale"]:
+        return "kinetic energy %.3g per grain (%.3g x its scale)" % (out["ke_max"], out["ke_max"] / out["ke_scale"])
+    if base is not None:
+        lim = max(FACTOR * out["href"], OV_GROW * base["hmax"])
+        if not out["hmax"] <= lim:
+            return "overlap %.3g x h_ref (%.3g x that at dtfrac %g)" % (out["hmax"] / out["href"],
+                                                                     out["hmax"] / base["hmax"], base["dtfrac"])
+        ref = base_ke(base, out)
+        if ref and not out["ke_mean"] <= KE_HEAT * ref:
+            return "heating: mean kinetic energy %.3g x that at dtfrac %g" % (out["ke_mean"] / ref, base["dtfrac"])
+    return None
 
 
 def ladder_steps(dtfrac):
@@ -300,6 +344,11 @@ def do_case(c):
     return res
 
 
+def ovok(b):
+    """the physics check of a base run: h_max <= FACTOR h_ref"""
+    return b.get("hmax") is not None and b["hmax"] <= FACTOR * b["href"]
+
+
 def s22_class(b):
     if "s22_mean" not in b:
         return "-"
@@ -324,7 +373,8 @@ def row_of(res):
     g = lambda d, k, f="%.4g": (f % d[k]) if d.get(k) is not None else ""
     return dict(name=res["name"], kappa="%g" % res["kappa"], ratio="%g" % res["ratio"], I="%g" % res["I"],
                 Pstar=fmt(res["Pstar"]), V="" if res["V"] is None else "%g" % res["V"], N=g(b, "N", "%d"),
-                nsteps=b["nsteps"], strain=g(b, "strain", "%.3g"), base="ok" if b["fail"] is None else b["fail"],
+                nsteps=b["nsteps"], strain=g(b, "strain", "%.3g"),
+                base=b["fail"] if b["fail"] is not None else ("ok" if ovok(b) else "ok; h_max > %g h_ref" % FACTOR),
                 hmax=g(b, "hmax"), href="%.4g" % b["href"],
                 hmax_over_href=("%.3g" % (b["hmax"] / b["href"])) if b.get("hmax") is not None else "",
                 ke_max=g(b, "ke_max", "%.3g"), s22_mean=g(b, "s22_mean"), dlnly_dt=g(b, "dlnly_dt", "%.3g"),
@@ -337,6 +387,39 @@ def row_of(res):
                 first_fail_dtfrac="" if not ff else "%g" % ff["dtfrac"],
                 first_fail="" if not ff else ("%s (g=%.2g)" % (ff["reason"], ff["gain"])),
                 wall="%.0f" % (b["wall"] + sum(r["wall"] for r in res["rungs"])))
+
+
+def recheck():
+    """remove the stored cases whose runs the current verdict() judges otherwise (stable or not) than
+    when they ran, so that they run again; returns their names"""
+    stale = []
+    for c in cases():
+        p = os.path.join(CASES, c["name"] + ".json")
+        if not os.path.exists(p):
+            continue
+        res = json.load(open(p))
+        b = res["base"]
+        for r in [b] + res["rungs"]:
+            if "series" not in r:
+                tag = "base" if r is b else "d%g_t%g" % (r["dtfrac"], r["tau"])
+                log = os.path.join(WORK, "logs", "%s_%s.log" % (c["name"], tag))
+                rows = parse_log(open(log, errors="replace").read())[0] if os.path.exists(log) else []
+                if rows:
+                    r["series"] = [[row[1] - rows[0][1], row[7]] for row in rows]
+            r["href"] = h_ref(res, r.get("ke_max"))
+        vb = verdict(b)
+        same = (vb is None) == (b["fail"] is None)
+        for r in res["rungs"]:
+            vr = verdict(r, b if vb is None else None)
+            same = same and ((vr is None) == (r["fail"] is None))
+        if not same:
+            os.remove(p)
+            stale.append(c["name"])
+        else:
+            for r in [b] + res["rungs"]:
+                r["overlap_ok"] = ovok(r)
+            write_atomic(p, json.dumps(res, indent=1))
+    return stale
 
 
 def load_all():
@@ -376,14 +459,15 @@ def rst(done):
         groups = {}
         for r in sel:
             groups.setdefault(key(r), []).append(r)
-        hdr = ["group", "cases", "base ok", "max h/h_ref", "max KE", "sigma22 held/drift/off",
+        hdr = ["group", "cases", "stable", "h<=5h_ref", "max h/h_ref", "KE/scale", "sigma22 held/drift/off",
                "dt/t_c at 0.05", "largest stable dtfrac (cases)", "contact-only"]
         body = []
         for k in sorted(groups):
             g = groups[k]
             ok = [r for r in g if r["base"]["fail"] is None]
             hh = [r["base"]["hmax"] / r["base"]["href"] for r in g if r["base"].get("hmax") is not None]
-            ke = [r["base"]["ke_max"] for r in g if r["base"].get("ke_max") is not None]
+            ke = [r["base"]["ke_max"] / r["base"]["ke_scale"] for r in g if r["base"].get("ke_max") is not None]
+            hok = [r for r in g if ovok(r["base"])]
             cls = [s22_class(r["base"]) for r in g]
             dtc = [r["base"]["dt_over_tc"] for r in g if r["base"].get("dt_over_tc")]
             def hist(key_):
@@ -392,7 +476,7 @@ def rst(done):
                     vals[r[key_]] = vals.get(r[key_], 0) + 1
                 return ", ".join("%s (%d)" % ("none" if v is None else "%g" % v, n)
                                  for v, n in sorted(vals.items(), key=lambda t: -1 if t[0] is None else t[0]))
-            body.append([k, str(len(g)), str(len(ok)), "%.2f" % max(hh) if hh else "-",
+            body.append([k, str(len(g)), str(len(ok)), str(len(hok)), "%.2f" % max(hh) if hh else "-",
                          "%.2g" % max(ke) if ke else "-",
                          "%d/%d/%d" % (cls.count("held"), cls.count("drift"), cls.count("off")),
                          "%.2f-%.2f" % (min(dtc), max(dtc)) if dtc else "-", hist("dtfrac_max"),
@@ -416,8 +500,12 @@ def rst(done):
         block("Polydisperse packings (I = 0.1 unless said; dtfrac of the mean-grain contact time):", poly,
               lambda r: "ratio %g, kappa %.0e, I %g" % (r["ratio"], r["kappa"], r["I"]))
     fails = [r for r in done if r["base"]["fail"] is not None]
-    lines.append("Base runs (dtfrac 0.05) that failed: %s" % (", ".join("%s (%s)" % (r["name"], r["base"]["fail"])
+    lines.append("Base runs (dtfrac 0.05) that were not stable: %s" % (", ".join("%s (%s)" % (r["name"], r["base"]["fail"])
                                                                    for r in fails) or "none") + ".")
+    lines.append("")
+    over = [r for r in done if r["base"]["fail"] is None and not ovok(r["base"])]
+    lines.append("Base runs with h_max > %g h_ref: %s" % (FACTOR, ", ".join(
+        "%s (%.2f)" % (r["name"], r["base"]["hmax"] / r["base"]["href"]) for r in over) or "none") + ".")
     lines.append("")
     return "\n".join(lines)
 
@@ -433,12 +521,16 @@ def main():
     if a.table:
         print("%d cases in the tables" % len(tables()))
         return
+    stale = recheck()
+    if stale:
+        print("[matrix] %d stored cases judged otherwise by the current criteria: run again (%s)"
+              % (len(stale), ", ".join(stale[:8]) + (" ..." if len(stale) > 8 else "")), flush=True)
     todo = [c for c in cases() if a.only in c["name"]
             and not os.path.exists(os.path.join(CASES, c["name"] + ".json"))]
     total = len(cases())
     print("[matrix] %d cases, %d to run, %d jobs" % (total, len(todo), a.jobs), flush=True)
     for k in sorted({(c["kappa"], c["ratio"]) for c in todo}):
-        packing(*k)                 # serially: the chain 1e3 -> 1e4 -> ... per ratio
+        packing(*k)                 # serially, before the cases
     t0 = time.time()
     ndone = 0
     def one(c):
