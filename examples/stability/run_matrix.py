@@ -499,6 +499,36 @@ def rst(done):
     if poly:
         block("Polydisperse packings (I = 0.1 unless said; dtfrac of the mean-grain contact time):", poly,
               lambda r: "ratio %g, kappa %.0e, I %g" % (r["ratio"], r["kappa"], r["I"]))
+    # the time-step limit against the advisor: per packing and kappa
+    groups = {}
+    for r in done:
+        groups.setdefault((r["ratio"], r["kappa"]), []).append(r)
+    hdr = ["packing, kappa", "cases", "largest stable dtfrac", "dt/t_c there", "first unstable dtfrac",
+           "dt/t_c there", "how it failed", "dt/t_c at dtfrac 0.05"]
+    body = []
+    rng = lambda v, f="%.2f": ("-" if not v else (f % min(v) if min(v) == max(v) else (f + "-" + f) % (min(v), max(v))))
+    for k in sorted(groups):
+        g = groups[k]
+        best = [r["dtfrac_max"] for r in g if r["dtfrac_max"] is not None]
+        tbest = [r["dt_over_tc_at_max"] for r in g if r.get("dt_over_tc_at_max")]
+        ff = [r["first_fail"] for r in g if r.get("first_fail")]
+        how = {}
+        for f in ff:
+            w = "lost atoms" if f["reason"].startswith("lost") else (
+                "error (no atoms left)" if "positive radius" in f["reason"] else f["reason"][:40])
+            how[w] = how.get(w, 0) + 1
+        t05 = [r["base"]["dt_over_tc"] for r in g if r["base"].get("dt_over_tc")]
+        body.append(["%s, %.0e" % ("d in [0.9, 1.1]" if k[0] == MONO_RATIO else "ratio %g" % k[0], k[1]), str(len(g)),
+                     rng(best, "%g"), rng(tbest), rng([f["dtfrac"] for f in ff], "%g"),
+                     rng([f["dt_over_tc"] for f in ff if f.get("dt_over_tc")]),
+                     ", ".join("%s %d" % (w, n) for w, n in sorted(how.items())), rng(t05)])
+    lines.extend(["Largest stable time step and the advisor (t_c: the shortest sqrt(m*/K_N) the advisor reports "
+                  "during the run):", ""])
+    widths = [max(len(x) for x in col) for col in zip(hdr, *body)]
+    sep = " ".join("=" * n for n in widths)
+    lines.extend([sep, " ".join(h.ljust(n) for h, n in zip(hdr, widths)).rstrip(), sep])
+    lines.extend(" ".join(x.ljust(n) for x, n in zip(b, widths)).rstrip() for b in body)
+    lines.extend([sep, ""])
     fails = [r for r in done if r["base"]["fail"] is not None]
     lines.append("Base runs (dtfrac 0.05) that were not stable: %s" % (", ".join("%s (%s)" % (r["name"], r["base"]["fail"])
                                                                    for r in fails) or "none") + ".")
