@@ -210,7 +210,7 @@ def run_case(c, dtfrac, nsteps, nchunk, tau, tag, base=None):
             row[0] -= s0
             row[1] -= t0r
             row[11] -= g0
-        out["series"] = [[row[1], row[7]] for row in rows]       # time, kinetic energy per grain
+        out["series"] = [[float("%.5g" % row[1]), float("%.4g" % row[7])] for row in rows]   # time, KE per grain
         last = rows[-1]
         out["steps_done"] = int(last[0])
         out["strain"] = last[11]
@@ -418,7 +418,7 @@ def recheck():
         else:
             for r in [b] + res["rungs"]:
                 r["overlap_ok"] = ovok(r)
-            write_atomic(p, json.dumps(res, indent=1))
+            write_atomic(p, json.dumps(res, separators=(",", ":")))
     return stale
 
 
@@ -565,7 +565,7 @@ def main():
     ndone = 0
     def one(c):
         res = do_case(c)
-        write_atomic(os.path.join(CASES, c["name"] + ".json"), json.dumps(res, indent=1))
+        write_atomic(os.path.join(CASES, c["name"] + ".json"), json.dumps(res, separators=(",", ":")))
         return res
     with cf.ThreadPoolExecutor(a.jobs) as ex:
         for res in ex.map(one, todo):
