@@ -1,9 +1,9 @@
 // Energy balance of two-grain collisions with pair wet/hertz/mindlin (doc/stability.rst, "Energy"):
 // (1) an elastic head-on collision (no damping, no friction) conserves energy, with the error of velocity
 // Verlet converging at second order in dt; (2) with damping, the coefficient of restitution is the one of
-// the damping model (the Hertz-dashpot equation of motion integrated here independently, and the Tsuji
-// relation that doc/pair_wet_hertz_mindlin.rst gives, zeta = alpha_tsuji(e)/sqrt(6)), and independent of
-// the impact velocity; (3) a bridge cycle (approach from afar, elastic contact, separation past rupture)
+// the damping model (the Hertz-dashpot equation of motion, integrated here independently), independent of
+// the impact velocity, and that of stock pair granular with the Tsuji damping of the same force law (whose
+// input e is not the restitution); (3) a bridge cycle (approach from afar, elastic contact, separation past rupture)
 // dissipates exactly the capillary work, the integral of the Maugis force from contact to rupture.
 #include "lmp_session.h"
 #include "scenes.h"
