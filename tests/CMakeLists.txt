@@ -10,15 +10,20 @@ set(GW_TEST_ENV
   "GRANULAR_WET_BUILD=${CMAKE_BINARY_DIR}" "PATH=${LAMMPS_DIR}/../../../bin:$ENV{PATH}")
 
 # ---------------- unit tests of the pure headers
-file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
-if(UNIT_SOURCES)
-  add_executable(unit_tests ${UNIT_SOURCES})
-  target_include_directories(unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET)
-  target_link_libraries(unit_tests PRIVATE GTest::gtest GTest::gtest_main PkgConfig::FFTW3)
-  target_compile_options(unit_tests PRIVATE ${GW_FP_FLAGS})    # the batch loop as the plugin compiles it
-  target_compile_definitions(unit_tests PRIVATE GRANULAR_WET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(unit_tests TEST_PREFIX "unit." PROPERTIES ENVIRONMENT "${GW_TEST_ENV}")
-endif()
+# the test sources are listed, not globbed: a new file is added here on purpose
+set(UNIT_SOURCES
+  unit/test_contact_batch.cpp
+  unit/test_contact_law.cpp
+  unit/test_flow_stats.cpp
+  unit/test_stress_control.cpp
+  unit/test_style_blocks.cpp)
+list(TRANSFORM UNIT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+add_executable(unit_tests ${UNIT_SOURCES})
+target_include_directories(unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET)
+target_link_libraries(unit_tests PRIVATE GTest::gtest GTest::gtest_main PkgConfig::FFTW3)
+target_compile_options(unit_tests PRIVATE ${GW_FP_FLAGS})    # the batch loop as the plugin compiles it
+target_compile_definitions(unit_tests PRIVATE GRANULAR_WET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(unit_tests TEST_PREFIX "unit." PROPERTIES ENVIRONMENT "${GW_TEST_ENV}")
 
 # ---------------- tests with LAMMPS and the plugin: one executable per file
 function(gw_lammps_test src)
@@ -33,7 +38,19 @@ function(gw_lammps_test src)
   add_dependencies(${name} granularwetplugin)
 endfunction()
 
-file(GLOB LMP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/test_*.cpp)
+set(LMP_SOURCES
+  lammps/test_bad_input.cpp
+  lammps/test_fix_sigma22_ly.cpp
+  lammps/test_fix_sigma22_ly_control.cpp
+  lammps/test_flow_linearity.cpp
+  lammps/test_flow_stats_fix.cpp
+  lammps/test_flow_stress.cpp
+  lammps/test_pair_dense.cpp
+  lammps/test_pair_errors.cpp
+  lammps/test_pair_restart.cpp
+  lammps/test_pair_two_grains.cpp
+  lammps/test_stability.cpp)
+list(TRANSFORM LMP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${LMP_SOURCES})
   gw_lammps_test(${src})
   get_filename_component(name ${src} NAME_WE)
@@ -42,7 +59,10 @@ foreach(src ${LMP_SOURCES})
 endforeach()
 
 # ---------------- MPI tests: whole executables on 4 ranks (they compare 1, 2, 4 ranks inside)
-file(GLOB MPI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/test_*.cpp)
+set(MPI_SOURCES
+  mpi/test_fix_sigma22_ly_mpi.cpp
+  mpi/test_pair_mpi.cpp)
+list(TRANSFORM MPI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${MPI_SOURCES})
   gw_lammps_test(${src})
   get_filename_component(name ${src} NAME_WE)

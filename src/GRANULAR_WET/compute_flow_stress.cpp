@@ -17,7 +17,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
-#include "pair.h"
+#include "pair_wet_hertz_mindlin.h"
 #include "update.h"
 
 #include <cmath>
@@ -26,10 +26,9 @@
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
-// the svector layout of pair wet/hertz/mindlin's single()
+// the svector layout of single(): the pair's own enum (PairWetHertzMindlin::SV_*)
 namespace {
-enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0,
-       SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
+using PWHM = PairWetHertzMindlin;
 constexpr int NACC = 3 * 6 + 3;    // normal, tangential, capillary tensors; contacts, bridges, open
 }    // namespace
 
@@ -94,9 +93,9 @@ void ComputeFlowStress::init()
 {
   if (!force->pair || !force->pair_match("^wet/hertz/mindlin", 0))
     error->all(FLERR, "Compute flow/stress requires pair style wet/hertz/mindlin");
-  if (force->pair->single_enable == 0 || force->pair->single_extra < NSV)
+  if (force->pair->single_enable == 0 || force->pair->single_extra < PWHM::NSV)
     error->all(FLERR, "Compute flow/stress: pair style {} does not provide the {} single() values "
-               "it needs", force->pair_style, static_cast<int>(NSV));
+               "it needs", force->pair_style, static_cast<int>(PWHM::NSV));
 
   temperature = nullptr;
   if (!id_temp.empty()) {
@@ -197,8 +196,8 @@ void ComputeFlowStress::pair_loop(bool peratom)
       double fforce = 0.0;
       pair->single(i, j, type[i], type[j], rsq, 1.0, 1.0, fforce);
       const double *sv = pair->svector;
-      const bool contact = sv[SV_CONTACT] > 0.5;
-      const bool bridge = sv[SV_BRIDGE] > 0.5;
+      const bool contact = sv[PWHM::SV_CONTACT] > 0.5;
+      const bool bridge = sv[PWHM::SV_BRIDGE] > 0.5;
       if (!contact && !bridge) continue;
 
       const double r = sqrt(rsq);
@@ -213,13 +212,13 @@ void ComputeFlowStress::pair_loop(bool peratom)
         w[5] += del[1] * fz;
       };
       if (contact) {
-        tally(wn, sv[SV_FN] * nx, sv[SV_FN] * ny, sv[SV_FN] * nz);
-        tally(wt, sv[SV_FTX], sv[SV_FTY], sv[SV_FTZ]);
+        tally(wn, sv[PWHM::SV_FN] * nx, sv[PWHM::SV_FN] * ny, sv[PWHM::SV_FN] * nz);
+        tally(wt, sv[PWHM::SV_FTX], sv[PWHM::SV_FTY], sv[PWHM::SV_FTZ]);
       }
       // the bridge part: capillary attraction and the lubrication (viscous) forces of the meniscus
       if (bridge) {
-        const double fb = sv[SV_FVN] - sv[SV_FCAP];
-        tally(wc, fb * nx + sv[SV_FVX], fb * ny + sv[SV_FVY], fb * nz + sv[SV_FVZ]);
+        const double fb = sv[PWHM::SV_FVN] - sv[PWHM::SV_FCAP];
+        tally(wc, fb * nx + sv[PWHM::SV_FVX], fb * ny + sv[PWHM::SV_FVY], fb * nz + sv[PWHM::SV_FVZ]);
       }
 
       const double c = contact ? 1.0 : 0.0, b = bridge ? 1.0 : 0.0;

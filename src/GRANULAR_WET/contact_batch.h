@@ -13,6 +13,7 @@
 #ifndef GRANULAR_WET_CONTACT_BATCH_H
 #define GRANULAR_WET_CONTACT_BATCH_H
 
+#include "compiler_support.h"
 #include "contact_law.h"
 
 #include <cmath>
@@ -120,6 +121,12 @@ struct alignas(64) ContactBatch {
   }
 };
 
+// the bridge law of lane k
+GW_ALWAYS_INLINE BridgeLaw bridge_law(const ContactBatch &b, int k)
+{
+  return BridgeLaw{b.fcap[k], b.cvol[k], b.dvol[k], b.ratio[k] != 0.0};
+}
+
 // WET: 0 dry; 1 capillary bridges; 2 bridges with normal lubrication (viscosity); 3 with normal and
 // tangential lubrication (this one needs FRICTION, which computes the tangential velocity and torques)
 constexpr int WET_DRY = 0, WET_BRIDGE = 1, WET_VISC = 2, WET_VISC_T = 3;
@@ -131,7 +138,7 @@ constexpr int WET_DRY = 0, WET_BRIDGE = 1, WET_VISC = 2, WET_VISC_T = 3;
 // in this step (then the series of the rotation is exact to round-off); TDAMP = 0 when no
 // contact has tangential damping. Both save square roots and divisions of every lane.
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT = 1, int TDAMP = 1>
-__attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, double dt)
+GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
 {
   static_assert(WET < WET_VISC_T || FRICTION, "tangential lubrication is computed with the friction terms");
   const double radi = b.radi[k], radj = b.radj[k];
@@ -175,14 +182,13 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
   double fntot = fn, f0 = 0.0, fvn = 0.0, hlub = 1.0;
   if (WET) {
     // the bridge force in overlap: F0 = 2 pi Gamma cos(theta) R_h, or 0 (overlap_cap zero)
-    f0 = capillary_overlap_force(b.fcap[k] * 2.0 * rstar, b.ozero[k] != 0.0);
+    f0 = capillary_overlap_force(bridge_law(b, k).f0(2.0 * rstar), b.ozero[k] != 0.0);
     fntot -= f0;
   }
   if (WET >= WET_VISC) {
     // a force of the liquid, not of the solid contact: outside the never-tensile rule and the
     // Coulomb bound. Overlapping grains are at the lubrication gap h_min
-    const double rh = 2.0 * rstar;
-    const double c = b.ratio[k] != 0.0 ? b.cvol[k] * rh * rh : b.cvol[k] / rh;
+    const double c = bridge_law(b, k).c(2.0 * rstar);
     hlub = b.hmin[k] + b.hrel[k] * rstar;
     fvn = -lubrication_coefficient(b.visc[k], rstar, c, hlub) * vnnr;
     fntot += fvn;
@@ -298,19 +304,18 @@ __attribute__((always_inline)) inline void contact_lane(ContactBatch &b, int k, 
     double e = hertz_energy(kn, a_c, h) + etan;
     if (WET) {
       // the bridge's potential inside overlap, with the bridge geometry of the pair (V or V/a_h^3)
+      const BridgeLaw law = bridge_law(b, k);
       const double rh = 2.0 * rstar;
-      const bool ratio = b.ratio[k] != 0.0;
-      const double c = ratio ? b.cvol[k] * rh * rh : b.cvol[k] / rh;
-      const double drupt = ratio ? b.dvol[k] * rh : b.dvol[k];
       // F0 itself (f0 is the force in overlap): the potential at d >= 0 does not depend on overlap_cap
-      e += capillary_energy(b.fcap[k] * rh, c, -h, drupt, b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+      e += capillary_energy(law.f0(rh), law.c(rh), -h, law.drupt(rh),
+                            b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
     }
     b.eng[k] = e;
   }
 }
 
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT, int TDAMP>
-__attribute__((always_inline)) inline void contact_loop(ContactBatch &b, double dt)
+GW_ALWAYS_INLINE void contact_loop(ContactBatch &b, double dt)
 {
   for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE, EXACT, TDAMP>(b, k, dt);
 }
@@ -318,7 +323,7 @@ __attribute__((always_inline)) inline void contact_loop(ContactBatch &b, double 
 // the whole batch (all BATCH lanes) in one SIMD loop, the one without exact rotation or tangential
 // damping when no lane needs them (checked first: a few multiplications per lane)
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
-__attribute__((always_inline)) inline void contact_batch_body(ContactBatch &b, double dt)
+GW_ALWAYS_INLINE void contact_batch_body(ContactBatch &b, double dt)
 {
   if (!(FRICTION && UPDATE && DAMP)) {
     contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1>(b, dt);
@@ -347,19 +352,18 @@ void contact_batch(ContactBatch &b, double dt)
   contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
 }
 
-#if defined(__GNUC__) && defined(__x86_64__)
-#define GRANULAR_WET_X86_SIMD 1
+#ifdef GRANULAR_WET_X86_SIMD
 // the same loop compiled for AVX2 + FMA (4 contacts per instruction) and for AVX-512 (8, with mask
-// registers for the selects); the pair picks one at run time (__builtin_cpu_supports), so that the
-// plugin itself stays generic x86-64
+// registers for the selects); the pair picks one at run time (cpu_has), so that the plugin itself
+// stays generic x86-64
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
-__attribute__((target("avx2,fma"))) void contact_batch_avx2(ContactBatch &b, double dt)
+GW_TARGET_AVX2 void contact_batch_avx2(ContactBatch &b, double dt)
 {
   contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
 }
 
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
-__attribute__((target("avx512f,avx512dq,avx512vl,avx2,fma"))) void contact_batch_avx512(ContactBatch &b, double dt)
+GW_TARGET_AVX512 void contact_batch_avx512(ContactBatch &b, double dt)
 {
   contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
 }
@@ -370,14 +374,8 @@ enum class Simd { PORTABLE = 0, AVX2 = 1, AVX512 = 2 };
 
 inline bool cpu_has(Simd isa)
 {
-#ifdef GRANULAR_WET_X86_SIMD
-  __builtin_cpu_init();
-  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  if (isa == Simd::AVX2) return avx2;
-  if (isa == Simd::AVX512)
-    return avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-        __builtin_cpu_supports("avx512vl");
-#endif
+  if (isa == Simd::AVX2) return cpu_avx2();
+  if (isa == Simd::AVX512) return cpu_avx512();
   return isa == Simd::PORTABLE;
 }
 

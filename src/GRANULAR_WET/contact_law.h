@@ -172,6 +172,44 @@ inline double rupture_distance(double volume, double theta = 0.0)
   return (1.0 + 0.5 * theta) * std::cbrt(volume);
 }
 
+// The bridge of a type pair, held as constants that each contact scales by its R_h (F0, c and D
+// depend on the radii only through R_h): F0 = fcap R_h; with an absolute volume V c = cvol/R_h and
+// D = dvol, with a volume ratio r (V = r a_h^3, a_h = 2 R_h: the liquid grows with the grains)
+// c = cvol R_h^2 and D = dvol R_h. The pair computes the constants once per type pair, the kernel
+// and fix sigma22/ly take F0, c and D of a contact from them
+struct BridgeLaw {
+  double fcap;    // 2 pi Gamma cos(theta)
+  double cvol;    // 2V/pi, or 16 r/pi
+  double dvol;    // (1 + theta/2) V^(1/3), or 2 (1 + theta/2) r^(1/3)
+  bool ratio;     // the volume is given as r = V/a_h^3 (pair_coeff vratio)
+
+  double f0(double rh) const { return fcap * rh; }
+  // selects, not branches: the batch kernel calls these per lane
+  double c(double rh) const { return ratio ? cvol * rh * rh : cvol / rh; }
+  double drupt(double rh) const { return ratio ? dvol * rh : dvol; }
+};
+
+// the contact angle theta given in degrees (pair_coeff theta), in radians
+inline double contact_angle(double theta_deg) { return theta_deg * PI / 180.0; }
+
+// surface tension gamma, volume V (ratio false) or r = V/a_h^3 (ratio true), contact angle in degrees
+inline BridgeLaw bridge_law(double gamma, double volume, bool ratio, double theta_deg)
+{
+  const double th = contact_angle(theta_deg);
+  BridgeLaw b;
+  b.fcap = capillary_f0(gamma, 1.0, std::cos(th));
+  b.ratio = ratio;
+  if (ratio) {
+    // V = r (2 R_h)^3: c = 16 r R_h^2/pi, D = 2 (1 + theta/2) r^(1/3) R_h
+    b.cvol = capillary_c(8.0 * volume, 1.0);
+    b.dvol = 2.0 * rupture_distance(volume, th);
+  } else {
+    b.cvol = capillary_c(volume, 1.0);
+    b.dvol = rupture_distance(volume, th);
+  }
+  return b;
+}
+
 // The bridge force while the grains overlap is a choice of the model (pair_coeff overlap_cap):
 // OVERLAP_F0 keeps F0, as the paper does (the force at contact, continuous at d = 0);
 // OVERLAP_ZERO has no bridge force at d < 0 (the bridge still forms at contact and acts at

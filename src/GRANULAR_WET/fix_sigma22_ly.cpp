@@ -12,6 +12,7 @@
 
 #include "fix_sigma22_ly.h"
 
+#include "contact_law.h"
 #include "flow_stats.h"
 
 #include "atom.h"
@@ -65,11 +66,9 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     sigma_meas(0.0), sigma_t(0.0), pxy_meas(0.0), strain(0.0), dxy_run(0.0), gdot(0.0), xy_prev(0.0),
     xy_prev_set(false), diam(0.0), rho(0.0), vgrains(0.0), f0(0.0), temperature(nullptr), pressure(nullptr)
 {
-  if (narg < 4)
-    error->all(FLERR, "Illegal fix {} command: missing target (fix ID all {} target [keyword value ...])",
-               STYLE, STYLE);
+  if (narg < 4) utils::missing_cmd_args(FLERR, fmt::format("fix {}", STYLE), error);
   if (igroup != 0)
-    error->all(FLERR, "Fix {} must use group all (it moves the whole box), got group {}", STYLE, arg[1]);
+    error->all(FLERR, 1, "Fix {} must use group all (it moves the whole box), got group {}", STYLE, arg[1]);
   if (domain->dimension != 3) error->all(FLERR, "Fix {} requires a 3d simulation", STYLE);
   if (!domain->yperiodic)
     error->all(FLERR, "Fix {} requires a periodic y dimension (boundary p p p)", STYLE);
@@ -79,16 +78,16 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
   if (utils::strmatch(arg[3], "^v_")) {
     target_var = arg[3] + 2;
     if (target_var.empty())
-      error->all(FLERR, "Illegal fix {} command: target v_ without a variable name (give a number or v_name)", STYLE);
+      error->all(FLERR, 3, "Illegal fix {} command: target v_ without a variable name (give a number or v_name)", STYLE);
   } else {
     target_const = utils::numeric(FLERR, arg[3], false, lmp);
     if (target_const <= 0.0)
-      error->all(FLERR, "Fix {} target sigma22 must be > 0 (a number or v_name), got {}", STYLE, arg[3]);
+      error->all(FLERR, 3, "Fix {} target sigma22 must be > 0 (a number or v_name), got {}", STYLE, arg[3]);
   }
 
   int iarg = 4;
   auto value = [&](const char *key) -> const char * {
-    if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix {} command: missing value after keyword {}", STYLE, key);
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, fmt::format("fix {} {}", STYLE, key), error);
     return arg[iarg + 1];
   };
   while (iarg < narg) {
@@ -96,30 +95,31 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     if (key == "tau") {
       par.tau = utils::numeric(FLERR, value("tau"), false, lmp);
       if (par.tau <= 0.0)
-        error->all(FLERR, "Fix {} tau (response time in units of tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} tau (response time in units of tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "maxrate") {
       par.maxrate = utils::numeric(FLERR, value("maxrate"), false, lmp);
       if (par.maxrate <= 0.0)
-        error->all(FLERR, "Fix {} maxrate (bound on |dlnL_y/dt| tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} maxrate (bound on |dlnL_y/dt| tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "tavg") {
       par.tavg = utils::numeric(FLERR, value("tavg"), false, lmp);
       if (par.tavg < 0.0)
-        error->all(FLERR, "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
+        error->all(FLERR, iarg + 1, "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
                    arg[iarg + 1]);
     } else if (key == "nsmooth") {
       par.nsmooth = utils::numeric(FLERR, value("nsmooth"), false, lmp);
       if (par.nsmooth < 0.0)
-        error->all(FLERR, "Fix {} nsmooth (smoothing in time steps) must be >= 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} nsmooth (smoothing in time steps) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "every") {
       ctrl_every = utils::inumeric(FLERR, value("every"), false, lmp);
       if (ctrl_every <= 0)
-        error->all(FLERR, "Fix {} every (control interval in steps) must be > 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} every (control interval in steps) must be > 0, got {}", STYLE, arg[iarg + 1]);
     } else if (key == "erate") {
       erate = utils::numeric(FLERR, value("erate"), false, lmp);
       if (erate < 0.0)
-        error->all(FLERR, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE, arg[iarg + 1]);
     } else {
-      error->all(FLERR, "Unknown fix {} keyword: {} (allowed: tau, maxrate, tavg, nsmooth, every, erate)", STYLE, key);
+      error->all(FLERR, iarg, "Unknown fix {} keyword: {} (allowed: tau, maxrate, tavg, nsmooth, every, erate)", STYLE,
+                 key);
     }
     iarg += 2;
   }
@@ -262,7 +262,8 @@ void FixSigma22Ly::measure_grains()
   vgrains = all[1];
   rho = all[2] / all[1];
 
-  // F0 = pi Gamma a cos(theta) of type pair 1-1, when the pair style has capillary bridges
+  // F0 = 2 pi Gamma R_h cos(theta) = pi Gamma a cos(theta) of type pair 1-1 for grains of the mean
+  // diameter (R_h = a/2), by the pair's own bridge law, when the pair style has capillary bridges
   f0 = 0.0;
   int dim = 0;
   auto **gam = (double **) force->pair->extract("gamma", dim);
@@ -270,8 +271,9 @@ void FixSigma22Ly::measure_grains()
     double th = 0.0;
     int dim2 = 0;
     auto **theta = (double **) force->pair->extract("theta", dim2);
-    if (theta && dim2 == 2) th = theta[1][1] * MY_PI / 180.0;
-    f0 = MY_PI * gam[1][1] * diam * cos(th);
+    if (theta && dim2 == 2) th = theta[1][1];
+    // F0 does not depend on the bridge volume
+    f0 = GranularWet::bridge_law(gam[1][1], 0.0, false, th).f0(0.5 * diam);
   }
 }
 

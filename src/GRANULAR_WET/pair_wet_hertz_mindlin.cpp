@@ -41,6 +41,12 @@ static constexpr double BIG = 1.0e300;
 // cost of the kernel's own neighbour sort in one step) per 100 steps
 static constexpr bigint DT_CHECK_EVERY = 100;
 
+// the bridge law of a type pair (F0, c, D of a contact from its R_h)
+static inline BridgeLaw bridge_of(const PairWetHertzMindlin::Param &p)
+{
+  return BridgeLaw{p.fcap, p.cvol, p.dvol, p.ratio != 0};
+}
+
 /* ---------------------------------------------------------------------- */
 
 PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
@@ -176,7 +182,7 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dt_fraction", error);
       dt_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
-        error->all(FLERR, "Pair_style {} dt_fraction must be a positive number, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 2, "Pair_style {} dt_fraction must be a positive number, got {}", STYLE, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "simd") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin simd", error);
@@ -185,17 +191,17 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
       if (val == "avx2" || val == "avx512") {
         const Simd isa = val == "avx2" ? Simd::AVX2 : Simd::AVX512;
         if (!cpu_has(isa))
-          error->all(FLERR, "Pair_style {} simd {}: this CPU (or build) has no {}; use simd yes or no", STYLE,
+          error->all(FLERR, iarg + 2, "Pair_style {} simd {}: this CPU (or build) has no {}; use simd yes or no", STYLE,
                      val, val == "avx2" ? "AVX2/FMA" : "AVX-512");
         simd = static_cast<int>(isa);
       } else if (val == "yes" || val == "no") {
         simd = static_cast<int>(val == "yes" ? default_simd() : Simd::PORTABLE);
       } else {
-        error->all(FLERR, "Pair_style {} simd must be yes, no, avx2 or avx512, got {}", STYLE, val);
+        error->all(FLERR, iarg + 2, "Pair_style {} simd must be yes, no, avx2 or avx512, got {}", STYLE, val);
       }
       iarg += 2;
     } else
-      error->all(FLERR, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)", STYLE, arg[iarg]);
+      error->all(FLERR, iarg + 1, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)", STYLE, arg[iarg]);
   }
 }
 
@@ -206,9 +212,8 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
 {
-  if (narg < 6)
-    error->all(FLERR, "Incorrect args for pair_coeff {}: expected I J E nu mu zeta [keywords], got {} args",
-               STYLE, narg);
+  // pair_coeff I J E nu mu zeta [keywords]
+  if (narg < 6) utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {}", STYLE), error);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -217,7 +222,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
 
   auto number = [&](int iarg, const char *name) {
     const double val = utils::numeric(FLERR, arg[iarg], false, lmp);
-    if (!std::isfinite(val)) error->all(FLERR, "Pair_coeff {}: {} must be finite, got {}", STYLE, name, arg[iarg]);
+    if (!std::isfinite(val))
+      error->all(FLERR, iarg, "Pair_coeff {}: {} must be finite, got {}", STYLE, name, arg[iarg]);
     return val;
   };
 
@@ -225,12 +231,12 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   const double nu_one = number(3, "nu");
   const double mu_one = number(4, "mu");
   const double zeta_one = number(5, "zeta");
-  if (E_one <= 0.0) error->all(FLERR, "Pair_coeff {}: Young's modulus E must be > 0, got {}", STYLE, E_one);
+  if (E_one <= 0.0) error->all(FLERR, 2, "Pair_coeff {}: Young's modulus E must be > 0, got {}", STYLE, E_one);
   if (nu_one <= -1.0 || nu_one >= 0.5)
-    error->all(FLERR, "Pair_coeff {}: Poisson ratio nu must be in (-1, 0.5), got {}", STYLE, nu_one);
-  if (mu_one < 0.0) error->all(FLERR, "Pair_coeff {}: friction mu must be >= 0, got {}", STYLE, mu_one);
+    error->all(FLERR, 3, "Pair_coeff {}: Poisson ratio nu must be in (-1, 0.5), got {}", STYLE, nu_one);
+  if (mu_one < 0.0) error->all(FLERR, 4, "Pair_coeff {}: friction mu must be >= 0, got {}", STYLE, mu_one);
   if (zeta_one < 0.0)
-    error->all(FLERR, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}", STYLE, zeta_one);
+    error->all(FLERR, 5, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}", STYLE, zeta_one);
 
   double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0, eta_one = 0.0, hmin_one = 0.0;
   int ratio_one = 0, have_vol = 0, visct_one = 0;
@@ -243,47 +249,47 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
     if (key == "damp_t") {
       xt_one = number(iarg + 1, "damp_t");
-      if (xt_one < 0.0) error->all(FLERR, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
+      if (xt_one < 0.0) error->all(FLERR, iarg + 1, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
     } else if (key == "gamma") {
       gamma_one = number(iarg + 1, "gamma");
       if (gamma_one < 0.0)
-        error->all(FLERR, "Pair_coeff {}: surface tension gamma must be >= 0, got {}", STYLE, gamma_one);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: surface tension gamma must be >= 0, got {}", STYLE, gamma_one);
     } else if (key == "volume" || key == "vratio") {
-      if (have_vol) error->all(FLERR, "Pair_coeff {}: give one of volume or vratio, not both", STYLE);
+      if (have_vol) error->all(FLERR, iarg, "Pair_coeff {}: give one of volume or vratio, not both", STYLE);
       have_vol = 1;
       ratio_one = (key == "vratio");
       vol_one = number(iarg + 1, key.c_str());
-      if (vol_one <= 0.0) error->all(FLERR, "Pair_coeff {}: {} must be > 0, got {}", STYLE, key, vol_one);
+      if (vol_one <= 0.0) error->all(FLERR, iarg + 1, "Pair_coeff {}: {} must be > 0, got {}", STYLE, key, vol_one);
     } else if (key == "theta") {
       theta_one = number(iarg + 1, "theta");
       if (theta_one < 0.0 || theta_one >= 90.0)
-        error->all(FLERR, "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE, theta_one);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE, theta_one);
     } else if (key == "viscosity") {
       eta_one = number(iarg + 1, "viscosity");
       if (eta_one < 0.0)
-        error->all(FLERR, "Pair_coeff {}: liquid viscosity must be >= 0 (0: no lubrication), got {}", STYLE,
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: liquid viscosity must be >= 0 (0: no lubrication), got {}", STYLE,
                    eta_one);
     } else if (key == "hmin") {
       hmin_one = number(iarg + 1, "hmin");
       if (hmin_one <= 0.0)
-        error->all(FLERR, "Pair_coeff {}: lubrication cut-off hmin must be a length > 0, got {}", STYLE, hmin_one);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: lubrication cut-off hmin must be a length > 0, got {}", STYLE, hmin_one);
     } else if (key == "visc_t") {
       const std::string val = arg[iarg + 1];
       if (val != "yes" && val != "no")
-        error->all(FLERR, "Pair_coeff {}: visc_t must be yes or no, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: visc_t must be yes or no, got {}", STYLE, val);
       visct_one = val == "yes";
     } else if (key == "coulomb") {
       const std::string val = arg[iarg + 1];
       if (val != "contact" && val != "total")
-        error->all(FLERR, "Pair_coeff {}: coulomb must be contact or total, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: coulomb must be contact or total, got {}", STYLE, val);
       coulomb_one = val == "total" ? COULOMB_TOTAL : COULOMB_CONTACT;
     } else if (key == "overlap_cap") {
       const std::string val = arg[iarg + 1];
       if (val != "F0" && val != "zero")
-        error->all(FLERR, "Pair_coeff {}: overlap_cap must be F0 or zero, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: overlap_cap must be F0 or zero, got {}", STYLE, val);
       overlap_one = val == "zero" ? OVERLAP_ZERO : OVERLAP_F0;
     } else
-      error->all(FLERR,
+      error->all(FLERR, iarg,
                  "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta, viscosity, "
                  "hmin, visc_t, coulomb, overlap_cap)", STYLE, key);
     iarg += 2;
@@ -455,16 +461,10 @@ void PairWetHertzMindlin::set_param(int i, int j)
   p.xt = xt[i][j];
   p.ratio = vratio[i][j];
   if (gamma[i][j] > 0.0 && volume[i][j] > 0.0) {
-    const double th = theta[i][j] * PI / 180.0;
-    p.fcap = 2.0 * PI * gamma[i][j] * cos(th);
-    if (p.ratio) {
-      // V = r a_h^3 with a_h = 2 R_h: c = (16 r / pi) R_h^2, D = (1 + th/2) 2 r^(1/3) R_h
-      p.cvol = 16.0 * volume[i][j] / PI;
-      p.dvol = (1.0 + 0.5 * th) * 2.0 * cbrt(volume[i][j]);
-    } else {
-      p.cvol = 2.0 * volume[i][j] / PI;
-      p.dvol = rupture_distance(volume[i][j], th);
-    }
+    const BridgeLaw law = bridge_law(gamma[i][j], volume[i][j], p.ratio, theta[i][j]);
+    p.fcap = law.fcap;
+    p.cvol = law.cvol;
+    p.dvol = law.dvol;
   } else {
     p.fcap = 0.0;
     p.cvol = 1.0;
@@ -486,10 +486,8 @@ void PairWetHertzMindlin::set_param(int i, int j)
 // largest rupture distance of a type pair (largest grains: R_h grows with both radii)
 double PairWetHertzMindlin::max_rupture(int i, int j) const
 {
-  const Param &p = param[i][j];
-  if (!p.ratio) return p.dvol;
   const double rh = 2.0 * maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
-  return p.dvol * rh;
+  return bridge_of(param[i][j]).drupt(rh);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -530,17 +528,6 @@ double PairWetHertzMindlin::init_one(int i, int j)
 }
 
 /* ---------------------------------------------------------------------- */
-
-static inline void bridge_geometry(const PairWetHertzMindlin::Param &p, double rh, double &c, double &drupt)
-{
-  if (p.ratio) {
-    c = p.cvol * rh * rh;
-    drupt = p.dvol * rh;
-  } else {
-    c = p.cvol / rh;
-    drupt = p.dvol;
-  }
-}
 
 void PairWetHertzMindlin::compute(int eflag, int vflag)
 {
@@ -742,10 +729,10 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
           const double r = sqrt(rsq);
           const double d = r - radsum;
           const double rh = 2.0 * radi * radj / radsum;
-          double c, drupt;
-          bridge_geometry(p, rh, c, drupt);
+          const BridgeLaw law = bridge_of(p);
+          const double drupt = law.drupt(rh);
           if (d < drupt) {
-            const double f0 = p.fcap * rh;
+            const double f0 = law.f0(rh), c = law.c(rh);
             // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
             double fpair = -capillary_force(f0, c, d, p.overlap) / r;
             const bool jown = NEWTON || j < nlocal;
@@ -923,8 +910,7 @@ void PairWetHertzMindlin::shortest_times(double &tcontact, double &tvisc) const
       const double rstar = radius[i] * radius[j] / radsum;
       const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       if (viscous && p.visc > 0.0) {
-        double c, drupt;
-        bridge_geometry(p, 2.0 * rstar, c, drupt);
+        const double c = bridge_of(p).c(2.0 * rstar);
         const double cv = lubrication_coefficient(p.visc, rstar, c, p.hmin + p.hrel * rstar);
         tmin[1] = MIN(tmin[1], meff / cv);
       }
@@ -1041,10 +1027,10 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   const double r = sqrt(rsq);
   const double rstar = radi * radj / radsum;
   const double rh = 2.0 * rstar;
-  double c, drupt;
-  bridge_geometry(p, rh, c, drupt);
+  const BridgeLaw law = bridge_of(p);
+  const double f0 = law.f0(rh), c = law.c(rh), drupt = law.drupt(rh);
   svector[SV_GAP] = r - radsum;
-  svector[SV_F0] = p.fcap * rh;
+  svector[SV_F0] = f0;
 
   // this pair's history: in i's list, or in j's list with the tangential sign flipped
   double hist[NHIST] = {0.0, 0.0, 0.0, 0.0};
@@ -1102,7 +1088,7 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
     if (wet && flag && r - radsum < drupt && p.fcap > 0.0) {
       const double d = r - radsum;
       svector[SV_BRIDGE] = 1.0;
-      svector[SV_FCAP] = capillary_force(p.fcap * rh, c, d, p.overlap);
+      svector[SV_FCAP] = capillary_force(f0, c, d, p.overlap);
       if (p.visc > 0.0) {
         // the kernel's lubrication of a bridge beyond contact, with the current velocities
         double **v = atom->v, **omega = atom->omega;
@@ -1121,7 +1107,7 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
         svector[SV_FVZ] = -ct * (dv[2] - vn * n[2] - (w[0] * n[1] - w[1] * n[0]));
       }
       fforce = (svector[SV_FVN] - svector[SV_FCAP]) / r;
-      return capillary_energy(p.fcap * rh, c, d, drupt, p.overlap);
+      return capillary_energy(f0, c, d, drupt, p.overlap);
     }
     return 0.0;
   }

@@ -84,7 +84,7 @@ const std::vector<Case> &cases()
       {"sigma", "fix s all sigma22/ly 1.0 nsmooth -1", "nsmooth \\(smoothing in time steps\\) must be >= 0, got -1"},
       {"sigma", "fix s all sigma22/ly 1.0 every 2.5", "Expected integer parameter instead of '2.5'"},
       {"sigma", "fix s all sigma22/ly 1.0 every 1e20", "Expected integer parameter instead of '1e20'"},
-      {"sigma", "fix s all sigma22/ly 1.0 erate", "missing value after keyword erate"},
+      {"sigma", "fix s all sigma22/ly 1.0 erate", "Illegal fix sigma22/ly erate command: missing argument"},
       {"sigma", "fix s all sigma22/ly 1.0 tau 1 extra", "Unknown fix sigma22/ly keyword: extra \\(allowed: tau, maxrate"},
       {"sigma", "fix s all sigma22/ly 1.0\nfix s2 all sigma22/ly 2.0",
        "Fix sigma22/ly changes L_y, but fix s \\(style sigma22/ly\\) also changes L_y"},

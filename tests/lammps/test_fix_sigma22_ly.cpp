@@ -322,7 +322,7 @@ TEST(FixSigma22Ly, Errors)
   };
   {
     auto s = fresh();
-    EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly\n", "Illegal fix sigma22/ly command: missing target");
+    EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly\n", "Illegal fix sigma22/ly command: missing argument");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 0.0\n", "target sigma22 must be > 0");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly -1\n", "target sigma22 must be > 0");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly abc\n", "Expected floating point");
@@ -331,7 +331,7 @@ TEST(FixSigma22Ly, Errors)
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 1.0 tavg -1\n", "tavg .* must be >= 0");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 1.0 every 0\n", "every .* must be > 0");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 1.0 erate -1\n", "erate .* must be >= 0");
-    EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 1.0 tau\n", "missing value after keyword tau");
+    EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 1.0 tau\n", "Illegal fix sigma22/ly tau command: missing argument");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 1.0 gain 2\n", "Unknown fix sigma22/ly keyword: gain");
     EXPECT_LMP_ERROR(*s, "group g id 1\nfix s g sigma22/ly 1.0\n", "must use group all");
   }

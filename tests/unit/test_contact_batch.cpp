@@ -96,7 +96,8 @@ Result reference(const Contact &c, bool update)
   const TangentialResult t = coulomb_tangential(u, vtr, kt_eff, c.xt * cdamp, fcrit);
   // lubrication of the bridge at the gap h_min (overlapping grains), added after the Coulomb cap
   const double rh = 2.0 * rstar;
-  const double cc = c.ratio ? c.cvol * rh * rh : c.cvol / rh;
+  const BridgeLaw law{c.fcap, c.cvol, c.dvol, c.ratio != 0.0};
+  const double cc = law.c(rh);
   const double hmin = c.hmin + c.hrel * rstar;
   out.fvn = lubrication_normal_force(c.visc, rstar, cc, hmin, -h, vn);
   const double ct = lubrication_tangential_coefficient(c.visct, rstar, lubrication_gap(-h, hmin));
@@ -118,7 +119,7 @@ Result reference(const Contact &c, bool update)
   out.f0 = f0;
   out.ac = a_c;
   out.sliding = t.sliding;
-  const double drupt = c.ratio ? c.dvol * rh : c.dvol;
+  const double drupt = law.drupt(rh);
   out.eng = hertz_energy(c.kn, a_c, h) + mindlin_energy(kt_eff, u) + capillary_energy(F0, cc, -h, drupt, c.ozero != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
   out.fcrit = fcrit;
   return out;

@@ -66,6 +66,33 @@ TEST(Capillary, RuptureDistance)
   EXPECT_NEAR(rupture_distance(V, 0.2), 0.11, 1e-14);
 }
 
+// the bridge law of a type pair: F0, c and D of a contact from R_h, for an absolute volume and for
+// a volume ratio, against the formulas written out (theta in degrees)
+TEST(Capillary, BridgeLawGeometry)
+{
+  const double theta = 30.0, th = theta * PI / 180.0;
+  for (double rh : {0.5, 0.3, 0.8}) {
+    const BridgeLaw abs = bridge_law(GAMMA, V, false, theta);
+    EXPECT_FALSE(abs.ratio);
+    EXPECT_NEAR(abs.f0(rh), 2.0 * PI * GAMMA * rh * std::cos(th), 1e-14);
+    EXPECT_NEAR(abs.c(rh), 2.0 * V / (PI * rh), 1e-16);
+    EXPECT_NEAR(abs.drupt(rh), (1.0 + 0.5 * th) * std::cbrt(V), 1e-15);
+    // vratio r: V = r a_h^3 with a_h = 2 R_h, so that c and D scale with the grains
+    const double r = 2e-3, vh = r * 8.0 * rh * rh * rh;
+    const BridgeLaw rel = bridge_law(GAMMA, r, true, theta);
+    EXPECT_TRUE(rel.ratio);
+    EXPECT_NEAR(rel.f0(rh), abs.f0(rh), 1e-15);
+    EXPECT_NEAR(rel.c(rh), capillary_c(vh, rh), 1e-15);
+    EXPECT_NEAR(rel.drupt(rh), rupture_distance(vh, th), 1e-15);
+  }
+  // equal grains of diameter a = 1, theta = 0: F0 = pi Gamma a and D = V^(1/3), the paper's values
+  const BridgeLaw paper = bridge_law(GAMMA, V, false, 0.0);
+  EXPECT_NEAR(paper.f0(RH), PI * GAMMA * A, 1e-14);
+  EXPECT_NEAR(paper.drupt(RH), 0.1, 1e-14);
+  EXPECT_EQ(paper.c(RH), capillary_c(V, RH));
+  EXPECT_NEAR(contact_angle(180.0), PI, 1e-15);
+}
+
 TEST(Capillary, WorkToRupture)
 {
   const double f0 = capillary_f0(GAMMA, RH), c = capillary_c(V, RH), D = rupture_distance(V);
