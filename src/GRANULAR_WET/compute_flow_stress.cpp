@@ -171,6 +171,9 @@ void ComputeFlowStress::pair_loop(bool peratom)
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
+      // pairs excluded by special bonds have no force
+      const double factor_lj = force->special_lj[sbmask(jlist[jj])];
+      if (factor_lj == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
       if (newton_pair == 0 && j >= nlocal) {
@@ -194,7 +197,7 @@ void ComputeFlowStress::pair_loop(bool peratom)
       if (rsq >= pair->cutsq[type[i]][type[j]] && rsq >= reach * reach) continue;
 
       double fforce = 0.0;
-      pair->single(i, j, type[i], type[j], rsq, 1.0, 1.0, fforce);
+      pair->single(i, j, type[i], type[j], rsq, 1.0, factor_lj, fforce);
       const double *sv = pair->svector;
       const bool contact = sv[PWHM::SV_CONTACT] > 0.5;
       const bool bridge = sv[PWHM::SV_BRIDGE] > 0.5;

@@ -66,7 +66,10 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     sigma_meas(0.0), sigma_t(0.0), pxy_meas(0.0), strain(0.0), dxy_run(0.0), gdot(0.0), xy_prev(0.0),
     xy_prev_set(false), diam(0.0), rho(0.0), vgrains(0.0), f0(0.0), temperature(nullptr), pressure(nullptr)
 {
-  if (narg < 4) utils::missing_cmd_args(FLERR, fmt::format("fix {}", STYLE), error);
+  // a missing positional argument: the message names it (missing_cmd_args is for a keyword's value)
+  if (narg < 4)
+    error->all(FLERR, "Illegal fix {} command: missing target (fix ID all {} target [keyword value ...])",
+               STYLE, STYLE);
   if (igroup != 0)
     error->all(FLERR, 1, "Fix {} must use group all (it moves the whole box), got group {}", STYLE, arg[1]);
   if (domain->dimension != 3) error->all(FLERR, "Fix {} requires a 3d simulation", STYLE);

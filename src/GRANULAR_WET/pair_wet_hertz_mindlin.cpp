@@ -30,7 +30,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace GranularWet;
@@ -212,8 +211,10 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
 {
-  // pair_coeff I J E nu mu zeta [keywords]
-  if (narg < 6) utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {}", STYLE), error);
+  // missing positional arguments: the message names them (missing_cmd_args is for a keyword's value)
+  if (narg < 6)
+    error->all(FLERR, "Incorrect args for pair_coeff {}: expected I J E nu mu zeta [keywords], got {} args",
+               STYLE, narg);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -565,319 +566,400 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
 
 void PairWetHertzMindlin::reset_dt() { dt = update->dt; }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the kernel: for each atom i, sort its neighbours (contacts, pairs apart), compute the bridges of
+   the pairs apart at once and gather the contacts into a batch (structure of arrays) across atoms;
+   a full batch is computed by one SIMD loop and scattered back, so that the square roots and
+   divisions of its contacts overlap
+------------------------------------------------------------------------- */
+
+// what the kernel reads and writes in one compute(), and the batch being filled
+struct PairWetHertzMindlin::KernelState {
+  // per-atom vectors are contiguous n x 3 blocks: one base pointer each, no row pointer loads
+  const double *x, *v, *omega;
+  double *f, *torque;
+  const double *radius, *rmass;
+  const int *type, *mask;
+  int nlocal;
+  int fbit;        // group bit of fix freeze (0: none)
+  int excluded;    // bit s set: pairs of special level s get no force (special_lj[s] = 0)
+  bool update;     // advance the contact history (not in the set-up of a run)
+  bool uniform;    // one atom type: the lanes' parameters are set once
+  void (*run)(ContactBatch &, double);
+  int nb;    // contacts in the batch, and their atoms and history
+  int bi[BATCH], bj[BATCH];
+  double *bhist[BATCH];
+};
+
+// the atom i whose neighbours are scanned
+struct PairWetHertzMindlin::KernelAtom {
+  int i;
+  double x, y, z, vx, vy, vz;
+  double wx, wy, wz;    // R_i omega_i
+  double rad, m;
+  bool frozen;
+  const Param *prow;    // param[type[i]]
+};
+
+// the special-bond levels (1-2, 1-3, 1-4) with special_lj = 0 as bits: their pairs get no force,
+// as in the stock granular styles. A bit test per neighbour, no load
+static inline int excluded_levels(const double *special_lj)
+{
+  int m = 0;
+  for (int s = 1; s < 4; s++)
+    if (special_lj[s] == 0.0) m |= 1 << s;
+  return m;
+}
+
+static inline int is_excluded(int jraw, int excluded)
+{
+  return (excluded >> ((jraw >> SBBITS) & 3)) & 1;
+}
 
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetHertzMindlin::eval()
 {
-  const int inum = list->inum;
-  if (inum == 0) return;
-  // per-atom vectors are contiguous n x 3 blocks: one base pointer each, no row pointer loads
-  const double *const x = atom->x[0];
-  const double *const v = atom->v[0];
-  const double *const omega = atom->omega[0];
-  double *const f = atom->f[0];
-  double *const torque = atom->torque[0];
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const bool history_update = update->setupflag == 0;
-  const int fbit = freeze_group_bit;
-
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firsthist = fix_history->firstvalue;
-
-  // contacts are gathered into a batch (structure of arrays) across atoms, computed by one SIMD
-  // loop and scattered back: their square roots and divisions overlap
-  ContactBatch &b = *batch;
-  int nb = 0;
-  int b_i[BATCH], b_j[BATCH];
-  double *b_hist[BATCH];
-  using BatchFn = void (*)(ContactBatch &, double);
-  BatchFn run = history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1>
-                               : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0>;
-#ifdef GRANULAR_WET_X86_SIMD
-  if (simd == static_cast<int>(Simd::AVX2))
-    run = history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1>
-                         : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0>;
-  else if (simd == static_cast<int>(Simd::AVX512))
-    run = history_update ? &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 1>
-                         : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0>;
-#endif
-
-  // one atom type (the usual scene: polydispersity through the diameters): the parameters are the
-  // same for all lanes, set once here instead of per contact
-  const bool uniform = atom->ntypes == 1;
-  if (uniform) {
-    const Param &p = param[1][1];
-    for (int k = 0; k < BATCH; k++) {
-      b.kn[k] = p.kn;
-      b.kt[k] = p.kt;
-      b.mu[k] = p.mu;
-      b.zeta[k] = p.zeta;
-      b.xt[k] = p.xt;
-      b.fcap[k] = p.fcap;
-      b.cvol[k] = p.cvol;
-      b.dvol[k] = p.dvol;
-      b.ratio[k] = p.ratio;
-      b.visc[k] = p.visc;
-      b.visct[k] = p.visct;
-      b.hmin[k] = p.hmin;
-      b.hrel[k] = p.hrel;
-      b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
-      b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
-    }
-  }
-
-  auto flush = [&]() {
-    run(b, dt);
-    for (int k = 0; k < nb; k++) {
-      const int i = b_i[k], j = b_j[k];
-      const bool jown = NEWTON || j < nlocal;
-      f[3 * i] += b.fx[k];
-      f[3 * i + 1] += b.fy[k];
-      f[3 * i + 2] += b.fz[k];
-      if (jown) {
-        f[3 * j] -= b.fx[k];
-        f[3 * j + 1] -= b.fy[k];
-        f[3 * j + 2] -= b.fz[k];
-      }
-      if (FRICTION) {
-        torque[3 * i] += b.tix[k];
-        torque[3 * i + 1] += b.tiy[k];
-        torque[3 * i + 2] += b.tiz[k];
-        if (jown) {
-          torque[3 * j] += b.tjx[k];
-          torque[3 * j + 1] += b.tjy[k];
-          torque[3 * j + 2] += b.tjz[k];
-        }
-        // force evaluations in set-up (start of every run) leave the history as it is, so that
-        // splitting a run or restarting it does not change the trajectory
-        if (history_update) {
-          double *hist = b_hist[k];
-          hist[0] = b.ux[k];
-          hist[1] = b.uy[k];
-          hist[2] = b.uz[k];
-          hist[3] = b.ac[k];
-        }
-      }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k], b.fz[k],
-                     b.dx[k], b.dy[k], b.dz[k]);
-    }
-    nb = 0;
-  };
-
+  if (list->inum == 0) return;
+  KernelState s;
+  s.x = atom->x[0];
+  s.v = atom->v[0];
+  s.omega = atom->omega[0];
+  s.f = atom->f[0];
+  s.torque = atom->torque[0];
+  s.radius = atom->radius;
+  s.rmass = atom->rmass;
+  s.type = atom->type;
+  s.mask = atom->mask;
+  s.nlocal = atom->nlocal;
+  s.fbit = freeze_group_bit;
+  s.excluded = excluded_levels(force->special_lj);
+  s.update = update->setupflag == 0;
+  s.uniform = atom->ntypes == 1;
+  s.run = batch_loop<WET, FRICTION, DAMP, EVFLAG>(s.update);
+  s.nb = 0;
+  if (s.uniform) set_uniform_lanes();
   // contacts with frozen grains (fix freeze) take m* from the moving grain: a scene without them
   // runs the scan without that test (FROZEN false) and with mfix = 0 in every lane
-  if (!fbit)
-    for (int k = 0; k < BATCH; k++) b.mfix[k] = 0.0;
-  auto scan_atoms = [&](auto frozen) {
-    constexpr bool FROZEN = decltype(frozen)::value;
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
-      const double vxi = v[3 * i], vyi = v[3 * i + 1], vzi = v[3 * i + 2];
-      const double radi = radius[i];
-      const double mi = rmass[i];
-      const double wxi = radi * omega[3 * i], wyi = radi * omega[3 * i + 1], wzi = radi * omega[3 * i + 2];
-      const bool ifrozen = FROZEN && (mask[i] & fbit);
-      const Param *prow = param[type[i]];
-      int *touch = firsttouch[i];
-      double *allhist = firsthist[i];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      if (2 * jnum > (int) scan.size()) scan.resize(2 * jnum);
-      int *const in_contact = scan.data();
-      int *const apart = scan.data() + jnum;
+  if (!s.fbit)
+    for (int k = 0; k < BATCH; k++) batch->mfix[k] = 0.0;
 
-      // sort the neighbours without branches (contact or not is random: a branch would mispredict):
-      // contacts, and pairs that were touching (or bridged) before but are apart now
-      int nc = 0, na = 0;
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double delx = xi - x[3 * j];
-        const double dely = yi - x[3 * j + 1];
-        const double delz = zi - x[3 * j + 2];
-        const double rsq = delx * delx + dely * dely + delz * delz;
-        const double radsum = radi + radius[j];
-        const int c = rsq < radsum * radsum;
-        in_contact[nc] = jj;
-        apart[na] = jj;
-        na += (c ^ 1) & (touch[jj] != 0);
-        nc += c;
-      }
+  if (DAMP && s.fbit)
+    for (int ii = 0; ii < list->inum; ii++)
+      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, true>(s, list->ilist[ii]);
+  else
+    for (int ii = 0; ii < list->inum; ii++)
+      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, false>(s, list->ilist[ii]);
+  if (s.nb) flush_batch<FRICTION, EVFLAG, NEWTON>(s);
+}
 
-      for (int m = 0; m < na; m++) {
-        const int jj = apart[m];
-        const int j = jlist[jj] & NEIGHMASK;
-        double *hist = &allhist[NHIST * jj];
-        // the tangential spring is gone once the grains separate
-        hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
-        if (WET) {
-          const double delx = xi - x[3 * j];
-          const double dely = yi - x[3 * j + 1];
-          const double delz = zi - x[3 * j + 2];
-          const double rsq = delx * delx + dely * dely + delz * delz;
-          const double radj = radius[j];
-          const double radsum = radi + radj;
-          const Param &p = prow[type[j]];
-          const double r = sqrt(rsq);
-          const double d = r - radsum;
-          const double rh = 2.0 * radi * radj / radsum;
-          const BridgeLaw law = bridge_of(p);
-          const double drupt = law.drupt(rh);
-          if (d < drupt) {
-            const double f0 = law.f0(rh), c = law.c(rh);
-            // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
-            double fpair = -capillary_force(f0, c, d, p.overlap) / r;
-            const bool jown = NEWTON || j < nlocal;
-            double fxp = 0.0, fyp = 0.0, fzp = 0.0;    // the non-central part (tangential lubrication)
-            if (WET >= WET_VISC) {
-              // lubrication of the bridge at gap d (the same laws as in contact_lane)
-              const double rstar = 0.5 * rh;
-              const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
-              const double rinv = 1.0 / r;
-              const double vn = (dvx * delx + dvy * dely + dvz * delz) * rinv;
-              const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
-              fpair -= lubrication_coefficient(p.visc, rstar, c, hl) * vn * rinv;
-              if (WET >= WET_VISC_T) {
-                const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
-                const double wr0 = wxi + radj * omega[3 * j], wr1 = wyi + radj * omega[3 * j + 1],
-                             wr2 = wzi + radj * omega[3 * j + 2];
-                const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
-                fxp = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
-                fyp = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
-                fzp = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
-                // torque -(n x F_t), lever arm to the middle of the gap
-                const double tx = -(ny * fzp - nz * fyp);
-                const double ty = -(nz * fxp - nx * fzp);
-                const double tz = -(nx * fyp - ny * fxp);
-                const double li = radi + 0.5 * d, lj = radj + 0.5 * d;
-                torque[3 * i] += tx * li;
-                torque[3 * i + 1] += ty * li;
-                torque[3 * i + 2] += tz * li;
-                if (jown) {
-                  torque[3 * j] += tx * lj;
-                  torque[3 * j + 1] += ty * lj;
-                  torque[3 * j + 2] += tz * lj;
-                }
-              }
-            }
-            // without tangential lubrication the central force alone, as before it existed
-            if (WET >= WET_VISC_T) {
-              fxp += delx * fpair;
-              fyp += dely * fpair;
-              fzp += delz * fpair;
-            } else {
-              fxp = delx * fpair;
-              fyp = dely * fpair;
-              fzp = delz * fpair;
-            }
-            f[3 * i] += fxp;
-            f[3 * i + 1] += fyp;
-            f[3 * i + 2] += fzp;
-            if (jown) {
-              f[3 * j] -= fxp;
-              f[3 * j + 1] -= fyp;
-              f[3 * j + 2] -= fzp;
-            }
-            if (EVFLAG) {
-              // the energy is the conservative bridge potential: the lubrication only dissipates
-              const double e = eflag_either ? capillary_energy(f0, c, d, drupt, p.overlap) : 0.0;
-              if (WET >= WET_VISC_T)
-                ev_tally_xyz(i, j, nlocal, NEWTON, e, 0.0, fxp, fyp, fzp, delx, dely, delz);
-              else
-                ev_tally(i, j, nlocal, NEWTON, e, 0.0, fpair, delx, dely, delz);
-            }
-            continue;
-          }
-        }
-        touch[jj] = 0;    // bridge ruptured (or dry pair separated)
-      }
+// the batch loop of this scene for the instruction set chosen (pair_style simd)
+template <int WET, int FRICTION, int DAMP, int EVFLAG>
+PairWetHertzMindlin::BatchLoop PairWetHertzMindlin::batch_loop(bool history_update) const
+{
+#ifdef GRANULAR_WET_X86_SIMD
+  if (simd == static_cast<int>(Simd::AVX2))
+    return history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1>
+                          : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0>;
+  if (simd == static_cast<int>(Simd::AVX512))
+    return history_update ? &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 1>
+                          : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0>;
+#endif
+  return history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1>
+                        : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0>;
+}
 
-      // in contact (a bridge forms, or stays, at contact): into the batch. rij is computed again
-      // here rather than stored for every neighbour by the sort above (most are not contacts)
-      for (int m = 0; m < nc; m++) {
-        const int jj = in_contact[m];
-        const int j = jlist[jj] & NEIGHMASK;
-        touch[jj] = 1;
-        const int k = nb;
-        b_i[k] = i;
-        b_j[k] = j;
-        const double delx = xi - x[3 * j];
-        const double dely = yi - x[3 * j + 1];
-        const double delz = zi - x[3 * j + 2];
-        b.dx[k] = delx;
-        b.dy[k] = dely;
-        b.dz[k] = delz;
-        b.rsq[k] = delx * delx + dely * dely + delz * delz;
-        const double radj = radius[j];
-        b.radi[k] = radi;
-        b.radj[k] = radj;
-        b.vx[k] = vxi - v[3 * j];
-        b.vy[k] = vyi - v[3 * j + 1];
-        b.vz[k] = vzi - v[3 * j + 2];
-        if (DAMP) {
-          b.mi[k] = mi;
-          b.mj[k] = rmass[j];
-          if (FROZEN) {
-            double mfix = 0.0;
-            if (ifrozen) mfix = rmass[j];
-            if (mask[j] & fbit) mfix = mi;
-            b.mfix[k] = mfix;
-          }
-        }
-        if (FRICTION) {
-          double *hist = &allhist[NHIST * jj];
-          b_hist[k] = hist;
-          b.wx[k] = wxi + radj * omega[3 * j];
-          b.wy[k] = wyi + radj * omega[3 * j + 1];
-          b.wz[k] = wzi + radj * omega[3 * j + 2];
-          b.ux[k] = hist[0];
-          b.uy[k] = hist[1];
-          b.uz[k] = hist[2];
-          b.ac[k] = hist[3];
-        }
-        if (!uniform) {
-          const Param &p = prow[type[j]];
-          b.kn[k] = p.kn;
-          if (DAMP) b.zeta[k] = p.zeta;
-          if (FRICTION) {
-            b.kt[k] = p.kt;
-            b.mu[k] = p.mu;
-            if (DAMP) b.xt[k] = p.xt;
-          }
-          if (WET) {
-            b.fcap[k] = p.fcap;
-            b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
-            if (FRICTION) b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
-            if (EVFLAG || WET >= WET_VISC) {
-              b.cvol[k] = p.cvol;
-              b.dvol[k] = p.dvol;
-              b.ratio[k] = p.ratio;
-            }
-            if (WET >= WET_VISC) {
-              b.visc[k] = p.visc;
-              b.visct[k] = p.visct;
-              b.hmin[k] = p.hmin;
-              b.hrel[k] = p.hrel;
-            }
-          }
-        }
-        if (++nb == BATCH) flush();
+// one atom type (the usual scene: polydispersity through the diameters): the parameters are the
+// same for all lanes, set once per compute() instead of per contact
+void PairWetHertzMindlin::set_uniform_lanes()
+{
+  ContactBatch &b = *batch;
+  const Param &p = param[1][1];
+  for (int k = 0; k < BATCH; k++) {
+    b.kn[k] = p.kn;
+    b.kt[k] = p.kt;
+    b.mu[k] = p.mu;
+    b.zeta[k] = p.zeta;
+    b.xt[k] = p.xt;
+    b.fcap[k] = p.fcap;
+    b.cvol[k] = p.cvol;
+    b.dvol[k] = p.dvol;
+    b.ratio[k] = p.ratio;
+    b.visc[k] = p.visc;
+    b.visct[k] = p.visct;
+    b.hmin[k] = p.hmin;
+    b.hrel[k] = p.hrel;
+    b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
+    b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
+  }
+}
+
+// the neighbours of atom i: sorted into contacts and pairs apart that were touching (or bridged);
+// the bridges of the pairs apart are computed here, the contacts go into the batch
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN>
+GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
+{
+  const double *const x = s.x;
+  KernelAtom a;
+  a.i = i;
+  a.x = x[3 * i];
+  a.y = x[3 * i + 1];
+  a.z = x[3 * i + 2];
+  a.vx = s.v[3 * i];
+  a.vy = s.v[3 * i + 1];
+  a.vz = s.v[3 * i + 2];
+  a.rad = s.radius[i];
+  a.m = s.rmass[i];
+  a.wx = a.rad * s.omega[3 * i];
+  a.wy = a.rad * s.omega[3 * i + 1];
+  a.wz = a.rad * s.omega[3 * i + 2];
+  a.frozen = FROZEN && (s.mask[i] & s.fbit);
+  a.prow = param[s.type[i]];
+  int *touch = fix_history->firstflag[i];
+  double *allhist = fix_history->firstvalue[i];
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  if (2 * jnum > (int) scan.size()) scan.resize(2 * jnum);
+  int *const in_contact = scan.data();
+  int *const apart = scan.data() + jnum;
+
+  // sort without branches (contact or not is random: a branch would mispredict); pairs excluded by
+  // special bonds are neither
+  const double *const radius = s.radius;
+  const double xi = a.x, yi = a.y, zi = a.z, radi = a.rad;
+  const int excluded = s.excluded;
+  int nc = 0, na = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int jraw = jlist[jj];
+    const int j = jraw & NEIGHMASK;
+    const double delx = xi - x[3 * j];
+    const double dely = yi - x[3 * j + 1];
+    const double delz = zi - x[3 * j + 2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double radsum = radi + radius[j];
+    const int keep = is_excluded(jraw, excluded) ^ 1;
+    const int c = (rsq < radsum * radsum) & keep;
+    in_contact[nc] = jj;
+    apart[na] = jj;
+    na += (c ^ 1) & (touch[jj] != 0) & keep;
+    nc += c;
+  }
+
+  for (int m = 0; m < na; m++) {
+    const int jj = apart[m];
+    double *hist = &allhist[NHIST * jj];
+    // the tangential spring is gone once the grains separate
+    hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+    if (!WET || !bridge_apart<WET, EVFLAG, NEWTON>(s, a, jlist[jj] & NEIGHMASK))
+      touch[jj] = 0;    // bridge ruptured (or dry pair separated)
+  }
+
+  // in contact (a bridge forms, or stays, at contact): into the batch
+  for (int m = 0; m < nc; m++) {
+    const int jj = in_contact[m];
+    touch[jj] = 1;
+    gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN>(s, a, jlist[jj] & NEIGHMASK, &allhist[NHIST * jj]);
+    if (++s.nb == BATCH) flush_batch<FRICTION, EVFLAG, NEWTON>(s);
+  }
+}
+
+// the bridge of a pair apart (not in contact) that was bridged: its force if it holds (true), or
+// false when it ruptures
+template <int WET, int EVFLAG, int NEWTON>
+GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const KernelAtom &a, int j)
+{
+  const double *const x = s.x, *const v = s.v, *const omega = s.omega;
+  double *const f = s.f, *const torque = s.torque;
+  const int i = a.i;
+  const double delx = a.x - x[3 * j];
+  const double dely = a.y - x[3 * j + 1];
+  const double delz = a.z - x[3 * j + 2];
+  const double rsq = delx * delx + dely * dely + delz * delz;
+  const double radj = s.radius[j];
+  const double radsum = a.rad + radj;
+  const Param &p = a.prow[s.type[j]];
+  const double r = sqrt(rsq);
+  const double d = r - radsum;
+  const double rh = 2.0 * a.rad * radj / radsum;
+  const BridgeLaw law = bridge_of(p);
+  const double drupt = law.drupt(rh);
+  if (!(d < drupt)) return false;
+  const double f0 = law.f0(rh), c = law.c(rh);
+  // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
+  double fpair = -capillary_force(f0, c, d, p.overlap) / r;
+  const bool jown = NEWTON || j < s.nlocal;
+  double fxp = 0.0, fyp = 0.0, fzp = 0.0;    // the non-central part (tangential lubrication)
+  if (WET >= WET_VISC) {
+    // lubrication of the bridge at gap d (the same laws as in contact_lane)
+    const double rstar = 0.5 * rh;
+    const double dvx = a.vx - v[3 * j], dvy = a.vy - v[3 * j + 1], dvz = a.vz - v[3 * j + 2];
+    const double rinv = 1.0 / r;
+    const double vn = (dvx * delx + dvy * dely + dvz * delz) * rinv;
+    const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
+    fpair -= lubrication_coefficient(p.visc, rstar, c, hl) * vn * rinv;
+    if (WET >= WET_VISC_T) {
+      const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
+      const double wr0 = a.wx + radj * omega[3 * j], wr1 = a.wy + radj * omega[3 * j + 1],
+                   wr2 = a.wz + radj * omega[3 * j + 2];
+      const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
+      fxp = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
+      fyp = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
+      fzp = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
+      // torque -(n x F_t), lever arm to the middle of the gap
+      const double tx = -(ny * fzp - nz * fyp);
+      const double ty = -(nz * fxp - nx * fzp);
+      const double tz = -(nx * fyp - ny * fxp);
+      const double li = a.rad + 0.5 * d, lj = radj + 0.5 * d;
+      torque[3 * i] += tx * li;
+      torque[3 * i + 1] += ty * li;
+      torque[3 * i + 2] += tz * li;
+      if (jown) {
+        torque[3 * j] += tx * lj;
+        torque[3 * j + 1] += ty * lj;
+        torque[3 * j + 2] += tz * lj;
       }
     }
-  };
-  if (DAMP && fbit)
-    scan_atoms(std::true_type{});
-  else
-    scan_atoms(std::false_type{});
-  if (nb) flush();
+  }
+  // without tangential lubrication the central force alone, as before it existed
+  if (WET >= WET_VISC_T) {
+    fxp += delx * fpair;
+    fyp += dely * fpair;
+    fzp += delz * fpair;
+  } else {
+    fxp = delx * fpair;
+    fyp = dely * fpair;
+    fzp = delz * fpair;
+  }
+  f[3 * i] += fxp;
+  f[3 * i + 1] += fyp;
+  f[3 * i + 2] += fzp;
+  if (jown) {
+    f[3 * j] -= fxp;
+    f[3 * j + 1] -= fyp;
+    f[3 * j + 2] -= fzp;
+  }
+  if (EVFLAG) {
+    // the energy is the conservative bridge potential: the lubrication only dissipates
+    const double e = eflag_either ? capillary_energy(f0, c, d, drupt, p.overlap) : 0.0;
+    if (WET >= WET_VISC_T)
+      ev_tally_xyz(i, j, s.nlocal, NEWTON, e, 0.0, fxp, fyp, fzp, delx, dely, delz);
+    else
+      ev_tally(i, j, s.nlocal, NEWTON, e, 0.0, fpair, delx, dely, delz);
+  }
+  return true;
+}
+
+// a contact into lane s.nb of the batch. rij is computed again here rather than stored for every
+// neighbour by the sort (most are not contacts)
+template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
+GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const KernelAtom &a, int j,
+                                                          double *hist)
+{
+  ContactBatch &b = *batch;
+  const double *const x = s.x, *const v = s.v, *const omega = s.omega;
+  const int k = s.nb;
+  s.bi[k] = a.i;
+  s.bj[k] = j;
+  const double delx = a.x - x[3 * j];
+  const double dely = a.y - x[3 * j + 1];
+  const double delz = a.z - x[3 * j + 2];
+  b.dx[k] = delx;
+  b.dy[k] = dely;
+  b.dz[k] = delz;
+  b.rsq[k] = delx * delx + dely * dely + delz * delz;
+  const double radj = s.radius[j];
+  b.radi[k] = a.rad;
+  b.radj[k] = radj;
+  b.vx[k] = a.vx - v[3 * j];
+  b.vy[k] = a.vy - v[3 * j + 1];
+  b.vz[k] = a.vz - v[3 * j + 2];
+  if (DAMP) {
+    b.mi[k] = a.m;
+    b.mj[k] = s.rmass[j];
+    if (FROZEN) {
+      double mfix = 0.0;
+      if (a.frozen) mfix = s.rmass[j];
+      if (s.mask[j] & s.fbit) mfix = a.m;
+      b.mfix[k] = mfix;
+    }
+  }
+  if (FRICTION) {
+    s.bhist[k] = hist;
+    b.wx[k] = a.wx + radj * omega[3 * j];
+    b.wy[k] = a.wy + radj * omega[3 * j + 1];
+    b.wz[k] = a.wz + radj * omega[3 * j + 2];
+    b.ux[k] = hist[0];
+    b.uy[k] = hist[1];
+    b.uz[k] = hist[2];
+    b.ac[k] = hist[3];
+  }
+  if (!s.uniform) {
+    const Param &p = a.prow[s.type[j]];
+    b.kn[k] = p.kn;
+    if (DAMP) b.zeta[k] = p.zeta;
+    if (FRICTION) {
+      b.kt[k] = p.kt;
+      b.mu[k] = p.mu;
+      if (DAMP) b.xt[k] = p.xt;
+    }
+    if (WET) {
+      b.fcap[k] = p.fcap;
+      b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
+      if (FRICTION) b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
+      if (EVFLAG || WET >= WET_VISC) {
+        b.cvol[k] = p.cvol;
+        b.dvol[k] = p.dvol;
+        b.ratio[k] = p.ratio;
+      }
+      if (WET >= WET_VISC) {
+        b.visc[k] = p.visc;
+        b.visct[k] = p.visct;
+        b.hmin[k] = p.hmin;
+        b.hrel[k] = p.hrel;
+      }
+    }
+  }
+}
+
+// compute the batch and add its forces, torques (and energy, virial) to the atoms
+template <int FRICTION, int EVFLAG, int NEWTON> void PairWetHertzMindlin::flush_batch(KernelState &s)
+{
+  ContactBatch &b = *batch;
+  double *const f = s.f, *const torque = s.torque;
+  s.run(b, dt);
+  for (int k = 0; k < s.nb; k++) {
+    const int i = s.bi[k], j = s.bj[k];
+    const bool jown = NEWTON || j < s.nlocal;
+    f[3 * i] += b.fx[k];
+    f[3 * i + 1] += b.fy[k];
+    f[3 * i + 2] += b.fz[k];
+    if (jown) {
+      f[3 * j] -= b.fx[k];
+      f[3 * j + 1] -= b.fy[k];
+      f[3 * j + 2] -= b.fz[k];
+    }
+    if (FRICTION) {
+      torque[3 * i] += b.tix[k];
+      torque[3 * i + 1] += b.tiy[k];
+      torque[3 * i + 2] += b.tiz[k];
+      if (jown) {
+        torque[3 * j] += b.tjx[k];
+        torque[3 * j + 1] += b.tjy[k];
+        torque[3 * j + 2] += b.tjz[k];
+      }
+      // force evaluations in set-up (start of every run) leave the history as it is, so that
+      // splitting a run or restarting it does not change the trajectory
+      if (s.update) {
+        double *hist = s.bhist[k];
+        hist[0] = b.ux[k];
+        hist[1] = b.uy[k];
+        hist[2] = b.uz[k];
+        hist[3] = b.ac[k];
+      }
+    }
+    if (EVFLAG)
+      ev_tally_xyz(i, j, s.nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k], b.fz[k],
+                   b.dx[k], b.dy[k], b.dz[k]);
+  }
+  s.nb = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -896,9 +978,11 @@ void PairWetHertzMindlin::shortest_times(double &tcontact, double &tvisc) const
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
   const int *type = atom->type;
+  const int excluded = excluded_levels(force->special_lj);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (is_excluded(list->firstneigh[i][jj], excluded)) continue;
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
@@ -1017,10 +1101,12 @@ void PairWetHertzMindlin::check_physics()
 /* ---------------------------------------------------------------------- */
 
 double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                                   double /*factor_lj*/, double &fforce)
+                                   double factor_lj, double &fforce)
 {
   for (int m = 0; m < NSV; m++) svector[m] = 0.0;
   fforce = 0.0;
+  // excluded by special bonds: no contact, no bridge (as in the kernel)
+  if (factor_lj == 0.0) return 0.0;
   const Param &p = param[itype][jtype];
   const double radi = atom->radius[i], radj = atom->radius[j];
   const double radsum = radi + radj;
@@ -1187,9 +1273,11 @@ void PairWetHertzMindlin::count_bridges(double &contacts, double &bridges, doubl
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton = force->newton_pair;
+  const int excluded = excluded_levels(force->special_lj);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (is_excluded(list->firstneigh[i][jj], excluded)) continue;
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const double w = (newton || j < nlocal) ? 1.0 : 0.5;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];

@@ -106,8 +106,20 @@ class PairWetHertzMindlin : public Pair {
   std::vector<int> scan;               // per-atom neighbour sorting of the kernel
   int simd;                            // GranularWet::Simd of the batch loop
 
+  // the kernel (one per scene) and its steps, see the .cpp
   using Kernel = void (PairWetHertzMindlin::*)();
+  using BatchLoop = void (*)(GranularWet::ContactBatch &, double);
+  struct KernelState;
+  struct KernelAtom;
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
+  template <int WET, int FRICTION, int DAMP, int EVFLAG> BatchLoop batch_loop(bool) const;
+  void set_uniform_lanes();
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN>
+  void scan_atom(KernelState &, int);
+  template <int WET, int EVFLAG, int NEWTON> bool bridge_apart(KernelState &, const KernelAtom &, int);
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
+  void gather_contact(KernelState &, const KernelAtom &, int, double *);
+  template <int FRICTION, int EVFLAG, int NEWTON> void flush_batch(KernelState &);
   void check_timestep();
   void check_timestep_run();
   void shortest_times(double &tcontact, double &tvisc) const;
