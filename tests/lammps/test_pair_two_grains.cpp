@@ -4,7 +4,11 @@
 
 #include "atom.h"
 #include "contact_law.h"
+#include "compute.h"
 #include "force.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "pair.h"
 
 #include <gmock/gmock.h>
@@ -512,4 +516,81 @@ TEST(TwoGrains, OverlapZeroEnergyIsPotentialOfForce)
   const double h = 1.0 - (1.0 - 1e-3);
   const double u0 = GranularWet::capillary_energy(PI, 2e-3 / (PI * 0.5), 0.0, 0.1);
   EXPECT_NEAR(s.eval("pe*atoms"), GranularWet::hertz_energy(KN, std::sqrt(RSTAR * h), h) + u0, 1e-10);
+}
+
+// Pairs excluded by special bonds (special_lj = 0, as stock granular styles) get no force: no
+// contact force, no bridge, no energy, and compute flow/stress does not count them. This LAMMPS
+// build has no atom style with bonds (no MOLECULE package), so the special bits a bonded pair
+// carries are set on the neighbour list entry by hand; neigh_modify exclude, which removes a pair
+// from the list instead, is checked as the input-level equivalent
+TEST(TwoGrains, ExcludedPairsGetNoForce)
+{
+  const std::string scene = two_grains(1.0 - 1e-3) +
+      "pair_style wet/hertz/mindlin\n"
+      "pair_coeff * * 1e5 0.3 0.3 0.2 gamma 1 volume 1e-3\n"
+      "fix 1 all nve/sphere\n"
+      "set atom 2 vy 0.1 omega 0 0 0.2\n"
+      "compute fs all flow/stress NULL\n"
+      "thermo_style custom step pe c_fs[5]\n";
+  {
+    Session s;
+    s.cmds(scene);
+    s.cmd("run 0 post no");
+    ASSERT_NE(f1(s, 0), 0.0);    // in contact, with a bridge
+    EXPECT_EQ(s.eval("c_fs[5]"), 1.0);
+  }
+  {
+    Session s;
+    s.cmds(scene + "group a id 1\ngroup b id 2\nneigh_modify exclude group a b\n");
+    s.cmd("run 0 post no");
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(f1(s, k), 0.0);
+      EXPECT_EQ(t1(s, k), 0.0);
+    }
+    EXPECT_EQ(s.eval("pe"), 0.0);
+    EXPECT_EQ(s.eval("c_fs[5]"), 0.0);
+  }
+  {
+    Session s;
+    s.cmds(scene);
+    s.cmd("run 0 post no");
+    auto *lmp = s.lmp;
+    LAMMPS_NS::Pair *pair = lmp->force->pair;
+    ASSERT_EQ(lmp->force->special_lj[1], 0.0);    // the LAMMPS default: 1-2 pairs excluded
+    // mark the pair as 1-2 bonded in the pair's own list
+    LAMMPS_NS::NeighList *list = pair->list;
+    int marked = 0;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        list->firstneigh[i][jj] |= 1 << SBBITS;
+        marked++;
+      }
+    }
+    ASSERT_EQ(marked, 1);
+    auto force_now = [&]() {
+      for (int i = 0; i < lmp->atom->nlocal; i++)
+        for (int k = 0; k < 3; k++) lmp->atom->f[i][k] = lmp->atom->torque[i][k] = 0.0;
+      pair->compute(1, 0);
+    };
+    force_now();
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(f1(s, k), 0.0);
+      EXPECT_EQ(t1(s, k), 0.0);
+    }
+    EXPECT_EQ(pair->eng_vdwl, 0.0);
+    double fforce = 1.0;
+    EXPECT_EQ(pair->single(0, 1, 1, 1, 0.998001, 1.0, 0.0, fforce), 0.0);
+    EXPECT_EQ(fforce, 0.0);
+    auto *fs = lmp->modify->get_compute_by_id("fs");
+    fs->compute_vector();
+    EXPECT_EQ(fs->vector[4], 0.0);    // contacts
+    // special_lj 1 for 1-2 pairs: the marked pair is a full contact again
+    lmp->force->special_lj[1] = 1.0;
+    force_now();
+    EXPECT_NE(f1(s, 0), 0.0);
+    EXPECT_NE(t1(s, 2), 0.0);
+    fs->compute_vector();
+    EXPECT_EQ(fs->vector[4], 1.0);
+  }
 }
