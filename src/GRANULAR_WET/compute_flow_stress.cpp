@@ -133,41 +133,80 @@ void ComputeFlowStress::init()
 
 void ComputeFlowStress::pair_loop(bool peratom)
 {
-  double **x = atom->x;
-  double *radius = atom->radius;
-  tagint *tag = atom->tag;
-  int *type = atom->type;
-  int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-  Pair *pair = force->pair;
-
-  if (peratom) {
-    if (atom->nmax > nmax) {
-      memory->destroy(counts);
-      nmax = atom->nmax;
-      memory->create(counts, nmax, NPERATOM, "flow/stress:counts");
-      array_atom = counts;
-    }
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < NPERATOM; k++) counts[i][k] = 0.0;
-  }
-
-  list = pair->list;
+  if (peratom) reset_counts();
+  list = force->pair->list;
   if (!list || !list->ilist)
     error->all(FLERR, "Compute flow/stress {} was invoked before pair style {} built its neighbor "
                "list: do a run (run 0 is enough) first", id, force->pair_style);
 
   double acc[NACC];
   for (double &a : acc) a = 0.0;
+  tally_pairs(acc, peratom);
+  // ghost counts belong to their owners, whatever the newton setting (pairs were taken once)
+  if (peratom) comm->reverse_comm(this);
+
+  double all[NACC];
+  MPI_Allreduce(acc, all, NACC, MPI_DOUBLE, MPI_SUM, world);
+  set_stress(all);
+  set_vector(all);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom counts, owned and ghost atoms, zeroed (grown with atom->nmax)
+------------------------------------------------------------------------- */
+
+void ComputeFlowStress::reset_counts()
+{
+  if (atom->nmax > nmax) {
+    memory->destroy(counts);
+    nmax = atom->nmax;
+    memory->create(counts, nmax, NPERATOM, "flow/stress:counts");
+    array_atom = counts;
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NPERATOM; k++) counts[i][k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   with newton off a pair of an owned atom i and a ghost j is in the lists of two ranks: it is taken
+   on one of them (the tag rule of compute pair/local)
+------------------------------------------------------------------------- */
+
+static bool taken_here(double **x, const tagint *tag, int i, int j)
+{
+  const tagint itag = tag[i], jtag = tag[j];
+  if (itag > jtag) return (itag + jtag) % 2 != 0;
+  if (itag < jtag) return (itag + jtag) % 2 != 1;
+  if (x[j][2] < x[i][2]) return false;
+  if (x[j][2] == x[i][2]) {
+    if (x[j][1] < x[i][1]) return false;
+    if (x[j][1] == x[i][1] && x[j][0] < x[i][0]) return false;
+  }
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   the virials of the normal, tangential and bridge forces (acc[0..17], 6 each) and the contacts,
+   bridges and bridges beyond contact (acc[18..20]) of this rank's pairs; per-atom counts when asked
+------------------------------------------------------------------------- */
+
+void ComputeFlowStress::tally_pairs(double *acc, bool peratom)
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  Pair *pair = force->pair;
   double *wn = acc, *wt = acc + 6, *wc = acc + 12;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const tagint itag = tag[i];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
@@ -176,20 +215,7 @@ void ComputeFlowStress::pair_loop(bool peratom)
       if (factor_lj == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
-      if (newton_pair == 0 && j >= nlocal) {
-        const tagint jtag = tag[j];
-        if (itag > jtag) {
-          if ((itag + jtag) % 2 == 0) continue;
-        } else if (itag < jtag) {
-          if ((itag + jtag) % 2 == 1) continue;
-        } else {
-          if (x[j][2] < zi) continue;
-          if (x[j][2] == zi) {
-            if (x[j][1] < yi) continue;
-            if (x[j][1] == yi && x[j][0] < xi) continue;
-          }
-        }
-      }
+      if (newton_pair == 0 && j >= nlocal && !taken_here(x, tag, i, j)) continue;
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       // beyond any bridge: no force (the pair's own cutoff covers 2 R_max + D_rupt)
@@ -239,16 +265,23 @@ void ComputeFlowStress::pair_loop(bool peratom)
       }
     }
   }
+}
 
-  // ghost counts belong to their owners, whatever the newton setting (pairs were taken once)
-  if (peratom) comm->reverse_comm(this);
+// the volume of the box (the area in 2d)
+static double box_volume(const Domain *domain)
+{
+  return (domain->dimension == 3) ? domain->xprd * domain->yprd * domain->zprd
+                                  : domain->xprd * domain->yprd;
+}
 
-  double all[NACC];
-  MPI_Allreduce(acc, all, NACC, MPI_DOUBLE, MPI_SUM, world);
+/* ----------------------------------------------------------------------
+   the rows of the global array from the summed virials (all) and the temperature compute
+------------------------------------------------------------------------- */
 
+void ComputeFlowStress::set_stress(const double *all)
+{
   const int dim = domain->dimension;
-  const double volume =
-      (dim == 3) ? domain->xprd * domain->yprd * domain->zprd : domain->xprd * domain->yprd;
+  const double volume = box_volume(domain);
   const double scale = force->nktv2p / volume;
   for (int k = 0; k < 6; k++) {
     stress[R_NORMAL][k] = all[k] * scale;
@@ -267,7 +300,19 @@ void ComputeFlowStress::pair_loop(bool peratom)
   for (int k = 0; k < 6; k++)
     stress[R_TOTAL][k] = stress[R_NORMAL][k] + stress[R_TANGENTIAL][k] + stress[R_CAPILLARY][k] +
         stress[R_KINETIC][k];
+}
 
+/* ----------------------------------------------------------------------
+   the global vector: coordination, bridges, solid fraction, mu and p22
+------------------------------------------------------------------------- */
+
+void ComputeFlowStress::set_vector(const double *all)
+{
+  const int dim = domain->dimension;
+  const double volume = box_volume(domain);
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
   // solid fraction of the group's grains (overlaps of order 1/kappa are not subtracted)
   double vsolid = 0.0;
   for (int i = 0; i < nlocal; i++)

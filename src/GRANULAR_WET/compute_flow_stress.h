@@ -53,6 +53,10 @@ class ComputeFlowStress : public Compute {
   double **counts;    // per-atom counts, nmax x NPERATOM (ghosts included for the reverse comm)
 
   void pair_loop(bool peratom);
+  void reset_counts();
+  void tally_pairs(double *acc, bool peratom);
+  void set_stress(const double *all);
+  void set_vector(const double *all);
 };
 
 }    // namespace LAMMPS_NS

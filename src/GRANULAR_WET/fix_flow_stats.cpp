@@ -45,6 +45,24 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "fix flow/stats", error);
 
+  parse_intervals(arg);
+  const int iarg = parse_values(narg, arg);
+  parse_keywords(iarg, narg, arg);
+  // check the inputs now, so that a typo fails at the fix command
+  check_values();
+  set_outputs();
+
+  start_step = update->ntimestep;
+  next_sample = next_sample_step();
+  modify->addstep_compute_all(next_sample);
+}
+
+/* ----------------------------------------------------------------------
+   Nevery Nfreq
+------------------------------------------------------------------------- */
+
+void FixFlowStats::parse_intervals(char **arg)
+{
   nsample = utils::inumeric(FLERR, arg[3], false, lmp);
   nfreq = utils::inumeric(FLERR, arg[4], false, lmp);
   if (nsample <= 0)
@@ -53,8 +71,15 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, 4,
                "Illegal fix flow/stats command: Nfreq must be a positive multiple of Nevery "
                "({}), got {}", nsample, nfreq);
+}
 
-  // values: like fix ave/time in scalar mode, wildcards expanded
+/* ----------------------------------------------------------------------
+   the values after Nfreq: like fix ave/time in scalar mode, wildcards expanded. Returns the index of
+   the first argument after them
+------------------------------------------------------------------------- */
+
+int FixFlowStats::parse_values(int narg, char **arg)
+{
   int iarg = 5;
   int nv = 0;
   while (iarg + nv < narg && utils::strmatch(arg[iarg + nv], "^[cfv]_")) nv++;
@@ -87,8 +112,15 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
     memory->sfree(amap);
   }
   iarg += nv;
+  return iarg;
+}
 
-  // keywords
+/* ----------------------------------------------------------------------
+   discard, minblocks, window, file, series
+------------------------------------------------------------------------- */
+
+void FixFlowStats::parse_keywords(int iarg, int narg, char **arg)
+{
   while (iarg < narg) {
     if (strcmp(arg[iarg], "discard") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats discard", error);
@@ -150,8 +182,14 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, iarg, "Illegal fix flow/stats command: unknown keyword {} (allowed: discard, "
                  "minblocks, window, file, series)", arg[iarg]);
   }
+}
 
-  // check the inputs now, so that a typo fails at the fix command
+/* ----------------------------------------------------------------------
+   each value's compute, fix or variable exists and gives what is asked for
+------------------------------------------------------------------------- */
+
+void FixFlowStats::check_values()
+{
   for (auto &v : values) {
     if (v.which == ArgInfo::COMPUTE) {
       v.c = modify->get_compute_by_id(v.id);
@@ -189,13 +227,19 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Illegal fix flow/stats command: variable {} is not vector-style", v.id);
     }
   }
+}
 
+/* ----------------------------------------------------------------------
+   the halting quantity as scalar, run information as vector, estimates as array
+------------------------------------------------------------------------- */
+
+void FixFlowStats::set_outputs()
+{
   acc = FS::Accumulator(nvalues);
   est.assign(nvalues, FS::Estimate());
   vec.assign(NVEC, 0.0);
   vec[V_RELERR] = FS::HUGE_REL;
 
-  // outputs: the halting quantity as scalar, run information as vector, estimates as array
   scalar_flag = 1;
   vector_flag = 1;
   size_vector = NVEC;
@@ -210,10 +254,6 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
   time_depend = 1;
   // end_of_step every step: the strain is accumulated from each step's tilt increment
   nevery = 1;
-
-  start_step = update->ntimestep;
-  next_sample = next_sample_step();
-  modify->addstep_compute_all(next_sample);
 }
 
 /* ---------------------------------------------------------------------- */

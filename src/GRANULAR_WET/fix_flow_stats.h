@@ -57,6 +57,13 @@ class FixFlowStats : public Fix {
     class Fix *f;
   };
 
+  // the constructor's steps
+  void parse_intervals(char **);
+  int parse_values(int, char **);
+  void parse_keywords(int, int, char **);
+  void check_values();
+  void set_outputs();
+
   std::vector<Value> values;
   int nvalues;
   int nsample, nfreq;    // sampling interval and output interval, steps
