@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 using namespace GranularWet;
 
@@ -60,7 +61,7 @@ Contact random_contact(std::mt19937 &gen, int n)
 }
 
 struct Result {
-  double f[3], ti[3], tj[3], fn, f0, ft[3], u[3], ac, eng, fvn, fvt[3], fcrit;
+  double f[3], ti[3], tj[3], fn, f0, ft[3], u[3], ac, eng, escale, fvn, fvt[3], fcrit;
   bool sliding;
 };
 
@@ -120,7 +121,10 @@ Result reference(const Contact &c, bool update)
   out.ac = a_c;
   out.sliding = t.sliding;
   const double drupt = law.drupt(rh);
-  out.eng = hertz_energy(c.kn, a_c, h) + mindlin_energy(kt_eff, u) + capillary_energy(F0, cc, -h, drupt, c.ozero != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+  const double eh = hertz_energy(c.kn, a_c, h), et = mindlin_energy(kt_eff, u);
+  const double ec = capillary_energy(F0, cc, -h, drupt, c.ozero != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+  out.eng = eh + et + ec;
+  out.escale = std::fabs(eh) + std::fabs(et) + std::fabs(ec) + 1e-30;    // the sum may cancel
   out.fcrit = fcrit;
   return out;
 }
@@ -145,14 +149,37 @@ Contact fast_path_contact(std::mt19937 &gen, int n)
   return c;
 }
 
-void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19937 &, int) = random_contact)
+// springs turned out of the tangent plane by (u.n)^2/|u|^2 = 1e-7 .. 0.5 (a contact that rolled
+// far in one step): the exact rotation factor, the switch to the series at 1e-4 on both sides, and
+// the skipped rotation of a negligible normal part
+Contact turned_contact(std::mt19937 &gen, int n)
 {
-  std::mt19937 gen(12345);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  Contact c = random_contact(gen, n);
+  const double r2 = c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2];
+  const double ud = (c.u[0] * c.d[0] + c.u[1] * c.d[1] + c.u[2] * c.d[2]) / r2;
+  double t[3];
+  for (int k = 0; k < 3; k++) t[k] = c.u[k] - ud * c.d[k];    // the tangential part
+  const double tmag = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  if (tmag == 0.0) return c;
+  const double x = (n % 4 == 0) ? 1e-4 * (0.9 + 0.2 * U(gen)) : std::pow(10.0, -7.0 + 6.7 * U(gen));
+  const double rinv = 1.0 / std::sqrt(r2), sn = (n % 2) ? 1.0 : -1.0;
+  for (int k = 0; k < 3; k++) c.u[k] = tmag * (std::sqrt(1.0 - x) * t[k] / tmag + sn * std::sqrt(x) * c.d[k] * rinv);
+  return c;
+}
+
+int check_rounds = 40;    // rounds of BATCH contacts per check (the strengthened tests take more)
+
+void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19937 &, int) = random_contact,
+                             unsigned seed = 12345)
+{
+  std::mt19937 gen(seed);
   ContactBatch b;
   b.reset();
   int sliding = 0, sticking = 0, unloading = 0, total = 0, lubricated = 0, tangential = 0;
   int pulled = 0, netbound = 0, nooverlap = 0;    // coulomb total with N = 0 and with 0 < N < F_N; overlap_cap zero
-  for (int round = 0; round < 40; round++) {
+  const int rounds = check_rounds;
+  for (int round = 0; round < rounds; round++) {
     Contact c[BATCH];
     for (int k = 0; k < BATCH; k++) {
       c[k] = make(gen, total + k);
@@ -168,7 +195,8 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
         expect_close(m == 0 ? b.ftx[k] : m == 1 ? b.fty[k] : b.ftz[k], ref.ft[m], fscale, "tangential", total);
         expect_close(m == 0 ? b.tix[k] : m == 1 ? b.tiy[k] : b.tiz[k], ref.ti[m], tscale, "torque i", total);
         expect_close(m == 0 ? b.tjx[k] : m == 1 ? b.tjy[k] : b.tjz[k], ref.tj[m], tscale, "torque j", total);
-        const double uscale = std::fabs(ref.u[0]) + std::fabs(ref.u[1]) + std::fabs(ref.u[2]) + 1e-30;
+        // 10x: u back on the cone, s u + (s - 1) c v_t/k_t, may cancel in a few of 1e5 contacts
+        const double uscale = 10.0 * (std::fabs(ref.u[0]) + std::fabs(ref.u[1]) + std::fabs(ref.u[2])) + 1e-30;
         expect_close(m == 0 ? b.ux[k] : m == 1 ? b.uy[k] : b.uz[k], ref.u[m], uscale, "history u", total);
       }
       expect_close(b.fn[k], ref.fn, fscale, "normal force", total);
@@ -179,7 +207,7 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
       lubricated += ref.fvn != 0.0;
       tangential += ref.fvt[0] != 0.0;
       expect_close(b.ac[k], ref.ac, ref.ac, "contact radius", total);
-      expect_close(b.eng[k], ref.eng, std::fabs(ref.eng) + 1e-30, "energy", total);
+      expect_close(b.eng[k], ref.eng, ref.escale, "energy", total);
       sliding += ref.sliding;
       sticking += !ref.sliding && c[k].mu > 0.0 && ref.u[0] != 0.0;
       unloading += ref.ac < c[k].aprev;
@@ -189,15 +217,29 @@ void check_against_reference(BatchFn run, bool update, Contact (*make)(std::mt19
       nooverlap += c[k].ozero != 0.0 && ref.f0 == 0.0;
     }
   }
-  // the random set covers the branches of the law
-  EXPECT_GT(sliding, 100);
-  EXPECT_GT(sticking, 100);
-  EXPECT_GT(unloading, 100);
-  EXPECT_GT(lubricated, 200);
-  EXPECT_GT(tangential, 50);
-  EXPECT_GT(pulled, 20);
-  EXPECT_GT(netbound, 20);
-  EXPECT_GT(nooverlap, 50);
+  // the random set covers the branches of the law (counts for 40 rounds, scaled)
+  const int q = rounds / 40;
+  EXPECT_GT(sliding, 100 * q);
+  EXPECT_GT(sticking, 100 * q);
+  EXPECT_GT(unloading, 100 * q);
+  EXPECT_GT(lubricated, 200 * q);
+  EXPECT_GT(tangential, 50 * q);
+  EXPECT_GT(pulled, 20 * q);
+  EXPECT_GT(netbound, 20 * q);
+  EXPECT_GT(nooverlap, 50 * q);
+}
+
+// the loops of the batch this build has: generic, and AVX2, AVX-512 where the CPU has them
+std::vector<BatchFn> batch_loops(bool update)
+{
+  std::vector<BatchFn> fns = {update ? &contact_batch<WET_VISC_T, 1, 1, 1, 1> : &contact_batch<WET_VISC_T, 1, 1, 1, 0>};
+#ifdef GRANULAR_WET_X86_SIMD
+  if (cpu_has(Simd::AVX2))
+    fns.push_back(update ? &contact_batch_avx2<WET_VISC_T, 1, 1, 1, 1> : &contact_batch_avx2<WET_VISC_T, 1, 1, 1, 0>);
+  if (cpu_has(Simd::AVX512))
+    fns.push_back(update ? &contact_batch_avx512<WET_VISC_T, 1, 1, 1, 1> : &contact_batch_avx512<WET_VISC_T, 1, 1, 1, 0>);
+#endif
+  return fns;
 }
 
 }    // namespace
@@ -231,6 +273,84 @@ TEST(ContactBatch, Avx512MatchesScalarLaws)
   check_against_reference(&contact_batch_avx512<WET_VISC_T, 1, 1, 1, 1>, true);
 }
 #endif
+
+// many more random contacts (10 seeds x 400 rounds x BATCH = 128000 per loop), with and without the
+// history update, for every loop of the build
+TEST(ContactBatch, ManyRandomContactsMatchScalarLaws)
+{
+  check_rounds = 400;
+  for (bool update : {true, false})
+    for (BatchFn run : batch_loops(update))
+      for (unsigned seed = 1; seed <= 10; seed++) check_against_reference(run, update, random_contact, seed);
+  check_rounds = 40;
+}
+
+TEST(ContactBatch, TurnedSpringsMatchScalarLaws)
+{
+  check_rounds = 200;
+  for (BatchFn run : batch_loops(true)) check_against_reference(run, true, turned_contact, 777);
+  check_rounds = 40;
+}
+
+// the same contacts over many steps, each side feeding its own history back (as the pair does), while
+// the normal turns, the overlap grows and shrinks and the velocities change: errors of the history
+// would accumulate
+TEST(ContactBatch, TrajectoriesMatchScalarLaws)
+{
+  for (BatchFn run : batch_loops(true)) {
+    std::mt19937 gen(2027);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    Contact c[BATCH], ref[BATCH];
+    for (int k = 0; k < BATCH; k++) c[k] = ref[k] = random_contact(gen, 1000 + k);
+    ContactBatch b;
+    b.reset();
+    int slid = 0;
+    for (int step = 0; step < 300; step++) {
+      for (int k = 0; k < BATCH; k++) b.set(k, c[k]);
+      run(b, DT);
+      for (int k = 0; k < BATCH; k++) {
+        const Result r = reference(ref[k], true);
+        const double fscale = std::fabs(r.fn) + std::fabs(r.f0) + std::fabs(r.fvn) + 1e-30;
+        const double uscale = std::fabs(r.u[0]) + std::fabs(r.u[1]) + std::fabs(r.u[2]) + 1e-30;
+        const double tol = 1e-9;
+        EXPECT_NEAR(b.fx[k], r.f[0], tol * fscale) << "step " << step << " contact " << k;
+        EXPECT_NEAR(b.fy[k], r.f[1], tol * fscale) << "step " << step << " contact " << k;
+        EXPECT_NEAR(b.tiz[k], r.ti[2], tol * fscale) << "step " << step << " contact " << k;
+        EXPECT_NEAR(b.ux[k], r.u[0], tol * uscale) << "step " << step << " contact " << k;
+        EXPECT_NEAR(b.uz[k], r.u[2], tol * uscale) << "step " << step << " contact " << k;
+        EXPECT_NEAR(b.eng[k], r.eng, tol * r.escale) << "step " << step << " contact " << k;
+        slid += r.sliding;
+        // each side's history; then the same change of the geometry and velocities for both
+        const double bu[3] = {b.ux[k], b.uy[k], b.uz[k]};
+        for (int m = 0; m < 3; m++) {
+          c[k].u[m] = bu[m];
+          ref[k].u[m] = r.u[m];
+        }
+        c[k].aprev = b.ac[k];
+        ref[k].aprev = r.ac;
+        Contact &g = ref[k];
+        const double rr = std::sqrt(g.d[0] * g.d[0] + g.d[1] * g.d[1] + g.d[2] * g.d[2]);
+        const double h = g.radi + g.radj - rr;
+        double hn = h * (1.0 + 0.05 * U(gen));
+        hn = std::min(std::max(hn, 1e-6 * rr), 0.02 * rr);
+        double dn[3];
+        for (int m = 0; m < 3; m++) dn[m] = g.d[m] / rr + 2e-3 * U(gen);
+        const double dl = std::sqrt(dn[0] * dn[0] + dn[1] * dn[1] + dn[2] * dn[2]);
+        for (int m = 0; m < 3; m++) {
+          g.d[m] = (g.radi + g.radj - hn) * dn[m] / dl;
+          g.v[m] += 0.05 * U(gen);
+          g.w[m] += 0.05 * U(gen);
+        }
+        for (int m = 0; m < 3; m++) {
+          c[k].d[m] = g.d[m];
+          c[k].v[m] = g.v[m];
+          c[k].w[m] = g.w[m];
+        }
+      }
+    }
+    EXPECT_GT(slid, 1000);    // the trajectories slide and stick
+  }
+}
 
 TEST(ContactBatch, LaneResultDoesNotDependOnItsPlace)
 {
