@@ -31,17 +31,23 @@ ComputeFlowLinearity::ComputeFlowLinearity(LAMMPS *lmp, int narg, char **arg) :
 
   ArgInfo argi(arg[3], ArgInfo::FIX);
   if (argi.get_type() != ArgInfo::FIX || argi.get_dim() != 0)
-    error->all(FLERR, 3, "Illegal compute flow/linearity command: expected f_ID of a fix ave/chunk "
-               "(without index), got {}", arg[3]);
+    error->all(FLERR, 3,
+               "Illegal compute flow/linearity command: expected f_ID of a fix ave/chunk "
+               "(without index), got {}",
+               arg[3]);
   id_fix = argi.get_name();
   ycol = utils::inumeric(FLERR, arg[4], false, lmp) - 1;
   vcol = utils::inumeric(FLERR, arg[5], false, lmp) - 1;
   if (ycol < 0)
-    error->all(FLERR, 4, "Illegal compute flow/linearity command: coordinate column must be >= 1, "
-               "got {}", arg[4]);
+    error->all(FLERR, 4,
+               "Illegal compute flow/linearity command: coordinate column must be >= 1, "
+               "got {}",
+               arg[4]);
   if (vcol < 0)
-    error->all(FLERR, 5, "Illegal compute flow/linearity command: velocity column must be >= 1, "
-               "got {}", arg[5]);
+    error->all(FLERR, 5,
+               "Illegal compute flow/linearity command: velocity column must be >= 1, "
+               "got {}",
+               arg[5]);
 
   int iarg = 6;
   while (iarg < narg) {
@@ -53,8 +59,10 @@ ComputeFlowLinearity::ComputeFlowLinearity(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "box") == 0)
         reduced = 0;
       else
-        error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: units must be reduced "
-                   "or box, got {}", arg[iarg + 1]);
+        error->all(FLERR, iarg + 1,
+                   "Illegal compute flow/linearity command: units must be reduced "
+                   "or box, got {}",
+                   arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "rate") == 0) {
       if (strcmp(arg[iarg + 1], "box") == 0)
         rate_given = 0;
@@ -68,17 +76,23 @@ ComputeFlowLinearity::ComputeFlowLinearity(LAMMPS *lmp, int narg, char **arg) :
       else {
         ccol = utils::inumeric(FLERR, arg[iarg + 1], false, lmp) - 1;
         if (ccol < 0)
-          error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: count column must "
-                     "be >= 1 or none, got {}", arg[iarg + 1]);
+          error->all(FLERR, iarg + 1,
+                     "Illegal compute flow/linearity command: count column must "
+                     "be >= 1 or none, got {}",
+                     arg[iarg + 1]);
       }
     } else if (strcmp(arg[iarg], "tolerance") == 0) {
       tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(tolerance > 0.0))
-        error->all(FLERR, iarg + 1, "Illegal compute flow/linearity command: tolerance must be > 0, "
-                   "got {}", arg[iarg + 1]);
+        error->all(FLERR, iarg + 1,
+                   "Illegal compute flow/linearity command: tolerance must be > 0, "
+                   "got {}",
+                   arg[iarg + 1]);
     } else
-      error->all(FLERR, iarg, "Illegal compute flow/linearity command: unknown keyword {} (allowed: "
-                 "units, rate, count, tolerance)", arg[iarg]);
+      error->all(FLERR, iarg,
+                 "Illegal compute flow/linearity command: unknown keyword {} (allowed: "
+                 "units, rate, count, tolerance)",
+                 arg[iarg]);
     iarg += 2;
   }
 
@@ -110,7 +124,8 @@ void ComputeFlowLinearity::init()
       error->all(FLERR, "Compute flow/linearity: fix {} array has {} columns, column {} asked for",
                  id_fix, ncols, c + 1);
   if (!rate_given && !domain->triclinic)
-    error->all(FLERR, "Compute flow/linearity needs a triclinic (sheared) box for the imposed rate, "
+    error->all(FLERR,
+               "Compute flow/linearity needs a triclinic (sheared) box for the imposed rate, "
                "or the rate keyword");
 }
 
@@ -181,7 +196,9 @@ void ComputeFlowLinearity::compute_vector()
   // about 1 for a linear profile, large inside a shear band
   std::vector<int> order(n);
   for (int k = 0; k < n; k++) order[k] = k;
-  std::sort(order.begin(), order.end(), [&y](int a, int b) { return y[a] < y[b]; });
+  std::sort(order.begin(), order.end(), [&y](int a, int b) {
+    return y[a] < y[b];
+  });
   double smax = 0.0;
   for (int k = 0; k + 1 < n; k++) {
     const double dy = y[order[k + 1]] - y[order[k]];

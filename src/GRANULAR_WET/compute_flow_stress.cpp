@@ -40,8 +40,10 @@ ComputeFlowStress::ComputeFlowStress(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 4) {
     if (narg < 4) utils::missing_cmd_args(FLERR, "compute flow/stress", error);
-    error->all(FLERR, 4, "Illegal compute flow/stress command: expected one argument (temp-ID or "
-               "NULL) after the style, got {} arguments", narg - 3);
+    error->all(FLERR, 4,
+               "Illegal compute flow/stress command: expected one argument (temp-ID or "
+               "NULL) after the style, got {} arguments",
+               narg - 3);
   }
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Compute flow/stress requires atom style sphere (radius and rmass)");
@@ -52,11 +54,15 @@ ComputeFlowStress::ComputeFlowStress(LAMMPS *lmp, int narg, char **arg) :
     id_temp = arg[3];
     auto *t = modify->get_compute_by_id(id_temp);
     if (!t)
-      error->all(FLERR, 3, "Illegal compute flow/stress command: temperature compute ID {} does "
-                 "not exist", id_temp);
+      error->all(FLERR, 3,
+                 "Illegal compute flow/stress command: temperature compute ID {} does "
+                 "not exist",
+                 id_temp);
     if (t->tempflag == 0 || t->vector_flag == 0)
-      error->all(FLERR, 3, "Illegal compute flow/stress command: compute {} does not compute a "
-                 "temperature tensor", id_temp);
+      error->all(FLERR, 3,
+                 "Illegal compute flow/stress command: compute {} does not compute a "
+                 "temperature tensor",
+                 id_temp);
   }
 
   vector_flag = 1;
@@ -94,31 +100,37 @@ void ComputeFlowStress::init()
   if (!force->pair || !force->pair_match("^wet/hertz/mindlin", 0))
     error->all(FLERR, "Compute flow/stress requires pair style wet/hertz/mindlin");
   if (force->pair->single_enable == 0 || force->pair->single_extra < PWHM::NSV)
-    error->all(FLERR, "Compute flow/stress: pair style {} does not provide the {} single() values "
-               "it needs", force->pair_style, static_cast<int>(PWHM::NSV));
+    error->all(FLERR,
+               "Compute flow/stress: pair style {} does not provide the {} single() values "
+               "it needs",
+               force->pair_style, static_cast<int>(PWHM::NSV));
 
   temperature = nullptr;
   if (!id_temp.empty()) {
     temperature = modify->get_compute_by_id(id_temp);
     if (!temperature)
-      error->all(FLERR, "Temperature compute ID {} for compute flow/stress does not exist", id_temp);
+      error->all(FLERR, "Temperature compute ID {} for compute flow/stress does not exist",
+                 id_temp);
     if (temperature->igroup != igroup && comm->me == 0)
-      error->warning(FLERR, "Compute flow/stress {} and its temperature compute {} use different "
-                     "groups", id, id_temp);
+      error->warning(FLERR,
+                     "Compute flow/stress {} and its temperature compute {} use different "
+                     "groups",
+                     id, id_temp);
     // in a sheared box a temperature without a streaming-profile bias counts the mean shear flow
-    // itself as kinetic stress (a term m (gamma_dot y)^2 in the yy and xy entries that grows with the
-    // box): LAMMPS accepts it, but it is not the granular temperature
+    // itself as kinetic stress (a term m (gamma_dot y)^2 in the yy and xy entries that grows with
+    // the box): LAMMPS accepts it, but it is not the granular temperature
     if (!temperature->tempbias && comm->me == 0)
       for (const auto &ifix : modify->get_fix_list())
         if (ifix->box_change & Fix::BOX_CHANGE_SHAPE) {
-          error->warning(FLERR, "Compute flow/stress {}: temperature compute {} (style {}) has no "
-                         "streaming-profile bias, but fix {} shears the box: the kinetic stress then "
-                         "includes the mean shear flow; use compute temp/deform", id, id_temp,
-                         temperature->style, ifix->id);
+          error->warning(
+              FLERR,
+              "Compute flow/stress {}: temperature compute {} (style {}) has no "
+              "streaming-profile bias, but fix {} shears the box: the kinetic stress then "
+              "includes the mean shear flow; use compute temp/deform",
+              id, id_temp, temperature->style, ifix->id);
           break;
         }
   }
-
 }
 
 /* ----------------------------------------------------------------------
@@ -136,8 +148,10 @@ void ComputeFlowStress::pair_loop(bool peratom)
   if (peratom) reset_counts();
   list = force->pair->list;
   if (!list || !list->ilist)
-    error->all(FLERR, "Compute flow/stress {} was invoked before pair style {} built its neighbor "
-               "list: do a run (run 0 is enough) first", id, force->pair_style);
+    error->all(FLERR,
+               "Compute flow/stress {} was invoked before pair style {} built its neighbor "
+               "list: do a run (run 0 is enough) first",
+               id, force->pair_style);
 
   double acc[NACC];
   for (double &a : acc) a = 0.0;
@@ -247,7 +261,8 @@ void ComputeFlowStress::tally_pairs(double *acc, bool peratom)
       // the bridge part: capillary attraction and the lubrication (viscous) forces of the meniscus
       if (bridge) {
         const double fb = sv[PWHM::SV_FVN] - sv[PWHM::SV_FCAP];
-        tally(wc, fb * nx + sv[PWHM::SV_FVX], fb * ny + sv[PWHM::SV_FVY], fb * nz + sv[PWHM::SV_FVZ]);
+        tally(wc, fb * nx + sv[PWHM::SV_FVX], fb * ny + sv[PWHM::SV_FVY],
+              fb * nz + sv[PWHM::SV_FVZ]);
       }
 
       const double c = contact ? 1.0 : 0.0, b = bridge ? 1.0 : 0.0;

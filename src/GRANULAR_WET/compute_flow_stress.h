@@ -1,12 +1,11 @@
 /* -*- c++ -*- ----------------------------------------------------------
    GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
 
-   compute flow/stress: the pressure tensor of a wet granular packing split
-   into contact-normal, contact-tangential, capillary and kinetic parts, with
-   coordination number, bridges per grain, share of bridges between grains
-   not in contact, solid fraction, and per-atom contact and bridge counts.
-   Pair forces come from pair wet/hertz/mindlin's single() over the pair's own
-   neighbor list (see compute_flow_stress.cpp for why not an occasional one). See doc/compute_flow_stress.rst.
+   compute flow/stress: the pressure tensor of a wet granular packing split into contact-normal,
+   contact-tangential, capillary and kinetic parts, with coordination number, bridges per grain,
+   share of bridges between grains not in contact, solid fraction, and per-atom contact and bridge
+   counts. Pair forces come from pair wet/hertz/mindlin's single() over the pair's own neighbor list
+   (see compute_flow_stress.cpp for why not an occasional one). See doc/compute_flow_stress.rst.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -48,7 +47,7 @@ class ComputeFlowStress : public Compute {
   std::string id_temp;
   class Compute *temperature;
   class NeighList *list;    // the pair style's list, taken at each invocation
-  double **stress;    // NROWS x 6, backing the global array
+  double **stress;          // NROWS x 6, backing the global array
   int nmax;
   double **counts;    // per-atom counts, nmax x NPERATOM (ghosts included for the reverse comm)
 

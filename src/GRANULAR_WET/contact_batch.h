@@ -22,16 +22,16 @@ namespace GranularWet {
 
 constexpr int BATCH = 32;
 
-// one contact given by plain values (for single() and the tests; the kernel fills the arrays itself)
+// one contact given by plain values (for single() and the tests; the kernel fills its arrays)
 struct ContactInput {
-  double d[3];                      // xi - xj
-  double radi, radj, mi, mj, mfix;  // mfix > 0: m* of a contact with a frozen grain
-  double v[3];                      // vi - vj
-  double w[3];                      // Ri wi + Rj wj
+  double d[3];                        // xi - xj
+  double radi, radj, mi, mj, mfix;    // mfix > 0: m* of a contact with a frozen grain
+  double v[3];                        // vi - vj
+  double w[3];                        // Ri wi + Rj wj
   double kn, kt, mu, zeta, xt, fcap, cvol, dvol, ratio;    // PairWetHertzMindlin::Param
-  double visc, visct, hmin, hrel;                           // the meniscus viscosity (Param)
-  double ctot, ozero;               // coulomb total, overlap_cap zero (Param, as 0 or 1)
-  double u[3], aprev;               // history
+  double visc, visct, hmin, hrel;                          // the meniscus viscosity (Param)
+  double ctot, ozero;    // coulomb total, overlap_cap zero (Param, as 0 or 1)
+  double u[3], aprev;    // history
 };
 
 // Unused lanes keep the values of an earlier contact (or of the benign one set by reset()),
@@ -54,8 +54,8 @@ struct alignas(64) ContactBatch {
   double ux[BATCH], uy[BATCH], uz[BATCH], ac[BATCH];
   // out: force on i, torques on i and j; with EVFLAG also the normal force (contact part, >= 0),
   // the bridge force acting in overlap (F0, or 0 with overlap_cap zero), the tangential force, the
-  // conservative energy, and the lubrication forces of the bridge (normal, positive = repulsive, and
-  // tangential)
+  // conservative energy, and the lubrication forces of the bridge (normal, positive = repulsive,
+  // and tangential)
   double fx[BATCH], fy[BATCH], fz[BATCH];
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
@@ -128,7 +128,7 @@ GW_ALWAYS_INLINE BridgeLaw bridge_law(const ContactBatch &b, int k)
 }
 
 // WET: 0 dry; 1 capillary bridges; 2 bridges with normal lubrication (viscosity); 3 with normal and
-// tangential lubrication (this one needs FRICTION, which computes the tangential velocity and torques)
+// tangential lubrication (needs FRICTION, which computes the tangential velocity and torques)
 constexpr int WET_DRY = 0, WET_BRIDGE = 1, WET_VISC = 2, WET_VISC_T = 3;
 
 // One contact (rsq < (Ri+Rj)^2) of the batch. UPDATE: advance the history by one step
@@ -140,7 +140,8 @@ constexpr int WET_DRY = 0, WET_BRIDGE = 1, WET_VISC = 2, WET_VISC_T = 3;
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT = 1, int TDAMP = 1>
 GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
 {
-  static_assert(WET < WET_VISC_T || FRICTION, "tangential lubrication is computed with the friction terms");
+  static_assert(WET < WET_VISC_T || FRICTION,
+                "tangential lubrication is computed with the friction terms");
   const double radi = b.radi[k], radj = b.radj[k];
   const double radsum = radi + radj;
   const double r = std::sqrt(b.rsq[k]);
@@ -255,7 +256,7 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
     b.uy[k] = uy;
     b.uz[k] = uz;
     b.ac[k] = a_c;
-    // tangential lubrication, after the Coulomb cap (a force of the liquid, not bounded by friction)
+    // tangential lubrication, after the Coulomb cap (a force of the liquid, not of friction)
     double fq0 = ft0, fq1 = ft1, fq2 = ft2;
     if (WET >= WET_VISC_T) {
       const double ct = lubrication_tangential_coefficient(b.visct[k], rstar, hlub);
@@ -306,7 +307,8 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
       // the bridge's potential inside overlap, with the bridge geometry of the pair (V or V/a_h^3)
       const BridgeLaw law = bridge_law(b, k);
       const double rh = 2.0 * rstar;
-      // F0 itself (f0 is the force in overlap): the potential at d >= 0 does not depend on overlap_cap
+      // F0 itself (f0 is the force in overlap): the potential at d >= 0 is that of any
+      // overlap_cap choice
       e += capillary_energy(law.f0(rh), law.c(rh), -h, law.drupt(rh),
                             b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
     }
@@ -317,7 +319,8 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
 template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT, int TDAMP>
 GW_ALWAYS_INLINE void contact_loop(ContactBatch &b, double dt)
 {
-  for (int k = 0; k < BATCH; k++) contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE, EXACT, TDAMP>(b, k, dt);
+  for (int k = 0; k < BATCH; k++)
+    contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE, EXACT, TDAMP>(b, k, dt);
 }
 
 // the whole batch (all BATCH lanes) in one SIMD loop, the one without exact rotation or tangential
@@ -338,11 +341,15 @@ GW_ALWAYS_INLINE void contact_batch_body(ContactBatch &b, double dt)
     tdamp |= b.xt[k] != 0.0;
   }
   if (exact) {
-    if (tdamp) contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1>(b, dt);
-    else contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 0>(b, dt);
+    if (tdamp)
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1>(b, dt);
+    else
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 0>(b, dt);
   } else {
-    if (tdamp) contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 1>(b, dt);
-    else contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 0>(b, dt);
+    if (tdamp)
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 1>(b, dt);
+    else
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 0>(b, dt);
   }
 }
 
@@ -381,7 +388,10 @@ inline bool cpu_has(Simd isa)
 
 // the default: AVX2 where the CPU has it. AVX-512 is only taken when asked for (some CPUs lower
 // their clock for it; doc/performance.rst has its measured speed here)
-inline Simd default_simd() { return cpu_has(Simd::AVX2) ? Simd::AVX2 : Simd::PORTABLE; }
+inline Simd default_simd()
+{
+  return cpu_has(Simd::AVX2) ? Simd::AVX2 : Simd::PORTABLE;
+}
 
 }    // namespace GranularWet
 

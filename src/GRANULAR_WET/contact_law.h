@@ -34,13 +34,22 @@ inline double effective_shear(double Ei, double nui, double Ej, double nuj)
 /* ---------------- Hertz normal contact ---------------- */
 
 // F_N = (4/3) E* a_c h, written with kn = (4/3) E*
-inline double hertz_force(double kn, double a_c, double h) { return kn * a_c * h; }
+inline double hertz_force(double kn, double a_c, double h)
+{
+  return kn * a_c * h;
+}
 
 // tangent stiffness K_N = dF_N/dh = 2 E* a_c = (3/2) kn a_c
-inline double hertz_stiffness(double kn, double a_c) { return 1.5 * kn * a_c; }
+inline double hertz_stiffness(double kn, double a_c)
+{
+  return 1.5 * kn * a_c;
+}
 
 // elastic energy stored at overlap h: (2/5) F_N h
-inline double hertz_energy(double kn, double a_c, double h) { return 0.4 * kn * a_c * h * h; }
+inline double hertz_energy(double kn, double a_c, double h)
+{
+  return 0.4 * kn * a_c * h * h;
+}
 
 // overlap that carries a normal force F: F = kn sqrt(R*) h^(3/2)
 inline double hertz_overlap(double kn, double rstar, double F)
@@ -48,8 +57,8 @@ inline double hertz_overlap(double kn, double rstar, double F)
   return std::cbrt(F * F / (kn * kn * rstar));
 }
 
-// characteristic contact time sqrt(m*/K_N) at the overlap carrying F (the duration
-// scale 0.6 kappa^-1/2 tau0 for F = sigma22 a^2, from the Hertz law with kappa = (E~/sigma22)^(2/3))
+// characteristic contact time sqrt(m*/K_N) at the overlap carrying F (the duration scale 0.6
+// kappa^-1/2 tau0 for F = sigma22 a^2, from the Hertz law with kappa = (E~/sigma22)^(2/3))
 inline double hertz_contact_time(double kn, double rstar, double meff, double F)
 {
   const double h = hertz_overlap(kn, rstar, F);
@@ -95,10 +104,14 @@ inline void mindlin_rescale_displacement(double *u, double a_c, double a_prev)
   }
 }
 
-// Factor 1/sqrt(1-x) that restores the length of u after its normal part is removed, x = (u.n)^2/|u|^2.
-// The normal turns little in one step (x ~ 1e-8): there the series is exact to round-off and saves the
-// square root (the batch kernel takes the series alone when no contact of a batch needs more)
-inline double rotation_series(double x) { return 1.0 + x * (0.5 + x * (0.375 + x * 0.3125)); }
+// Factor 1/sqrt(1-x) that restores the length of u after its normal part is removed, x =
+// (u.n)^2/|u|^2. The normal turns little in one step (x ~ 1e-8): there the series is exact to
+// round-off and saves the square root (the batch kernel takes the series alone when no contact of a
+// batch needs more)
+inline double rotation_series(double x)
+{
+  return 1.0 + x * (0.5 + x * (0.375 + x * 0.3125));
+}
 
 inline double rotation_factor(double x)
 {
@@ -164,7 +177,10 @@ inline double capillary_f0(double gamma, double rh, double costheta = 1.0)
 }
 
 // c = 2V/(pi R_h), the length^2 in F(d) = F0 (1 - d/sqrt(d^2 + c))
-inline double capillary_c(double volume, double rh) { return 2.0 * volume / (PI * rh); }
+inline double capillary_c(double volume, double rh)
+{
+  return 2.0 * volume / (PI * rh);
+}
 
 // rupture distance D = (1 + theta/2) V^(1/3), theta in radians
 inline double rupture_distance(double volume, double theta = 0.0)
@@ -190,9 +206,12 @@ struct BridgeLaw {
 };
 
 // the contact angle theta given in degrees (pair_coeff theta), in radians
-inline double contact_angle(double theta_deg) { return theta_deg * PI / 180.0; }
+inline double contact_angle(double theta_deg)
+{
+  return theta_deg * PI / 180.0;
+}
 
-// surface tension gamma, volume V (ratio false) or r = V/a_h^3 (ratio true), contact angle in degrees
+// surface tension gamma, volume V (ratio false) or r = V/a_h^3 (ratio true), angle in degrees
 inline BridgeLaw bridge_law(double gamma, double volume, bool ratio, double theta_deg)
 {
   const double th = contact_angle(theta_deg);
@@ -218,10 +237,14 @@ constexpr int OVERLAP_F0 = 0, OVERLAP_ZERO = 1;
 
 // the bridge force while the grains overlap (d < 0), written as a select so that the batch
 // kernel takes it without a branch
-inline double capillary_overlap_force(double f0, bool overlap_zero) { return overlap_zero ? 0.0 : f0; }
+inline double capillary_overlap_force(double f0, bool overlap_zero)
+{
+  return overlap_zero ? 0.0 : f0;
+}
 
 // attractive bridge force magnitude at gap d (d < 0: overlap, capillary_overlap_force); the caller
-// decides whether the bridge is alive (formed at contact, d < D_rupt). At d = 0 both branches give F0
+// decides whether the bridge is alive (formed at contact, d < D_rupt). At d = 0
+// both branches give F0
 inline double capillary_force(double f0, double c, double d, int overlap = OVERLAP_F0)
 {
   if (d < 0.0) return capillary_overlap_force(f0, overlap == OVERLAP_ZERO);
@@ -230,7 +253,8 @@ inline double capillary_force(double f0, double c, double d, int overlap = OVERL
 
 // potential of the bridge force, zero at rupture: U(d) = -int_d^D F ds (negative); inside
 // overlap U = U(0) + F0 d (OVERLAP_F0), or U = U(0) (OVERLAP_ZERO: no force, a flat potential)
-inline double capillary_energy(double f0, double c, double d, double drupt, int overlap = OVERLAP_F0)
+inline double capillary_energy(double f0, double c, double d, double drupt,
+                               int overlap = OVERLAP_F0)
 {
   const double prim_d = (d > 0.0) ? d - std::sqrt(d * d + c) : -std::sqrt(c);
   const double prim_D = drupt - std::sqrt(drupt * drupt + c);
@@ -241,10 +265,11 @@ inline double capillary_energy(double f0, double c, double d, double drupt, int 
 
 /* ---------------- the normal force that bounds friction ---------------- */
 
-// Which normal force N bounds friction, |F_T| <= mu N, is a choice of the model (pair_coeff coulomb):
-// COULOMB_CONTACT takes the repulsive contact force F_N (elastic + viscous, never tensile);
-// COULOMB_TOTAL the net normal force of the pair with the bridge's attraction F_cap (the force acting
-// in overlap), N = max(0, F_N - F_cap): a contact that its bridge pulls apart has no friction
+// Which normal force N bounds friction, |F_T| <= mu N, is a choice of the model (pair_coeff
+// coulomb): COULOMB_CONTACT takes the repulsive contact force F_N (elastic + viscous, never
+// tensile); COULOMB_TOTAL the net normal force of the pair with the bridge's attraction F_cap (the
+// force acting in overlap), N = max(0, F_N - F_cap): a contact that its bridge pulls apart
+// has no friction
 constexpr int COULOMB_CONTACT = 0, COULOMB_TOTAL = 1;
 
 // N for the Coulomb bound; fn >= 0 (normal_contact_force), fcap >= 0. A select and a max: for
@@ -264,11 +289,12 @@ inline double capillary_work(double f0, double c, double drupt)
 
 /* ---------------- viscous meniscus (lubrication of the bridge) ---------------- */
 
-// Normal lubrication of a pendular meniscus between two spheres (Pitois, Moucheront, Chateau,
-// J. Colloid Interface Sci. 231, 26 (2000)): F_v = 6 pi eta R*^2 (v_n/h) [1 - 1/sqrt(1 + V/(pi R* h^2))]^2.
-// The bracket is the Maugis one of capillary_force (c = V/(pi R*) = 2V/(pi R_h)); written as
-// c/(s (s + h)) with s = sqrt(h^2 + c) it neither cancels at large h nor overflows at small h.
-// visc = 6 pi eta; returns the coefficient c_v of F_v = -c_v v_n (h > 0: the caller clamps it at h_min).
+// Normal lubrication of a pendular meniscus between two spheres (Pitois, Moucheront, Chateau, J.
+// Colloid Interface Sci. 231, 26 (2000)): F_v = 6 pi eta R*^2 (v_n/h) [1 - 1/sqrt(1 + V/(pi R*
+// h^2))]^2. The bracket is the Maugis one of capillary_force (c = V/(pi R*) = 2V/(pi R_h)); written
+// as c/(s (s + h)) with s = sqrt(h^2 + c) it neither cancels at large h nor overflows at small h.
+// visc = 6 pi eta; returns the coefficient c_v of F_v = -c_v v_n (h > 0: the caller clamps h
+// at h_min).
 inline double lubrication_coefficient(double visc, double rstar, double c, double h)
 {
   const double s2 = h * h + c;
@@ -278,11 +304,15 @@ inline double lubrication_coefficient(double visc, double rstar, double c, doubl
 }
 
 // lubrication gap: the gap d, but never below h_min (h = h_min while the grains overlap)
-inline double lubrication_gap(double d, double hmin) { return d > hmin ? d : hmin; }
+inline double lubrication_gap(double d, double hmin)
+{
+  return d > hmin ? d : hmin;
+}
 
 // normal lubrication force along the line of centres (positive = repulsive) for the normal relative
 // velocity vn (positive = separating): it opposes vn, so its power -c_v vn^2 is never positive
-inline double lubrication_normal_force(double visc, double rstar, double c, double hmin, double d, double vn)
+inline double lubrication_normal_force(double visc, double rstar, double c, double hmin, double d,
+                                       double vn)
 {
   return -lubrication_coefficient(visc, rstar, c, lubrication_gap(d, hmin)) * vn;
 }
@@ -300,7 +330,10 @@ inline double lubrication_tangential_coefficient(double visc, double rstar, doub
 // largest time step for which explicit (velocity-Verlet) integration of a pure viscous force of
 // coefficient cv on the relative motion of reduced mass m* is stable: the half-step velocity is
 // multiplied by (1 - dt cv/m*) each step
-inline double lubrication_stable_dt(double meff, double cv) { return 2.0 * meff / cv; }
+inline double lubrication_stable_dt(double meff, double cv)
+{
+  return 2.0 * meff / cv;
+}
 
 }    // namespace GranularWet
 

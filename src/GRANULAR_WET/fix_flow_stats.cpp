@@ -28,8 +28,9 @@ using namespace FixConst;
 namespace FS = GranularWet::FlowStats;
 
 // first word of the restart record: a layout change must be detected, not misread. Layout 2 stores
-// the record length after the magic: LAMMPS hands Fix::restart() the record without its size, so the
-// fix checks the sample count against the length it wrote itself. Layout 1 (no length) still reads
+// the record length after the magic: LAMMPS hands Fix::restart() the record without its size, so
+// the fix checks the sample count against the length it wrote itself. Layout 1 (no length)
+// still reads
 static constexpr double RESTART_MAGIC_1 = 20251213.0;
 static constexpr double RESTART_MAGIC = 20260520.0;
 // candidate cuts tried by the transient detection (each costs one FFT per quantity)
@@ -70,12 +71,13 @@ void FixFlowStats::parse_intervals(char **arg)
   if (nfreq <= 0 || nfreq % nsample)
     error->all(FLERR, 4,
                "Illegal fix flow/stats command: Nfreq must be a positive multiple of Nevery "
-               "({}), got {}", nsample, nfreq);
+               "({}), got {}",
+               nsample, nfreq);
 }
 
 /* ----------------------------------------------------------------------
-   the values after Nfreq: like fix ave/time in scalar mode, wildcards expanded. Returns the index of
-   the first argument after them
+   the values after Nfreq: like fix ave/time in scalar mode, wildcards expanded. Returns the index
+   of the first argument after them
 ------------------------------------------------------------------------- */
 
 int FixFlowStats::parse_values(int narg, char **arg)
@@ -86,7 +88,8 @@ int FixFlowStats::parse_values(int narg, char **arg)
   if (nv == 0)
     error->all(FLERR, iarg,
                "Illegal fix flow/stats command: expected values c_ID, c_ID[n], f_ID, f_ID[n] or "
-               "v_name after Nfreq, got {}", arg[iarg]);
+               "v_name after Nfreq, got {}",
+               arg[iarg]);
   char **earg;
   int *amap = nullptr;
   nvalues = utils::expand_args(FLERR, nv, &arg[iarg], 0, earg, lmp, &amap);
@@ -102,8 +105,10 @@ int FixFlowStats::parse_values(int narg, char **arg)
     v.c = nullptr;
     v.f = nullptr;
     if (v.which == ArgInfo::NONE || v.which == ArgInfo::UNKNOWN || argi.get_dim() > 1)
-      error->all(FLERR, iarg, "Illegal fix flow/stats command: value {} is not c_ID, c_ID[n], "
-                 "f_ID, f_ID[n] or v_name", earg[i]);
+      error->all(FLERR, iarg,
+                 "Illegal fix flow/stats command: value {} is not c_ID, c_ID[n], "
+                 "f_ID, f_ID[n] or v_name",
+                 earg[i]);
     values.push_back(v);
   }
   if (expand) {
@@ -132,55 +137,68 @@ void FixFlowStats::parse_keywords(int iarg, int narg, char **arg)
         discard_mode = DISCARD_STEPS;
         discard_steps = utils::bnumeric(FLERR, arg[iarg + 2], false, lmp);
         if (discard_steps < 0)
-          error->all(FLERR, iarg + 2, "Illegal fix flow/stats command: discard steps must be >= 0, "
-                     "got {}", arg[iarg + 2]);
+          error->all(FLERR, iarg + 2,
+                     "Illegal fix flow/stats command: discard steps must be >= 0, "
+                     "got {}",
+                     arg[iarg + 2]);
         iarg += 3;
       } else if (strcmp(arg[iarg + 1], "strain") == 0) {
         if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats discard strain", error);
         discard_mode = DISCARD_STRAIN;
         discard_strain = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
         if (!(discard_strain >= 0.0))
-          error->all(FLERR, iarg + 2, "Illegal fix flow/stats command: discard strain must be >= 0, "
-                     "got {}", arg[iarg + 2]);
+          error->all(FLERR, iarg + 2,
+                     "Illegal fix flow/stats command: discard strain must be >= 0, "
+                     "got {}",
+                     arg[iarg + 2]);
         iarg += 3;
       } else
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: discard must be followed by "
-                   "steps N, strain S or auto, got {}", arg[iarg + 1]);
+        error->all(FLERR, iarg + 1,
+                   "Illegal fix flow/stats command: discard must be followed by "
+                   "steps N, strain S or auto, got {}",
+                   arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "minblocks") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats minblocks", error);
       const int mb = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (mb < 2)
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: minblocks must be >= 2, got {}",
-                   mb);
+        error->all(FLERR, iarg + 1,
+                   "Illegal fix flow/stats command: minblocks must be >= 2, got {}", mb);
       min_blocks = mb;
       iarg += 2;
     } else if (strcmp(arg[iarg], "window") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats window", error);
       sokal_c = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(sokal_c >= 1.0))
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: window constant must be >= 1, "
-                   "got {}", arg[iarg + 1]);
+        error->all(FLERR, iarg + 1,
+                   "Illegal fix flow/stats command: window constant must be >= 1, "
+                   "got {}",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "file") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats file", error);
       file = arg[iarg + 1];
       if (file.empty() || file == "NULL")
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: file needs a file name, got '{}'",
-                   file);
+        error->all(FLERR, iarg + 1,
+                   "Illegal fix flow/stats command: file needs a file name, got '{}'", file);
       iarg += 2;
     } else if (strcmp(arg[iarg], "series") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix flow/stats series", error);
       series_file = arg[iarg + 1];
       if (series_file.empty() || series_file == "NULL")
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: series needs a file name, got '{}'",
+        error->all(FLERR, iarg + 1,
+                   "Illegal fix flow/stats command: series needs a file name, got '{}'",
                    series_file);
       if (!file.empty() && series_file == file)
-        error->all(FLERR, iarg + 1, "Illegal fix flow/stats command: file and series must be different "
-                   "files, both are {}", file);
+        error->all(FLERR, iarg + 1,
+                   "Illegal fix flow/stats command: file and series must be different "
+                   "files, both are {}",
+                   file);
       iarg += 2;
     } else
-      error->all(FLERR, iarg, "Illegal fix flow/stats command: unknown keyword {} (allowed: discard, "
-                 "minblocks, window, file, series)", arg[iarg]);
+      error->all(FLERR, iarg,
+                 "Illegal fix flow/stats command: unknown keyword {} (allowed: discard, "
+                 "minblocks, window, file, series)",
+                 arg[iarg]);
   }
 }
 
@@ -193,7 +211,8 @@ void FixFlowStats::check_values()
   for (auto &v : values) {
     if (v.which == ArgInfo::COMPUTE) {
       v.c = modify->get_compute_by_id(v.id);
-      if (!v.c) error->all(FLERR, "Illegal fix flow/stats command: compute ID {} does not exist", v.id);
+      if (!v.c)
+        error->all(FLERR, "Illegal fix flow/stats command: compute ID {} does not exist", v.id);
       if (v.argindex == 0 && v.c->scalar_flag == 0)
         error->all(FLERR, "Illegal fix flow/stats command: compute {} does not calculate a scalar",
                    v.id);
@@ -201,22 +220,29 @@ void FixFlowStats::check_values()
         error->all(FLERR, "Illegal fix flow/stats command: compute {} does not calculate a vector",
                    v.id);
       if (v.argindex && v.argindex > v.c->size_vector && v.c->size_vector_variable == 0)
-        error->all(FLERR, "Illegal fix flow/stats command: compute {} vector has {} elements, {} "
-                   "asked for", v.id, v.c->size_vector, v.argindex);
+        error->all(FLERR,
+                   "Illegal fix flow/stats command: compute {} vector has {} elements, {} "
+                   "asked for",
+                   v.id, v.c->size_vector, v.argindex);
     } else if (v.which == ArgInfo::FIX) {
       v.f = modify->get_fix_by_id(v.id);
       if (!v.f) error->all(FLERR, "Illegal fix flow/stats command: fix ID {} does not exist", v.id);
       if (v.argindex == 0 && v.f->scalar_flag == 0)
-        error->all(FLERR, "Illegal fix flow/stats command: fix {} does not calculate a scalar", v.id);
+        error->all(FLERR, "Illegal fix flow/stats command: fix {} does not calculate a scalar",
+                   v.id);
       if (v.argindex && v.f->vector_flag == 0)
-        error->all(FLERR, "Illegal fix flow/stats command: fix {} does not calculate a vector", v.id);
+        error->all(FLERR, "Illegal fix flow/stats command: fix {} does not calculate a vector",
+                   v.id);
       if (v.argindex && v.argindex > v.f->size_vector)
-        error->all(FLERR, "Illegal fix flow/stats command: fix {} vector has {} elements, {} asked "
-                   "for", v.id, v.f->size_vector, v.argindex);
+        error->all(FLERR,
+                   "Illegal fix flow/stats command: fix {} vector has {} elements, {} asked "
+                   "for",
+                   v.id, v.f->size_vector, v.argindex);
       if (nsample % v.f->global_freq)
-        error->all(FLERR, "Illegal fix flow/stats command: fix {} is not computed at a compatible "
-                   "time (Nevery {} is not a multiple of its frequency {})", v.id, nsample,
-                   v.f->global_freq);
+        error->all(FLERR,
+                   "Illegal fix flow/stats command: fix {} is not computed at a compatible "
+                   "time (Nevery {} is not a multiple of its frequency {})",
+                   v.id, nsample, v.f->global_freq);
     } else if (v.which == ArgInfo::VARIABLE) {
       v.ivar = input->variable->find(v.id.c_str());
       if (v.ivar < 0)
@@ -282,7 +308,8 @@ void FixFlowStats::init()
   if (discard_mode == DISCARD_STRAIN && !domain->triclinic)
     error->all(FLERR, "Fix flow/stats discard strain requires a triclinic (sheared) box");
   if (!file.empty() && file == series_file)
-    error->all(FLERR, "Fix flow/stats {}: file and series must be different files, both are {}", id, file);
+    error->all(FLERR, "Fix flow/stats {}: file and series must be different files, both are {}", id,
+               file);
 
   // an output that cannot be written must stop the run now, not after hours at the first write: the
   // temporary file is created and removed again (its directory must exist and be writable)
@@ -304,8 +331,8 @@ void FixFlowStats::init()
     if (len) {
       why.resize(len);
       MPI_Bcast(&why[0], len, MPI_CHAR, 0, world);
-      error->all(FLERR, "Fix flow/stats {} cannot write {}.tmp (written, then renamed to {}): {}", id, name,
-                 name, why);
+      error->all(FLERR, "Fix flow/stats {} cannot write {}.tmp (written, then renamed to {}): {}",
+                 id, name, name, why);
     }
   }
 
@@ -484,16 +511,26 @@ double FixFlowStats::compute_array(int i, int j)
   if (i < 0 || i >= nvalues || j < 0 || j >= NCOLS) return 0.0;
   const FS::Estimate &e = est[i];
   switch (j) {
-    case C_MEAN: return e.mean;
-    case C_ERROR: return e.error;
-    case C_RELERR: return (e.n >= 2) ? e.rel_error : FS::HUGE_REL;
-    case C_TAU: return e.tau;
-    case C_TAUERR: return e.tau_error;
-    case C_PLATEAU: return e.plateau ? 1.0 : 0.0;
-    case C_ERRERR: return e.error_error;
-    case C_ERRTAU: return e.error_tau;
-    case C_TAUSHORT: return e.tau_short ? 1.0 : 0.0;
-    case C_NEEDED: return static_cast<double>(e.samples_needed);
+    case C_MEAN:
+      return e.mean;
+    case C_ERROR:
+      return e.error;
+    case C_RELERR:
+      return (e.n >= 2) ? e.rel_error : FS::HUGE_REL;
+    case C_TAU:
+      return e.tau;
+    case C_TAUERR:
+      return e.tau_error;
+    case C_PLATEAU:
+      return e.plateau ? 1.0 : 0.0;
+    case C_ERRERR:
+      return e.error_error;
+    case C_ERRTAU:
+      return e.error_tau;
+    case C_TAUSHORT:
+      return e.tau_short ? 1.0 : 0.0;
+    case C_NEEDED:
+      return static_cast<double>(e.samples_needed);
   }
   return 0.0;
 }
@@ -511,8 +548,9 @@ static FILE *open_tmp(const std::string &name, Error *error, const char *what)
   return fp;
 }
 
-// a write error (disk full, quota, file size limit) shows at the latest at fflush/fclose: the partial
-// temporary file is removed, the file under the final name (the previous complete one) is left as it is
+// a write error (disk full, quota, file size limit) shows at the latest at fflush/fclose: the
+// partial temporary file is removed, the file under the final name (the previous complete one) is
+// left as it is
 static void close_rename(FILE *fp, const std::string &name, Error *error)
 {
   const std::string tmp = name + ".tmp";
@@ -521,8 +559,8 @@ static void close_rename(FILE *fp, const std::string &name, Error *error)
   const std::string why = utils::getsyserror();
   if (fclose(fp) != 0 || bad || !flushed) {
     std::remove(tmp.c_str());
-    error->one(FLERR, "Fix flow/stats error writing {} (removed; {} is left as it was): {}", tmp, name,
-               (bad || !flushed) ? why : utils::getsyserror());
+    error->one(FLERR, "Fix flow/stats error writing {} (removed; {} is left as it was): {}", tmp,
+               name, (bad || !flushed) ? why : utils::getsyserror());
   }
   if (std::rename(tmp.c_str(), name.c_str()) != 0) {
     const std::string err = utils::getsyserror();
@@ -537,27 +575,30 @@ void FixFlowStats::write_file() const
   FILE *fp = open_tmp(file, error, "estimate");
   const std::size_t n = acc.size();
   utils::print(fp, "# fix flow/stats {}: steady-state estimates\n", id);
-  utils::print(fp, "# step {} wall {:.6g} strain {:.10g} samples {} steady {} steady_from_step {} "
-             "nevery {}\n", update->ntimestep, vec[V_WALL], strain, n, n - acc.cut(),
-             static_cast<bigint>(vec[V_STEADYSTEP]), nsample);
-  utils::print(fp, "# quantity n mean error rel_error tau_int tau_error plateau error_error "
-             "error_tau block_size tau_short samples_needed\n");
+  utils::print(fp,
+               "# step {} wall {:.6g} strain {:.10g} samples {} steady {} steady_from_step {} "
+               "nevery {}\n",
+               update->ntimestep, vec[V_WALL], strain, n, n - acc.cut(),
+               static_cast<bigint>(vec[V_STEADYSTEP]), nsample);
+  utils::print(fp,
+               "# quantity n mean error rel_error tau_int tau_error plateau error_error "
+               "error_tau block_size tau_short samples_needed\n");
   for (int i = 0; i < nvalues; i++) {
     const FS::Estimate &e = est[i];
     utils::print(fp, "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {} {} {}\n",
-               values[i].key, e.n, e.mean, e.error, e.rel_error, e.tau, e.tau_error,
-               e.plateau ? 1 : 0, e.error_error, e.error_tau, e.block_size, e.tau_short ? 1 : 0,
-               e.samples_needed);
+                 values[i].key, e.n, e.mean, e.error, e.rel_error, e.tau, e.tau_error,
+                 e.plateau ? 1 : 0, e.error_error, e.error_tau, e.block_size, e.tau_short ? 1 : 0,
+                 e.samples_needed);
   }
   // the full block transform, so that an offline check can compare level by level
   for (int i = 0; i < nvalues; i++) {
     const std::vector<double> &s = acc.series(i);
     const auto levels = FS::block_levels(s.data() + acc.cut(), s.size() - acc.cut());
     utils::print(fp, "# block transform of {}: level block_size nblocks error error_error\n",
-               values[i].key);
+                 values[i].key);
     for (std::size_t k = 0; k < levels.size(); k++)
       utils::print(fp, "# {} {} {} {:.17g} {:.17g}\n", k, levels[k].block_size, levels[k].nblocks,
-                 levels[k].error, levels[k].error_error);
+                   levels[k].error, levels[k].error_error);
   }
   close_rename(fp, file, error);
 }
@@ -573,7 +614,7 @@ void FixFlowStats::write_series() const
   const std::size_t n = acc.size();
   for (std::size_t k = 0; k < n; k++) {
     utils::print(fp, "{} {:.10g} {}", static_cast<bigint>(sample_step[k]), sample_strain[k],
-               k >= acc.cut() ? 1 : 0);
+                 k >= acc.cut() ? 1 : 0);
     for (int i = 0; i < nvalues; i++) utils::print(fp, " {:.17g}", acc.series(i)[k]);
     utils::print(fp, "\n");
   }
@@ -606,8 +647,10 @@ void FixFlowStats::write_restart(FILE *fp)
     list.insert(list.end(), acc.series(i).begin(), acc.series(i).end());
   // the restart record length is an int count of bytes
   if (list.size() * sizeof(double) > static_cast<std::size_t>(MAXSMALLINT))
-    error->all(FLERR, "Fix flow/stats {}: {} samples are too many for a restart record: sample less "
-               "often (Nevery)", id, n);
+    error->all(FLERR,
+               "Fix flow/stats {}: {} samples are too many for a restart record: sample less "
+               "often (Nevery)",
+               id, n);
   if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -623,24 +666,33 @@ void FixFlowStats::restart(char *buf)
     error->all(FLERR, "Fix flow/stats {}: restart data has an unknown layout", id);
   // layout 1 had no length word: the same fields one double earlier (field k of layout 2 at k - 1)
   const int shift = layout1 ? 1 : 0;
-  auto field = [&](int k) { return head[k - shift]; };
+  auto field = [&](int k) {
+    return head[k - shift];
+  };
   const std::size_t nhead = layout1 ? 7 : 8;
   const double nvd = field(2);
   if (nvd != static_cast<double>(nvalues))
-    error->all(FLERR, "Fix flow/stats {}: restart has {} quantities, the fix command {}", id, nvd, nvalues);
-  // the sample count decides how far the series below are read: a corrupt one must stop here, not read
-  // past the record. Layout 2 is checked against its stored length; layout 1 (no length) only against
-  // the largest record write_restart makes
+    error->all(FLERR, "Fix flow/stats {}: restart has {} quantities, the fix command {}", id, nvd,
+               nvalues);
+  // the sample count decides how far the series below are read: a corrupt one must stop here, not
+  // read past the record. Layout 2 is checked against its stored length; layout 1 (no length) only
+  // against the largest record write_restart makes
   const double nd = field(3);
   const double maxn = (static_cast<double>(MAXSMALLINT) / sizeof(double) - nhead) / (2 + nvalues);
   if (!(nd >= 0.0) || nd != std::floor(nd) || nd > maxn)
-    error->all(FLERR, "Fix flow/stats {}: restart data has a sample count of {}, not a whole number from 0 to {}: "
-               "the restart file is corrupt", id, nd, std::floor(maxn));
+    error->all(FLERR,
+               "Fix flow/stats {}: restart data has a sample count of {}, not a whole number from "
+               "0 to {}: "
+               "the restart file is corrupt",
+               id, nd, std::floor(maxn));
   const auto n = static_cast<std::size_t>(nd);
   const double need = static_cast<double>(nhead + n * (2 + nvalues));
   if (!layout1 && head[1] != need)
-    error->all(FLERR, "Fix flow/stats {}: restart record holds {} values, but its {} samples of {} quantities "
-               "need {}: the restart file is corrupt", id, head[1], n, nvalues, need);
+    error->all(
+        FLERR,
+        "Fix flow/stats {}: restart record holds {} values, but its {} samples of {} quantities "
+        "need {}: the restart file is corrupt",
+        id, head[1], n, nvalues, need);
   start_step = static_cast<bigint>(field(4));
   last_sample = static_cast<bigint>(field(5));
   strain = field(6);

@@ -41,17 +41,29 @@ class FixFlowStats : public Fix {
   double memory_usage() override;
 
   // array columns, 0-based
-  enum { C_MEAN, C_ERROR, C_RELERR, C_TAU, C_TAUERR, C_PLATEAU, C_ERRERR, C_ERRTAU, C_TAUSHORT, C_NEEDED, NCOLS };
+  enum {
+    C_MEAN,
+    C_ERROR,
+    C_RELERR,
+    C_TAU,
+    C_TAUERR,
+    C_PLATEAU,
+    C_ERRERR,
+    C_ERRTAU,
+    C_TAUSHORT,
+    C_NEEDED,
+    NCOLS
+  };
   // vector entries, 0-based
   enum { V_RELERR, V_NSTEADY, V_STEADYSTEP, V_WALL, V_STRAIN, V_NPLATEAU, V_NSAMPLES, NVEC };
 
  private:
   enum { DISCARD_STEPS, DISCARD_STRAIN, DISCARD_AUTO };
   struct Value {
-    int which;         // ArgInfo::COMPUTE, FIX, VARIABLE
-    int argindex;      // 0: scalar, n: element n of a vector
-    std::string id;    // compute, fix or variable name
-    std::string key;   // as given, for file headers
+    int which;          // ArgInfo::COMPUTE, FIX, VARIABLE
+    int argindex;       // 0: scalar, n: element n of a vector
+    std::string id;     // compute, fix or variable name
+    std::string key;    // as given, for file headers
     int ivar;
     class Compute *c;
     class Fix *f;
@@ -79,12 +91,12 @@ class FixFlowStats : public Fix {
   std::vector<GranularWet::FlowStats::Estimate> est;
   std::vector<double> vec;
 
-  bigint start_step;           // timestep when the fix was defined: origin of "discard steps"
+  bigint start_step;    // timestep when the fix was defined: origin of "discard steps"
   bigint next_sample, last_sample;
-  double strain;               // accumulated xy strain since the fix was defined
-  double xy_prev;              // tilt at the previous step, for the strain increment
-  double wall_accum;           // wall time of completed runs, seconds
-  double wall_start;           // wall clock at the start of the current run
+  double strain;        // accumulated xy strain since the fix was defined
+  double xy_prev;       // tilt at the previous step, for the strain increment
+  double wall_accum;    // wall time of completed runs, seconds
+  double wall_start;    // wall clock at the start of the current run
   bool running;
 
   bigint next_sample_step() const;

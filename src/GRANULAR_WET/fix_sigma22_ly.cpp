@@ -1,13 +1,14 @@
 /* ----------------------------------------------------------------------
    GRANULAR_WET: fix sigma22/ly (GPL-2.0, as LAMMPS)
 
-   sigma22 = pyy (pair virial: contacts and bridges, plus fix virials, plus the kinetic part relative to the
-   streaming profile of compute temp/deform) is held at a target by changing L_y symmetrically about the box
-   centre. The y coordinates follow the box affinely through the streaming velocity: whenever the rate of L_y
-   changes from r to r', every grain receives v_y += (r' - r)(lambda_y - 1/2), and domain->h_rate[1] = dL_y/dt,
-   h_ratelo[1] = -h_rate[1]/2 (distance per time). Then the velocity shifts that LAMMPS applies for
-   fix deform ... remap v (atoms crossing the y boundary, ghost images across the y seam) and the streaming
-   profile of compute temp/deform are all the affine ones. The control law is in stress_control.h.
+   sigma22 = pyy (pair virial: contacts and bridges, plus fix virials, plus the kinetic part
+   relative to the streaming profile of compute temp/deform) is held at a target by changing L_y
+   symmetrically about the box centre. The y coordinates follow the box affinely through the
+   streaming velocity: whenever the rate of L_y changes from r to r', every grain receives v_y +=
+   (r' - r)(lambda_y - 1/2), and domain->h_rate[1] = dL_y/dt, h_ratelo[1] = -h_rate[1]/2 (distance
+   per time). Then the velocity shifts that LAMMPS applies for fix deform ... remap v (atoms
+   crossing the y boundary, ghost images across the y seam) and the streaming profile of compute
+   temp/deform are all the affine ones. The control law is in stress_control.h.
 ------------------------------------------------------------------------- */
 
 #include "fix_sigma22_ly.h"
@@ -40,7 +41,8 @@ namespace SC = GranularWet::StressControl;
 static constexpr const char *STYLE = "sigma22/ly";
 
 namespace {
-// fix deform keeps the style of each box parameter protected: a derived class may form the member pointer
+// fix deform keeps the style of each box parameter protected: a derived class may form the
+// member pointer
 struct DeformStyle : FixDeform {
   static int xy(FixDeform *def) { return (def->*(&DeformStyle::set))[5].style; }
 };
@@ -48,13 +50,20 @@ struct DeformStyle : FixDeform {
 const char *deform_style_name(int style)
 {
   switch (style) {
-    case FixDeform::FINAL: return "final";
-    case FixDeform::DELTA: return "delta";
-    case FixDeform::VEL: return "vel";
-    case FixDeform::ERATE: return "erate";
-    case FixDeform::TRATE: return "trate";
-    case FixDeform::WIGGLE: return "wiggle";
-    default: return "a non-variable style";
+    case FixDeform::FINAL:
+      return "final";
+    case FixDeform::DELTA:
+      return "delta";
+    case FixDeform::VEL:
+      return "vel";
+    case FixDeform::ERATE:
+      return "erate";
+    case FixDeform::TRATE:
+      return "trate";
+    case FixDeform::WIGGLE:
+      return "wiggle";
+    default:
+      return "a non-variable style";
   }
 }
 }    // namespace
@@ -62,16 +71,19 @@ const char *deform_style_name(int style)
 /* ---------------------------------------------------------------------- */
 
 FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), target_const(0.0), target_ivar(-1), ctrl_every(1), erate(-1.0), ly_rate(0.0),
-    sigma_meas(0.0), sigma_t(0.0), pxy_meas(0.0), strain(0.0), dxy_run(0.0), gdot(0.0), xy_prev(0.0),
-    xy_prev_set(false), diam(0.0), rho(0.0), vgrains(0.0), f0(0.0), temperature(nullptr), pressure(nullptr)
+    Fix(lmp, narg, arg), target_const(0.0), target_ivar(-1), ctrl_every(1), erate(-1.0),
+    ly_rate(0.0), sigma_meas(0.0), sigma_t(0.0), pxy_meas(0.0), strain(0.0), dxy_run(0.0),
+    gdot(0.0), xy_prev(0.0), xy_prev_set(false), diam(0.0), rho(0.0), vgrains(0.0), f0(0.0),
+    temperature(nullptr), pressure(nullptr)
 {
   // a missing positional argument: the message names it (missing_cmd_args is for a keyword's value)
   if (narg < 4)
-    error->all(FLERR, "Illegal fix {} command: missing target (fix ID all {} target [keyword value ...])",
+    error->all(FLERR,
+               "Illegal fix {} command: missing target (fix ID all {} target [keyword value ...])",
                STYLE, STYLE);
   if (igroup != 0)
-    error->all(FLERR, 1, "Fix {} must use group all (it moves the whole box), got group {}", STYLE, arg[1]);
+    error->all(FLERR, 1, "Fix {} must use group all (it moves the whole box), got group {}", STYLE,
+               arg[1]);
   if (domain->dimension != 3) error->all(FLERR, "Fix {} requires a 3d simulation", STYLE);
   if (!domain->yperiodic)
     error->all(FLERR, "Fix {} requires a periodic y dimension (boundary p p p)", STYLE);
@@ -81,16 +93,21 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
   if (utils::strmatch(arg[3], "^v_")) {
     target_var = arg[3] + 2;
     if (target_var.empty())
-      error->all(FLERR, 3, "Illegal fix {} command: target v_ without a variable name (give a number or v_name)", STYLE);
+      error->all(
+          FLERR, 3,
+          "Illegal fix {} command: target v_ without a variable name (give a number or v_name)",
+          STYLE);
   } else {
     target_const = utils::numeric(FLERR, arg[3], false, lmp);
     if (target_const <= 0.0)
-      error->all(FLERR, 3, "Fix {} target sigma22 must be > 0 (a number or v_name), got {}", STYLE, arg[3]);
+      error->all(FLERR, 3, "Fix {} target sigma22 must be > 0 (a number or v_name), got {}", STYLE,
+                 arg[3]);
   }
 
   int iarg = 4;
   auto value = [&](const char *key) -> const char * {
-    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, fmt::format("fix {} {}", STYLE, key), error);
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, fmt::format("fix {} {}", STYLE, key), error);
     return arg[iarg + 1];
   };
   while (iarg < narg) {
@@ -98,31 +115,40 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     if (key == "tau") {
       par.tau = utils::numeric(FLERR, value("tau"), false, lmp);
       if (par.tau <= 0.0)
-        error->all(FLERR, iarg + 1, "Fix {} tau (response time in units of tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1,
+                   "Fix {} tau (response time in units of tau0) must be > 0, got {}", STYLE,
+                   arg[iarg + 1]);
     } else if (key == "maxrate") {
       par.maxrate = utils::numeric(FLERR, value("maxrate"), false, lmp);
       if (par.maxrate <= 0.0)
-        error->all(FLERR, iarg + 1, "Fix {} maxrate (bound on |dlnL_y/dt| tau0) must be > 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1,
+                   "Fix {} maxrate (bound on |dlnL_y/dt| tau0) must be > 0, got {}", STYLE,
+                   arg[iarg + 1]);
     } else if (key == "tavg") {
       par.tavg = utils::numeric(FLERR, value("tavg"), false, lmp);
       if (par.tavg < 0.0)
-        error->all(FLERR, iarg + 1, "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
+        error->all(FLERR, iarg + 1,
+                   "Fix {} tavg (smoothing time in units of tau0) must be >= 0, got {}", STYLE,
                    arg[iarg + 1]);
     } else if (key == "nsmooth") {
       par.nsmooth = utils::numeric(FLERR, value("nsmooth"), false, lmp);
       if (par.nsmooth < 0.0)
-        error->all(FLERR, iarg + 1, "Fix {} nsmooth (smoothing in time steps) must be >= 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} nsmooth (smoothing in time steps) must be >= 0, got {}",
+                   STYLE, arg[iarg + 1]);
     } else if (key == "every") {
       ctrl_every = utils::inumeric(FLERR, value("every"), false, lmp);
       if (ctrl_every <= 0)
-        error->all(FLERR, iarg + 1, "Fix {} every (control interval in steps) must be > 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} every (control interval in steps) must be > 0, got {}",
+                   STYLE, arg[iarg + 1]);
     } else if (key == "erate") {
       erate = utils::numeric(FLERR, value("erate"), false, lmp);
       if (erate < 0.0)
-        error->all(FLERR, iarg + 1, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 1, "Fix {} erate (true shear rate) must be >= 0, got {}", STYLE,
+                   arg[iarg + 1]);
     } else {
-      error->all(FLERR, iarg, "Unknown fix {} keyword: {} (allowed: tau, maxrate, tavg, nsmooth, every, erate)", STYLE,
-                 key);
+      error->all(FLERR, iarg,
+                 "Unknown fix {} keyword: {} (allowed: tau, maxrate, tavg, nsmooth, every, erate)",
+                 STYLE, key);
     }
     iarg += 2;
   }
@@ -200,13 +226,15 @@ void FixSigma22Ly::init()
     refuse_other_ly_fix(ifix);
     // a yz tilt would tie the z box vector to L_y: the affine y motion would shear z as well
     if (ifix->box_change & BOX_CHANGE_YZ)
-      error->all(FLERR, "Fix {} requires the yz tilt to stay 0, but fix {} (style {}) changes yz", STYLE,
-                 ifix->id, ifix->style);
+      error->all(FLERR, "Fix {} requires the yz tilt to stay 0, but fix {} (style {}) changes yz",
+                 STYLE, ifix->id, ifix->style);
     if (utils::strmatch(ifix->style, "^deform")) {
       auto *def = dynamic_cast<FixDeform *>(ifix);
       if (def && def->remapflag != Domain::V_REMAP)
-        error->all(FLERR, "Fix {} requires fix deform {} to use remap v (the Lees-Edwards velocity shifts)",
-                   STYLE, ifix->id);
+        error->all(
+            FLERR,
+            "Fix {} requires fix deform {} to use remap v (the Lees-Edwards velocity shifts)",
+            STYLE, ifix->id);
       if (ifix->igroup != 0)
         error->all(FLERR, "Fix {} requires fix deform {} to use group all", STYLE, ifix->id);
       // any xy style but variable fixes d(xy)/dt (or xy(t)) whatever L_y does: the true shear rate
@@ -215,28 +243,34 @@ void FixSigma22Ly::init()
         const int xystyle = DeformStyle::xy(def);
         if (xystyle != FixDeform::NONE && xystyle != FixDeform::VARIABLE)
           error->warning(FLERR,
-                         "Fix {} {}: fix deform {} sets xy by {}, which fixes d(xy)/dt, so the true shear rate "
-                         "(d xy/dt)/L_y drifts as L_y changes; for a constant shear rate give fix {} the erate "
-                         "keyword and use fix deform xy variable v_dxy v_vxy with dxy = f_{}[12], vxy = f_{}[13]",
+                         "Fix {} {}: fix deform {} sets xy by {}, which fixes d(xy)/dt, so the "
+                         "true shear rate "
+                         "(d xy/dt)/L_y drifts as L_y changes; for a constant shear rate give fix "
+                         "{} the erate "
+                         "keyword and use fix deform xy variable v_dxy v_vxy with dxy = f_{}[12], "
+                         "vxy = f_{}[13]",
                          STYLE, id, ifix->id, deform_style_name(xystyle), STYLE, id, id);
       }
     }
   }
   if (!domain->deform_vremap)
     error->all(FLERR,
-               "Fix {} requires a fix deform with remap v (e.g. fix ID all deform 1 xy variable ... remap v) "
+               "Fix {} requires a fix deform with remap v (e.g. fix ID all deform 1 xy variable "
+               "... remap v) "
                "so that LAMMPS shifts velocities across the y boundary",
                STYLE);
   if (domain->triclinic && domain->yz != 0.0)
-    error->all(FLERR, "Fix {} requires a yz tilt of 0 (shear in the xy plane only), got yz = {}", STYLE,
-               domain->yz);
+    error->all(FLERR, "Fix {} requires a yz tilt of 0 (shear in the xy plane only), got yz = {}",
+               STYLE, domain->yz);
   if (!comm->ghost_velocity)
     error->all(FLERR, "Fix {} requires ghost velocities: use comm_modify vel yes", STYLE);
   if (!force->pair) error->all(FLERR, "Fix {} requires a pair style", STYLE);
 
-  // fix deform (xy variable) takes its tilt_start in its init(): the xy displacement restarts with it
+  // fix deform (xy variable) takes its tilt_start in its init(): the xy displacement
+  // restarts with it
   dxy_run = 0.0;
-  // the tilt of the last step: kept across runs (and in the restart file), so no step of strain is lost
+  // the tilt of the last step: kept across runs (and in the restart file), so no step of strain
+  // is lost
   if (!xy_prev_set) {
     xy_prev = domain->xy;
     xy_prev_set = true;
@@ -290,15 +324,18 @@ double FixSigma22Ly::eval_target()
     t = input->variable->compute_equal(target_ivar);
     modify->addstep_compute(update->ntimestep + ctrl_every);
     if (!(t > 0.0))
-      error->all(FLERR, "Fix {} target variable {} must stay > 0, got {} at step {}", STYLE, target_var, t,
-                 update->ntimestep);
+      error->all(FLERR, "Fix {} target variable {} must stay > 0, got {} at step {}", STYLE,
+                 target_var, t, update->ntimestep);
   }
   return t;
 }
 
 /* ---------------------------------------------------------------------- */
 
-bigint FixSigma22Ly::next_control(bigint step) const { return (step / ctrl_every + 1) * ctrl_every; }
+bigint FixSigma22Ly::next_control(bigint step) const
+{
+  return (step / ctrl_every + 1) * ctrl_every;
+}
 
 void FixSigma22Ly::set_h_rate()
 {
@@ -316,9 +353,16 @@ void FixSigma22Ly::setup(int /*vflag*/)
   pressure->addstep(next_control(update->ntimestep));
 }
 
-// fix deform's init() zeroes h_rate[1]: restore it before the setup communication of ghost velocities
-void FixSigma22Ly::setup_pre_exchange() { set_h_rate(); }
-void FixSigma22Ly::pre_exchange() { set_h_rate(); }
+// fix deform's init() zeroes h_rate[1]: restore it before the setup communication of
+// ghost velocities
+void FixSigma22Ly::setup_pre_exchange()
+{
+  set_h_rate();
+}
+void FixSigma22Ly::pre_exchange()
+{
+  set_h_rate();
+}
 
 /* ----------------------------------------------------------------------
    affine velocity change when the rate of L_y changes by drate
@@ -454,12 +498,14 @@ void FixSigma22Ly::restart(char *buf)
 {
   auto *list = (double *) buf;
   const int n = (int) list[0];
-  // 14 values: the first layout (without xy_prev); 15: this one. Anything else was written by another
-  // version of the fix (or is not its data) and would be misread
+  // 14 values: the first layout (without xy_prev); 15: this one. Anything else was written by
+  // another version of the fix (or is not its data) and would be misread
   if (!(list[0] == 14.0 || list[0] == 15.0))
-    error->all(FLERR, "Fix {} {}: restart data has {} values; this version reads 14 or 15: the restart file was "
-               "written by another version of fix {}",
-               STYLE, id, list[0], STYLE);
+    error->all(
+        FLERR,
+        "Fix {} {}: restart data has {} values; this version reads 14 or 15: the restart file was "
+        "written by another version of fix {}",
+        STYLE, id, list[0], STYLE);
   ly_rate = list[1];
   st.sigma_f = list[2];
   st.primed = list[3] != 0.0;

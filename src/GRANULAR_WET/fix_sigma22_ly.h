@@ -1,7 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   GRANULAR_WET: fix sigma22/ly (GPL-2.0, as LAMMPS)
-   Holds the normal stress sigma22 = pyy at a target by changing the box height L_y inside LAMMPS's
-   Lees-Edwards machinery (fix deform ... xy ... remap v, comm_modify vel yes). See doc/fix_sigma22_ly.rst.
+   GRANULAR_WET: fix sigma22/ly (GPL-2.0, as LAMMPS) Holds the normal stress sigma22 = pyy at a
+   target by changing the box height L_y inside LAMMPS's Lees-Edwards machinery (fix deform ... xy
+   ... remap v, comm_modify vel yes). See doc/fix_sigma22_ly.rst.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -47,9 +47,9 @@ class FixSigma22Ly : public Fix {
     V_PSTAR,        // P* = sigma22_target a^2 / F0 (0 without capillary force)
     V_PHI,          // solid fraction
     V_MU,           // mu* = -pxy/pyy
-    V_DXY,          // xy displacement since the start of the run, int gamma_dot L_y dt (erate keyword)
-    V_VXY,          // d xy/dt = gamma_dot L_y (erate keyword)
-    V_ETAB,         // viscous feedthrough estimate eta_b / (sigma_t tau0)
+    V_DXY,     // xy displacement since the start of the run, int gamma_dot L_y dt (erate keyword)
+    V_VXY,     // d xy/dt = gamma_dot L_y (erate keyword)
+    V_ETAB,    // viscous feedthrough estimate eta_b / (sigma_t tau0)
     NVEC
   };
 
@@ -64,7 +64,7 @@ class FixSigma22Ly : public Fix {
   int ctrl_every;
   double erate;    // true shear rate for the fix deform xy variable recipe (<0: not given)
 
-  double ly_rate;     // dL_y/dt (distance/time), also domain->h_rate[1]
+  double ly_rate;    // dL_y/dt (distance/time), also domain->h_rate[1]
   double sigma_meas, sigma_t, pxy_meas;
   double strain, dxy_run, gdot, xy_prev;
   bool xy_prev_set;

@@ -35,13 +35,12 @@
 #include <cstddef>
 #include <vector>
 
-namespace GranularWet {
-namespace FlowStats {
+namespace GranularWet::FlowStats {
 
 /* ---------------- mean and variance ---------------- */
 
-// shear strain bookkeeping: the change dxy of the xy tilt over one step, less the flips of fix deform
-// (which move xy by a multiple of L_x and are no strain); dxy / L_y is that step's strain
+// shear strain bookkeeping: the change dxy of the xy tilt over one step, less the flips of fix
+// deform (which move xy by a multiple of L_x and are no strain); dxy / L_y is that step's strain
 inline double tilt_increment(double dxy, double xprd)
 {
   return xprd > 0.0 ? dxy - xprd * std::round(dxy / xprd) : dxy;
@@ -177,9 +176,9 @@ inline BlockResult block_transform(const double *x, std::size_t n, std::size_t m
 
 /* ---------------- autocorrelation (FFTW3) ---------------- */
 
-// normalised autocorrelation rho(t) = C(t)/C(0), t = 0..n-1, C(t) = (1/n) sum (x_i - m)(x_{i+t} - m),
-// from |FFT|^2 of the mean-subtracted series zero-padded to a power of two >= 2n (no wrap-around).
-// A series with zero variance returns rho = (1, 0, 0, ...).
+// normalised autocorrelation rho(t) = C(t)/C(0), t = 0..n-1, C(t) = (1/n) sum (x_i - m)(x_{i+t} -
+// m), from |FFT|^2 of the mean-subtracted series zero-padded to a power of two >= 2n (no
+// wrap-around). A series with zero variance returns rho = (1, 0, 0, ...).
 inline std::vector<double> autocorrelation(const double *x, std::size_t n)
 {
   std::vector<double> rho(n, 0.0);
@@ -217,8 +216,9 @@ inline std::vector<double> autocorrelation(const double *x, std::size_t n)
 // A tau_int estimate needs at least this many times tau_int samples (see tau_too_short).
 constexpr double TAU_MIN_RUN = 50.0;
 
-// The series is too short for its tau_int estimate: Sokal's window condition was not met before
-// the end of the series, or n < TAU_MIN_RUN max(tau, 1) (same rule as granular_wet.stats.tau_too_short).
+// The series is too short for its tau_int estimate: Sokal's window condition was not met before the
+// end of the series, or n < TAU_MIN_RUN max(tau, 1) (the rule
+// of granular_wet.stats.tau_too_short).
 inline bool tau_too_short(std::size_t n, double tau, bool window_reached)
 {
   return !window_reached || static_cast<double>(n) < TAU_MIN_RUN * std::max(tau, 1.0);
@@ -252,20 +252,22 @@ inline TauResult integrated_autocorr_time(const double *x, std::size_t n, double
     }
   }
   if (!found) M = n - 1;
-  // a strongly anti-correlated short series can drive the sum below zero: clamp to a tiny positive value
+  // a strongly anti-correlated short series can drive the sum below zero: clamp it to a tiny
+  // positive value
   r.tau = std::max(tau, 1.0 / static_cast<double>(n));
   r.window = M;
   r.converged = found;
-  r.tau_error = r.tau * std::sqrt(2.0 * (2.0 * static_cast<double>(M) + 1.0) / static_cast<double>(n));
+  r.tau_error =
+      r.tau * std::sqrt(2.0 * (2.0 * static_cast<double>(M) + 1.0) / static_cast<double>(n));
   return r;
 }
 
 /* ---------------- transient detection ---------------- */
 
 struct TransientResult {
-  std::size_t t0 = 0;      // first sample of the steady part
-  double tau = 1.0;        // tau_int of x[t0:]
-  double neff = 0.0;       // (n - t0) / tau
+  std::size_t t0 = 0;    // first sample of the steady part
+  double tau = 1.0;      // tau_int of x[t0:]
+  double neff = 0.0;     // (n - t0) / tau
 };
 
 // Candidate cuts t0 = k n / (2 ncand) for k = 0..(3/2) ncand (at most 3/4 of the series is cut,
@@ -316,20 +318,21 @@ inline TransientResult detect_transient(const double *x, std::size_t n, std::siz
 /* ---------------- everything at once ---------------- */
 
 struct Estimate {
-  std::size_t n = 0;            // samples used (after the cut)
+  std::size_t n = 0;    // samples used (after the cut)
   double mean = 0.0;
-  double error = 0.0;           // block transform
+  double error = 0.0;    // block transform
   double error_error = 0.0;
-  double rel_error = 0.0;       // error / |mean| (0 when error = 0, huge() when mean = 0 < error)
+  double rel_error = 0.0;    // error / |mean| (0 when error = 0, huge() when mean = 0 < error)
   bool plateau = false;
   int level = -1;
   std::size_t block_size = 0;
-  double tau = 1.0;             // tau_int, samples
+  double tau = 1.0;    // tau_int, samples
   double tau_error = 0.0;
   bool tau_converged = false;
-  bool tau_short = true;        // series too short for its tau_int estimate (tau_too_short)
-  std::size_t samples_needed = 0;    // without plateau: fewest samples for one (samples_for_plateau)
-  double error_tau = 0.0;       // sqrt(tau var(x) / n): the same error bar from tau_int
+  bool tau_short = true;    // series too short for its tau_int estimate (tau_too_short)
+  std::size_t samples_needed =
+      0;                     // without plateau: fewest samples for one (samples_for_plateau)
+  double error_tau = 0.0;    // sqrt(tau var(x) / n): the same error bar from tau_int
 };
 
 // stand-in for an infinite relative error: finite, so that thermo, variables and files stay clean
@@ -342,7 +345,8 @@ inline double relative_error(double error, double m)
   return std::min(HUGE_REL, error / std::fabs(m));
 }
 
-inline Estimate estimate(const double *x, std::size_t n, std::size_t min_blocks = 16, double c = 5.0)
+inline Estimate estimate(const double *x, std::size_t n, std::size_t min_blocks = 16,
+                         double c = 5.0)
 {
   Estimate e;
   e.n = n;
@@ -411,7 +415,6 @@ class Accumulator {
   std::size_t cut_ = 0;
 };
 
-}    // namespace FlowStats
-}    // namespace GranularWet
+}    // namespace GranularWet::FlowStats
 
 #endif

@@ -178,29 +178,35 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dt_fraction", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dt_fraction", error);
       dt_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
-        error->all(FLERR, iarg + 2, "Pair_style {} dt_fraction must be a positive number, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 2, "Pair_style {} dt_fraction must be a positive number, got {}",
+                   STYLE, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "simd") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin simd", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin simd", error);
       // yes: AVX2 where the CPU has it (default); no: the portable loop; avx2, avx512: that one
       const std::string val = arg[iarg + 1];
       if (val == "avx2" || val == "avx512") {
         const Simd isa = val == "avx2" ? Simd::AVX2 : Simd::AVX512;
         if (!cpu_has(isa))
-          error->all(FLERR, iarg + 2, "Pair_style {} simd {}: this CPU (or build) has no {}; use simd yes or no", STYLE,
-                     val, val == "avx2" ? "AVX2/FMA" : "AVX-512");
+          error->all(FLERR, iarg + 2,
+                     "Pair_style {} simd {}: this CPU (or build) has no {}; use simd yes or no",
+                     STYLE, val, val == "avx2" ? "AVX2/FMA" : "AVX-512");
         simd = static_cast<int>(isa);
       } else if (val == "yes" || val == "no") {
         simd = static_cast<int>(val == "yes" ? default_simd() : Simd::PORTABLE);
       } else {
-        error->all(FLERR, iarg + 2, "Pair_style {} simd must be yes, no, avx2 or avx512, got {}", STYLE, val);
+        error->all(FLERR, iarg + 2, "Pair_style {} simd must be yes, no, avx2 or avx512, got {}",
+                   STYLE, val);
       }
       iarg += 2;
     } else
-      error->all(FLERR, iarg + 1, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)", STYLE, arg[iarg]);
+      error->all(FLERR, iarg + 1, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)",
+                 STYLE, arg[iarg]);
   }
 }
 
@@ -211,10 +217,13 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
 {
-  // missing positional arguments: the message names them (missing_cmd_args is for a keyword's value)
+  // missing positional arguments: the message names them (missing_cmd_args is for a
+  // keyword's value)
   if (narg < 6)
-    error->all(FLERR, "Incorrect args for pair_coeff {}: expected I J E nu mu zeta [keywords], got {} args",
-               STYLE, narg);
+    error->all(
+        FLERR,
+        "Incorrect args for pair_coeff {}: expected I J E nu mu zeta [keywords], got {} args",
+        STYLE, narg);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -232,48 +241,63 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   const double nu_one = number(3, "nu");
   const double mu_one = number(4, "mu");
   const double zeta_one = number(5, "zeta");
-  if (E_one <= 0.0) error->all(FLERR, 2, "Pair_coeff {}: Young's modulus E must be > 0, got {}", STYLE, E_one);
+  if (E_one <= 0.0)
+    error->all(FLERR, 2, "Pair_coeff {}: Young's modulus E must be > 0, got {}", STYLE, E_one);
   if (nu_one <= -1.0 || nu_one >= 0.5)
-    error->all(FLERR, 3, "Pair_coeff {}: Poisson ratio nu must be in (-1, 0.5), got {}", STYLE, nu_one);
-  if (mu_one < 0.0) error->all(FLERR, 4, "Pair_coeff {}: friction mu must be >= 0, got {}", STYLE, mu_one);
+    error->all(FLERR, 3, "Pair_coeff {}: Poisson ratio nu must be in (-1, 0.5), got {}", STYLE,
+               nu_one);
+  if (mu_one < 0.0)
+    error->all(FLERR, 4, "Pair_coeff {}: friction mu must be >= 0, got {}", STYLE, mu_one);
   if (zeta_one < 0.0)
-    error->all(FLERR, 5, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}", STYLE, zeta_one);
+    error->all(FLERR, 5, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}",
+               STYLE, zeta_one);
 
-  double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0, eta_one = 0.0, hmin_one = 0.0;
+  double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0, eta_one = 0.0,
+         hmin_one = 0.0;
   int ratio_one = 0, have_vol = 0, visct_one = 0;
   int coulomb_one = COULOMB_CONTACT, overlap_one = OVERLAP_F0;
   int iarg = 6;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    // a number too many at the end is no keyword lacking its value: it falls to "Unknown keyword" below
+    // a number too many at the end is no keyword lacking its value: it falls to "Unknown
+    // keyword" below
     if (iarg + 2 > narg && !utils::is_double(key))
       utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
     if (key == "damp_t") {
       xt_one = number(iarg + 1, "damp_t");
-      if (xt_one < 0.0) error->all(FLERR, iarg + 1, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
+      if (xt_one < 0.0)
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
     } else if (key == "gamma") {
       gamma_one = number(iarg + 1, "gamma");
       if (gamma_one < 0.0)
-        error->all(FLERR, iarg + 1, "Pair_coeff {}: surface tension gamma must be >= 0, got {}", STYLE, gamma_one);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: surface tension gamma must be >= 0, got {}",
+                   STYLE, gamma_one);
     } else if (key == "volume" || key == "vratio") {
-      if (have_vol) error->all(FLERR, iarg, "Pair_coeff {}: give one of volume or vratio, not both", STYLE);
+      if (have_vol)
+        error->all(FLERR, iarg, "Pair_coeff {}: give one of volume or vratio, not both", STYLE);
       have_vol = 1;
       ratio_one = (key == "vratio");
       vol_one = number(iarg + 1, key.c_str());
-      if (vol_one <= 0.0) error->all(FLERR, iarg + 1, "Pair_coeff {}: {} must be > 0, got {}", STYLE, key, vol_one);
+      if (vol_one <= 0.0)
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: {} must be > 0, got {}", STYLE, key, vol_one);
     } else if (key == "theta") {
       theta_one = number(iarg + 1, "theta");
       if (theta_one < 0.0 || theta_one >= 90.0)
-        error->all(FLERR, iarg + 1, "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE, theta_one);
+        error->all(FLERR, iarg + 1,
+                   "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE,
+                   theta_one);
     } else if (key == "viscosity") {
       eta_one = number(iarg + 1, "viscosity");
       if (eta_one < 0.0)
-        error->all(FLERR, iarg + 1, "Pair_coeff {}: liquid viscosity must be >= 0 (0: no lubrication), got {}", STYLE,
-                   eta_one);
+        error->all(FLERR, iarg + 1,
+                   "Pair_coeff {}: liquid viscosity must be >= 0 (0: no lubrication), got {}",
+                   STYLE, eta_one);
     } else if (key == "hmin") {
       hmin_one = number(iarg + 1, "hmin");
       if (hmin_one <= 0.0)
-        error->all(FLERR, iarg + 1, "Pair_coeff {}: lubrication cut-off hmin must be a length > 0, got {}", STYLE, hmin_one);
+        error->all(FLERR, iarg + 1,
+                   "Pair_coeff {}: lubrication cut-off hmin must be a length > 0, got {}", STYLE,
+                   hmin_one);
     } else if (key == "visc_t") {
       const std::string val = arg[iarg + 1];
       if (val != "yes" && val != "no")
@@ -282,35 +306,48 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
     } else if (key == "coulomb") {
       const std::string val = arg[iarg + 1];
       if (val != "contact" && val != "total")
-        error->all(FLERR, iarg + 1, "Pair_coeff {}: coulomb must be contact or total, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: coulomb must be contact or total, got {}",
+                   STYLE, val);
       coulomb_one = val == "total" ? COULOMB_TOTAL : COULOMB_CONTACT;
     } else if (key == "overlap_cap") {
       const std::string val = arg[iarg + 1];
       if (val != "F0" && val != "zero")
-        error->all(FLERR, iarg + 1, "Pair_coeff {}: overlap_cap must be F0 or zero, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: overlap_cap must be F0 or zero, got {}", STYLE,
+                   val);
       overlap_one = val == "zero" ? OVERLAP_ZERO : OVERLAP_F0;
     } else
       error->all(FLERR, iarg,
-                 "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta, viscosity, "
-                 "hmin, visc_t, coulomb, overlap_cap)", STYLE, key);
+                 "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, "
+                 "theta, viscosity, "
+                 "hmin, visc_t, coulomb, overlap_cap)",
+                 STYLE, key);
     iarg += 2;
   }
   if (gamma_one > 0.0 && !have_vol)
-    error->all(FLERR, "Pair_coeff {}: gamma > 0 needs the bridge volume: add volume V or vratio V/a^3", STYLE);
+    error->all(FLERR,
+               "Pair_coeff {}: gamma > 0 needs the bridge volume: add volume V or vratio V/a^3",
+               STYLE);
   if (have_vol && gamma_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: a bridge volume was given without surface tension: add gamma G > 0", STYLE);
+    error->all(FLERR,
+               "Pair_coeff {}: a bridge volume was given without surface tension: add gamma G > 0",
+               STYLE);
   // the lubrication acts through the bridges: without them the keywords would silently do nothing
   if (eta_one > 0.0 && gamma_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: viscosity acts on liquid bridges only: add gamma G > 0 and volume V "
-               "(or vratio r)", STYLE);
+    error->all(FLERR,
+               "Pair_coeff {}: viscosity acts on liquid bridges only: add gamma G > 0 and volume V "
+               "(or vratio r)",
+               STYLE);
   if ((hmin_one > 0.0 || visct_one) && eta_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: {} has no effect without a liquid viscosity: add viscosity eta > 0", STYLE,
-               hmin_one > 0.0 ? "hmin" : "visc_t yes");
+    error->all(FLERR,
+               "Pair_coeff {}: {} has no effect without a liquid viscosity: add viscosity eta > 0",
+               STYLE, hmin_one > 0.0 ? "hmin" : "visc_t yes");
   // both choices concern the bridge: on a dry pair they would silently do nothing
   if ((coulomb_one != COULOMB_CONTACT || overlap_one != OVERLAP_F0) && gamma_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: add "
-               "gamma G > 0 and volume V (or vratio r)", STYLE,
-               coulomb_one != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
+    error->all(
+        FLERR,
+        "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: add "
+        "gamma G > 0 and volume V (or vratio r)",
+        STYLE, coulomb_one != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -333,7 +370,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       count++;
     }
   }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair_coeff {}: no type pair selected", STYLE);
+  if (count == 0)
+    error->all(FLERR, "Incorrect args for pair_coeff {}: no type pair selected", STYLE);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -341,13 +379,18 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
 void PairWetHertzMindlin::init_style()
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
-    error->all(FLERR, "Pair {} requires atom attributes radius, rmass, omega (use atom_style sphere)", STYLE);
+    error->all(FLERR,
+               "Pair {} requires atom attributes radius, rmass, omega (use atom_style sphere)",
+               STYLE);
   if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair {} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
+    error->all(FLERR, "Pair {} requires ghost atoms to store velocity: use comm_modify vel yes",
+               STYLE);
   for (const auto &ifix : modify->get_fix_list())
-    if (ifix->rigid_flag) error->all(FLERR, "Pair {} does not support rigid bodies (fix {})", STYLE, ifix->style);
+    if (ifix->rigid_flag)
+      error->all(FLERR, "Pair {} does not support rigid bodies (fix {})", STYLE, ifix->style);
 
-  // scene flags from the per-type and explicit coefficients (mixed values vanish when one side does)
+  // scene flags from the per-type and explicit coefficients (a mixed value vanishes when one
+  // side's does)
   wet = friction = damping = 0;
   int viscous = 0, viscous_t = 0;
   for (int i = 1; i <= atom->ntypes; i++)
@@ -366,7 +409,8 @@ void PairWetHertzMindlin::init_style()
   if (viscous) wet = viscous_t ? WET_VISC_T : WET_VISC;
   if (viscous_t) friction = 1;
   for (int i = 1; i <= atom->ntypes; i++)
-    if (!setflag[i][i]) error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
+    if (!setflag[i][i])
+      error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
 
   // bridges live beyond contact: keep their history for any gap, and do not let a size-based
   // list drop pairs farther apart than the skin at a rebuild (the type cutoff covers D_rupt)
@@ -388,21 +432,25 @@ void PairWetHertzMindlin::init_style()
     fix_history->pair = this;
   } else {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->get_fix_by_id(history_id));
-    if (!fix_history) error->all(FLERR, "Pair {} could not find its history fix {}", STYLE, history_id);
+    if (!fix_history)
+      error->all(FLERR, "Pair {} could not find its history fix {}", STYLE, history_id);
   }
 
   auto fixlist = modify->get_fix_by_style("^freeze");
-  if (fixlist.size() > 1) error->all(FLERR, "Pair {}: only one fix freeze at a time is allowed", STYLE);
+  if (fixlist.size() > 1)
+    error->all(FLERR, "Pair {}: only one fix freeze at a time is allowed", STYLE);
   freeze_group_bit = fixlist.empty() ? 0 : fixlist.front()->groupbit;
 
   // largest radius per type sets the cutoffs
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++) onerad[i] = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  for (int i = 0; i < atom->nlocal; i++)
+    onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   double rmax = 0.0;
   for (int i = 1; i <= ntypes; i++) rmax = MAX(rmax, maxrad[i]);
-  if (rmax <= 0.0) error->all(FLERR, "Pair {} needs atoms with a positive radius before a run", STYLE);
+  if (rmax <= 0.0)
+    error->all(FLERR, "Pair {} needs atoms with a positive radius before a run", STYLE);
   for (int i = 1; i <= ntypes; i++)
     if (maxrad[i] <= 0.0) maxrad[i] = rmax;    // types with no atoms yet: do not shrink the bins
 }
@@ -420,9 +468,11 @@ void PairWetHertzMindlin::set_param(int i, int j)
     kn = 4.0 / 3.0 * effective_youngs(E[i][i], nu[i][i], E[j][j], nu[j][j]);
     kt = 8.0 * effective_shear(E[i][i], nu[i][i], E[j][j], nu[j][j]);
     if ((gamma[i][i] > 0.0 && gamma[j][j] > 0.0) && vratio[i][i] != vratio[j][j])
-      error->all(FLERR,
-                 "Pair {}: types {} and {} give the bridge volume in different ways (volume vs vratio): "
-                 "set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+      error->all(
+          FLERR,
+          "Pair {}: types {} and {} give the bridge volume in different ways (volume vs vratio): "
+          "set pair_coeff {} {} explicitly",
+          STYLE, i, j, i, j);
     E[i][j] = nu[i][j] = 0.0;    // not used for a mixed pair
     mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
     zeta[i][j] = sqrt(zeta[i][i] * zeta[j][j]);
@@ -433,9 +483,11 @@ void PairWetHertzMindlin::set_param(int i, int j)
     vratio[i][j] = vratio[i][i] | vratio[j][j];
     eta[i][j] = sqrt(eta[i][i] * eta[j][j]);
     if (eta[i][j] > 0.0 && (hmin[i][i] > 0.0) != (hmin[j][j] > 0.0))
-      error->all(FLERR,
-                 "Pair {}: types {} and {} give the lubrication cut-off in different ways (hmin h vs the "
-                 "default 0.01 R*): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+      error->all(
+          FLERR,
+          "Pair {}: types {} and {} give the lubrication cut-off in different ways (hmin h vs the "
+          "default 0.01 R*): set pair_coeff {} {} explicitly",
+          STYLE, i, j, i, j);
     hmin[i][j] = sqrt(hmin[i][i] * hmin[j][j]);
     visc_t[i][j] = visc_t[i][i] & visc_t[j][j];
     // the model's choices are not material properties that can be averaged: two wet types that
@@ -443,12 +495,16 @@ void PairWetHertzMindlin::set_param(int i, int j)
     if (gamma[i][i] > 0.0 && gamma[j][j] > 0.0) {
       if (coulomb[i][i] != coulomb[j][j])
         error->all(FLERR,
-                   "Pair {}: types {} and {} bound friction by different normal forces (coulomb contact vs "
-                   "total): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+                   "Pair {}: types {} and {} bound friction by different normal forces (coulomb "
+                   "contact vs "
+                   "total): set pair_coeff {} {} explicitly",
+                   STYLE, i, j, i, j);
       if (overlap[i][i] != overlap[j][j])
-        error->all(FLERR,
-                   "Pair {}: types {} and {} give different bridge forces in overlap (overlap_cap F0 vs "
-                   "zero): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+        error->all(
+            FLERR,
+            "Pair {}: types {} and {} give different bridge forces in overlap (overlap_cap F0 vs "
+            "zero): set pair_coeff {} {} explicitly",
+            STYLE, i, j, i, j);
     }
     coulomb[i][j] = gamma[i][j] > 0.0 ? coulomb[i][i] : COULOMB_CONTACT;
     overlap[i][j] = gamma[i][j] > 0.0 ? overlap[i][i] : OVERLAP_F0;
@@ -479,8 +535,10 @@ void PairWetHertzMindlin::set_param(int i, int j)
   p.coulomb = p.fcap > 0.0 ? coulomb[i][j] : COULOMB_CONTACT;
   p.overlap = p.fcap > 0.0 ? overlap[i][j] : OVERLAP_F0;
   if (p.fcap > 0.0 && !wet && allocated && fix_history)
-    error->all(FLERR, "Pair {}: type pair {} {} became wet during a dry run (fix adapt?): give gamma > 0 "
-               "before the run so that bridges are tracked", STYLE, i, j);
+    error->all(FLERR,
+               "Pair {}: type pair {} {} became wet during a dry run (fix adapt?): give gamma > 0 "
+               "before the run so that bridges are tracked",
+               STYLE, i, j);
   param[i][j] = param[j][i] = p;
 }
 
@@ -514,13 +572,16 @@ double PairWetHertzMindlin::init_one(int i, int j)
   }
   double cut = maxrad[i] + maxrad[j];
   if (wet) {
-    // a bridge that reaches beyond a grain diameter is not a pendular bridge (it would merge with its
-    // neighbours: the funicular regime), and its reach would swell the neighbour lists without bound
+    // a bridge that reaches beyond a grain diameter is not a pendular bridge (it would merge with
+    // its neighbours: the funicular regime), and its reach would swell the neighbour lists
+    // without bound
     const double drupt = max_rupture(i, j), dmax = 2.0 * MAX(maxrad[i], maxrad[j]);
     if (drupt > dmax)
       error->all(FLERR,
-                 "Pair {}: the bridge of types {} {} ruptures at D = {:.6g}, beyond the largest grain diameter "
-                 "{:.6g}: its volume is outside the pendular regime the capillary law describes; use V << a^3 "
+                 "Pair {}: the bridge of types {} {} ruptures at D = {:.6g}, beyond the largest "
+                 "grain diameter "
+                 "{:.6g}: its volume is outside the pendular regime the capillary law describes; "
+                 "use V << a^3 "
                  "(volume V with V^(1/3) below the diameter, or vratio below 1)",
                  STYLE, i, j, drupt, dmax);
     cut += drupt;
@@ -535,27 +596,31 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
 
   // one kernel per scene: no per-contact branch or call for what the scene does not use
+  // clang-format off: one row per WET level, as the index is built
   static constexpr Kernel table[64] = {
 #define GW_K(w, f, d, e, n) &PairWetHertzMindlin::eval<w, f, d, e, n>
-#define GW_K4(w, f, d) GW_K(w, f, d, 0, 0), GW_K(w, f, d, 0, 1), GW_K(w, f, d, 1, 0), GW_K(w, f, d, 1, 1)
-      GW_K4(0, 0, 0), GW_K4(0, 0, 1), GW_K4(0, 1, 0), GW_K4(0, 1, 1),
-      GW_K4(1, 0, 0), GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1),
-      GW_K4(2, 0, 0), GW_K4(2, 0, 1), GW_K4(2, 1, 0), GW_K4(2, 1, 1),
+#define GW_K4(w, f, d) \
+  GW_K(w, f, d, 0, 0), GW_K(w, f, d, 0, 1), GW_K(w, f, d, 1, 0), GW_K(w, f, d, 1, 1)
+      GW_K4(0, 0, 0), GW_K4(0, 0, 1), GW_K4(0, 1, 0), GW_K4(0, 1, 1), GW_K4(1, 0, 0),
+      GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1), GW_K4(2, 0, 0), GW_K4(2, 0, 1),
+      GW_K4(2, 1, 0), GW_K4(2, 1, 1),
       // tangential lubrication always runs with the friction terms (init_style sets friction)
       GW_K4(3, 1, 0), GW_K4(3, 1, 1), GW_K4(3, 1, 0), GW_K4(3, 1, 1)
 #undef GW_K4
 #undef GW_K
   };
+  // clang-format on
   const int index = (wet << 4) | (friction << 3) | (damping << 2) | ((evflag ? 1 : 0) << 1) |
       (force->newton_pair ? 1 : 0);
   (this->*table[index])();
 
   if (update->setupflag && !dt_warned) check_timestep();
-  // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed or
-  // loaded later (a loose packing compressed into stiff contacts); warned once per run. Not at neighbour
-  // list rebuilds: a jammed packing under growing load stiffens without moving enough to rebuild the list.
-  // Not in a minimization (whichflag 2), which has no time step
-  if (!update->setupflag && update->whichflag == 1 && !dt_run_warned && update->ntimestep >= dt_next_check)
+  // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed
+  // or loaded later (a loose packing compressed into stiff contacts); warned once per run. Not at
+  // neighbour list rebuilds: a jammed packing under growing load stiffens without moving enough to
+  // rebuild the list. Not in a minimization (whichflag 2), which has no time step
+  if (!update->setupflag && update->whichflag == 1 && !dt_run_warned &&
+      update->ntimestep >= dt_next_check)
     check_timestep_run();
 }
 
@@ -564,7 +629,10 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
    spring advances by v_t dt with the dt of this step, not the one read at init
 ------------------------------------------------------------------------- */
 
-void PairWetHertzMindlin::reset_dt() { dt = update->dt; }
+void PairWetHertzMindlin::reset_dt()
+{
+  dt = update->dt;
+}
 
 /* ----------------------------------------------------------------------
    the kernel: for each atom i, sort its neighbours (contacts, pairs apart), compute the bridges of
@@ -756,7 +824,8 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
   for (int m = 0; m < nc; m++) {
     const int jj = in_contact[m];
     touch[jj] = 1;
-    gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN>(s, a, jlist[jj] & NEIGHMASK, &allhist[NHIST * jj]);
+    gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN>(s, a, jlist[jj] & NEIGHMASK,
+                                                        &allhist[NHIST * jj]);
     if (++s.nb == BATCH) flush_batch<FRICTION, EVFLAG, NEWTON>(s);
   }
 }
@@ -850,8 +919,8 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
 // a contact into lane s.nb of the batch. rij is computed again here rather than stored for every
 // neighbour by the sort (most are not contacts)
 template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
-GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const KernelAtom &a, int j,
-                                                          double *hist)
+GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const KernelAtom &a,
+                                                          int j, double *hist)
 {
   ContactBatch &b = *batch;
   const double *const x = s.x, *const v = s.v, *const omega = s.omega;
@@ -920,7 +989,8 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const 
 }
 
 // compute the batch and add its forces, torques (and energy, virial) to the atoms
-template <int FRICTION, int EVFLAG, int NEWTON> void PairWetHertzMindlin::flush_batch(KernelState &s)
+template <int FRICTION, int EVFLAG, int NEWTON>
+void PairWetHertzMindlin::flush_batch(KernelState &s)
 {
   ContactBatch &b = *batch;
   double *const f = s.f, *const torque = s.torque;
@@ -956,17 +1026,17 @@ template <int FRICTION, int EVFLAG, int NEWTON> void PairWetHertzMindlin::flush_
       }
     }
     if (EVFLAG)
-      ev_tally_xyz(i, j, s.nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k], b.fz[k],
-                   b.dx[k], b.dy[k], b.dz[k]);
+      ev_tally_xyz(i, j, s.nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k],
+                   b.fz[k], b.dx[k], b.dy[k], b.dz[k]);
   }
   s.nb = 0;
 }
 
 /* ----------------------------------------------------------------------
-   the shortest contact time sqrt(m_eff / K_N) of the contacts present (their overlaps reflect the current
-   load) and the shortest viscous time m_eff / c_v of the lubricated bridges present (c_v at h_min, its
-   largest value: overlap or nearly), over all ranks (BIG: none). One scan for the set-up check and the
-   in-run check, so that both judge dt by the same times. Collective
+   the shortest contact time sqrt(m_eff / K_N) of the contacts present (their overlaps reflect the
+   current load) and the shortest viscous time m_eff / c_v of the lubricated bridges present (c_v at
+   h_min, its largest value: overlap or nearly), over all ranks (BIG: none). One scan for the set-up
+   check and the in-run check, so that both judge dt by the same times. Collective
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::shortest_times(double &tcontact, double &tvisc) const
@@ -1020,17 +1090,20 @@ void PairWetHertzMindlin::check_timestep()
   shortest_times(tall, tvall);
   dt_warned = 1;
   if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
-                   "of the current contacts: use dt <= {:.6g}",
-                   STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
+    error->warning(
+        FLERR,
+        "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
+        "of the current contacts: use dt <= {:.6g}",
+        STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
   if (tvall < BIG && update->dt > dt_fraction * tvall && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair {}: timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} of the "
-                   "lubricated bridges (c_v = 6 pi eta R*^2/h_min [bracket]^2; unstable above 2 m*/c_v = {:.6g}): "
-                   "use dt <= {:.6g}",
-                   STYLE, update->dt, dt_fraction, tvall, lubrication_stable_dt(1.0, 1.0 / tvall),
-                   dt_fraction * tvall);
+    error->warning(
+        FLERR,
+        "Pair {}: timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} of the "
+        "lubricated bridges (c_v = 6 pi eta R*^2/h_min [bracket]^2; unstable above 2 m*/c_v = "
+        "{:.6g}): "
+        "use dt <= {:.6g}",
+        STYLE, update->dt, dt_fraction, tvall, lubrication_stable_dt(1.0, 1.0 / tvall),
+        dt_fraction * tvall);
 }
 
 /* ----------------------------------------------------------------------
@@ -1050,17 +1123,20 @@ void PairWetHertzMindlin::check_timestep_run()
   dt_run_warned = 1;
   if (comm->me != 0) return;
   if (contact)
-    error->warning(FLERR,
-                   "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
-                   "= {:.6g} of the contacts at this step of the run: use dt <= {:.6g}",
-                   STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
+    error->warning(
+        FLERR,
+        "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
+        "= {:.6g} of the contacts at this step of the run: use dt <= {:.6g}",
+        STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
   if (viscous)
-    error->warning(FLERR,
-                   "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} "
-                   "of the lubricated bridges at this step of the run (unstable above 2 m*/c_v = {:.6g}): use "
-                   "dt <= {:.6g}",
-                   STYLE, update->ntimestep, update->dt, dt_fraction, tvall,
-                   lubrication_stable_dt(1.0, 1.0 / tvall), dt_fraction * tvall);
+    error->warning(
+        FLERR,
+        "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = "
+        "{:.6g} "
+        "of the lubricated bridges at this step of the run (unstable above 2 m*/c_v = {:.6g}): use "
+        "dt <= {:.6g}",
+        STYLE, update->ntimestep, update->dt, dt_fraction, tvall,
+        lubrication_stable_dt(1.0, 1.0 / tvall), dt_fraction * tvall);
 }
 
 /* ----------------------------------------------------------------------
@@ -1072,36 +1148,42 @@ void PairWetHertzMindlin::check_physics()
   if (comm->me != 0) return;
   bool rotates = false, translates_only = false;
   for (const auto &ifix : modify->get_fix_list()) {
-    // a sheared box without remap v: a ghost image across the sheared boundary carries the velocity of
-    // its owner without the jump gamma_dot L of the streaming profile, so damping and the tangential
-    // spring of contacts across that boundary see a wrong relative velocity
-    if ((friction || damping) && utils::strmatch(ifix->style, "^deform") && (ifix->box_change & Fix::BOX_CHANGE_SHAPE)) {
+    // a sheared box without remap v: a ghost image across the sheared boundary carries the velocity
+    // of its owner without the jump gamma_dot L of the streaming profile, so damping and the
+    // tangential spring of contacts across that boundary see a wrong relative velocity
+    if ((friction || damping) && utils::strmatch(ifix->style, "^deform") &&
+        (ifix->box_change & Fix::BOX_CHANGE_SHAPE)) {
       auto *def = dynamic_cast<FixDeform *>(ifix);
       if (def && def->remapflag != Domain::V_REMAP)
         error->warning(FLERR,
-                       "Pair {}: fix deform {} tilts the box without remap v: the relative velocity of contacts "
-                       "across the sheared boundary misses the shear velocity jump, so their damping and friction "
+                       "Pair {}: fix deform {} tilts the box without remap v: the relative "
+                       "velocity of contacts "
+                       "across the sheared boundary misses the shear velocity jump, so their "
+                       "damping and friction "
                        "are wrong; use fix deform ... remap v",
                        STYLE, ifix->id);
     }
     if (!ifix->time_integrate) continue;
     const std::string style = ifix->style;
     if (style.find("sphere") != std::string::npos) rotates = true;
-    for (const char *t : {"nve", "nvt", "npt", "nph", "nve/limit", "nve/noforce", "nve/omp", "nvt/omp"})
+    for (const char *t :
+         {"nve", "nvt", "npt", "nph", "nve/limit", "nve/noforce", "nve/omp", "nvt/omp"})
       if (style == t) translates_only = true;
   }
   // friction makes torques; an integrator of positions only leaves the grains without rotation
   if (friction && translates_only && !rotates)
-    error->warning(FLERR,
-                   "Pair {}: friction (mu > 0) makes torques, but no fix integrates the rotation of the grains "
-                   "(fix nve and the like move positions only): the grains cannot roll; use fix nve/sphere",
-                   STYLE);
+    error->warning(
+        FLERR,
+        "Pair {}: friction (mu > 0) makes torques, but no fix integrates the rotation of the "
+        "grains "
+        "(fix nve and the like move positions only): the grains cannot roll; use fix nve/sphere",
+        STYLE);
 }
 
 /* ---------------------------------------------------------------------- */
 
-double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                                   double factor_lj, double &fforce)
+double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rsq,
+                                   double /*factor_coul*/, double factor_lj, double &fforce)
 {
   for (int m = 0; m < NSV; m++) svector[m] = 0.0;
   fforce = 0.0;
@@ -1186,7 +1268,8 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
         }
         const double vn = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
         const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
-        svector[SV_FVN] = lubrication_normal_force(p.visc, rstar, c, p.hmin + p.hrel * rstar, d, vn);
+        svector[SV_FVN] =
+            lubrication_normal_force(p.visc, rstar, c, p.hmin + p.hrel * rstar, d, vn);
         const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
         svector[SV_FVX] = -ct * (dv[0] - vn * n[0] - (w[1] * n[2] - w[2] * n[1]));
         svector[SV_FVY] = -ct * (dv[1] - vn * n[1] - (w[2] * n[0] - w[0] * n[2]));
@@ -1335,8 +1418,8 @@ void PairWetHertzMindlin::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        const double vals[8] = {E[i][j],     nu[i][j],     mu[i][j],     zeta[i][j],
-                                xt[i][j],    gamma[i][j],  volume[i][j], theta[i][j]};
+        const double vals[8] = {E[i][j],  nu[i][j],    mu[i][j],     zeta[i][j],
+                                xt[i][j], gamma[i][j], volume[i][j], theta[i][j]};
         fwrite(vals, sizeof(double), 8, fp);
         fwrite(&vratio[i][j], sizeof(int), 1, fp);
         const double lub[2] = {eta[i][j], hmin[i][j]};
@@ -1377,8 +1460,11 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       MPI_Bcast(choice, 2, MPI_INT, 0, world);
       if ((choice[0] != COULOMB_CONTACT && choice[0] != COULOMB_TOTAL) ||
           (choice[1] != OVERLAP_F0 && choice[1] != OVERLAP_ZERO))
-        error->all(FLERR, "Pair {}: restart file has unknown coulomb/overlap_cap values {} {} for types {} {}: "
-                   "the file is corrupt", STYLE, choice[0], choice[1], i, j);
+        error->all(
+            FLERR,
+            "Pair {}: restart file has unknown coulomb/overlap_cap values {} {} for types {} {}: "
+            "the file is corrupt",
+            STYLE, choice[0], choice[1], i, j);
       coulomb[i][j] = choice[0];
       overlap[i][j] = choice[1];
       eta[i][j] = lub[0];
@@ -1394,9 +1480,9 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
     }
 }
 
-// The settings start with the negative number -format; files written before the tag (format 1) started
-// with dt_fraction (> 0), so that they still read. Format 2 added the viscosity (eta, hmin, visc_t),
-// format 3 the model's choices (coulomb, overlap_cap) per type pair
+// The settings start with the negative number -format; files written before the tag (format 1)
+// started with dt_fraction (> 0), so that they still read. Format 2 added the viscosity (eta, hmin,
+// visc_t), format 3 the model's choices (coulomb, overlap_cap) per type pair
 static constexpr double RESTART_FORMAT = 3.0;
 
 void PairWetHertzMindlin::write_restart_settings(FILE *fp)
@@ -1411,35 +1497,44 @@ void PairWetHertzMindlin::read_restart_settings(FILE *fp)
   double first = 0.0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &first, sizeof(double), 1, fp, nullptr, error);
-    if (first < 0.0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
-    else dt_fraction = first;
+    if (first < 0.0)
+      utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+    else
+      dt_fraction = first;
   }
   MPI_Bcast(&first, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
-  // the first value is a tag -N (N a whole number) or an untagged file's dt_fraction (> 0); anything else
-  // (NaN, an infinity, zero, a fraction below zero) is no layout this style wrote: not read as dt_fraction
+  // the first value is a tag -N (N a whole number) or an untagged file's dt_fraction (> 0);
+  // anything else (NaN, an infinity, zero, a fraction below zero) is no layout this style wrote:
+  // not read as dt_fraction
   if (!std::isfinite(first) || first == 0.0 || (first < 0.0 && first != std::floor(first)))
-    error->all(FLERR, "Pair {}: restart file starts with {} where a format tag (a negative whole number) or "
-               "dt_fraction (> 0) belongs: the file is corrupt or was not written by this pair style", STYLE, first);
+    error->all(
+        FLERR,
+        "Pair {}: restart file starts with {} where a format tag (a negative whole number) or "
+        "dt_fraction (> 0) belongs: the file is corrupt or was not written by this pair style",
+        STYLE, first);
   if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
-    error->all(FLERR, "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
-               STYLE, dt_fraction);
+    error->all(
+        FLERR,
+        "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
+        STYLE, dt_fraction);
   // -first is a whole number here; compared as a double so that a huge tag cannot overflow the int
   if (first < 0.0 && -first > RESTART_FORMAT)
-    error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}", STYLE,
-               -first, (int) RESTART_FORMAT);
+    error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}",
+               STYLE, -first, (int) RESTART_FORMAT);
   restart_version = first < 0.0 ? (int) std::lround(-first) : 1;
 }
 
 /* ---------------------------------------------------------------------- */
 
-static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double xt, double gamma,
-                             double volume, double theta, int ratio, double eta, double hmin, int visc_t,
-                             int coulomb, int overlap)
+static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double xt,
+                             double gamma, double volume, double theta, int ratio, double eta,
+                             double hmin, int visc_t, int coulomb, int overlap)
 {
   fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g} damp_t {:.17g}", E, nu, mu, zeta, xt);
   if (gamma > 0.0)
-    fmt::print(fp, " gamma {:.17g} {} {:.17g} theta {:.17g}", gamma, ratio ? "vratio" : "volume", volume, theta);
+    fmt::print(fp, " gamma {:.17g} {} {:.17g} theta {:.17g}", gamma, ratio ? "vratio" : "volume",
+               volume, theta);
   if (gamma > 0.0 && eta > 0.0) {
     fmt::print(fp, " viscosity {:.17g} visc_t {}", eta, visc_t ? "yes" : "no");
     if (hmin > 0.0) fmt::print(fp, " hmin {:.17g}", hmin);
@@ -1454,8 +1549,9 @@ void PairWetHertzMindlin::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
     fmt::print(fp, "{}", i);
-    write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], xt[i][i], gamma[i][i], volume[i][i],
-                     theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i], coulomb[i][i], overlap[i][i]);
+    write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], xt[i][i], gamma[i][i],
+                     volume[i][i], theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i],
+                     coulomb[i][i], overlap[i][i]);
   }
 }
 
@@ -1466,9 +1562,9 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       if (i != j && E[i][j] == 0.0) continue;
       fmt::print(fp, "{} {}", i, j);
-      write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j], volume[i][j],
-                       theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j], coulomb[i][j],
-                       overlap[i][j]);
+      write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j],
+                       volume[i][j], theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j],
+                       coulomb[i][j], overlap[i][j]);
     }
 }
 

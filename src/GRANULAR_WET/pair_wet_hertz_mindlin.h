@@ -53,8 +53,23 @@ class PairWetHertzMindlin : public Pair {
   static constexpr int NHIST = 4;
 
   // single() extras (svector), see doc/pair_wet_hertz_mindlin.rst
-  enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0,
-         SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
+  enum {
+    SV_FN,
+    SV_FCAP,
+    SV_FT,
+    SV_GAP,
+    SV_BRIDGE,
+    SV_FTX,
+    SV_FTY,
+    SV_FTZ,
+    SV_CONTACT,
+    SV_F0,
+    SV_FVN,
+    SV_FVX,
+    SV_FVY,
+    SV_FVZ,
+    NSV
+  };
 
   // derived per type-pair parameters used in the kernel
   struct Param {
@@ -71,26 +86,26 @@ class PairWetHertzMindlin : public Pair {
     double visct;    // 6 pi eta for the tangential lubrication (0: off)
     double hmin;     // lubrication gap floor h_min = hmin + hrel R* (hmin given, or hrel = 0.01)
     double hrel;
-    int coulomb;     // GranularWet::COULOMB_CONTACT or COULOMB_TOTAL: the N of |F_T| <= mu N
-    int overlap;     // GranularWet::OVERLAP_F0 or OVERLAP_ZERO: the bridge force in overlap
+    int coulomb;    // GranularWet::COULOMB_CONTACT or COULOMB_TOTAL: the N of |F_T| <= mu N
+    int overlap;    // GranularWet::OVERLAP_F0 or OVERLAP_ZERO: the bridge force in overlap
   };
 
  protected:
   // input coefficients per type pair (as given or mixed)
   double **E, **nu, **mu, **zeta, **xt, **gamma, **volume, **theta;
   int **vratio;
-  double **eta, **hmin;    // meniscus viscosity; h_min as given (0: the default 0.01 R*)
-  int **visc_t;            // tangential lubrication on
+  double **eta, **hmin;        // meniscus viscosity; h_min as given (0: the default 0.01 R*)
+  int **visc_t;                // tangential lubrication on
   int **coulomb, **overlap;    // the model's choices (Param::coulomb, Param::overlap)
-  int restart_version;     // coefficient format of the restart file being read
+  int restart_version;         // coefficient format of the restart file being read
   Param **param;
 
-  int wet;             // any type pair with a bridge: the kernel's WET level (contact_batch.h), 2 and 3
-                       // with lubrication of the bridges (normal, and normal + tangential)
-  int friction;        // any type pair with mu > 0
-  int damping;         // any type pair with zeta > 0
+  int wet;         // any type pair with a bridge: the kernel's WET level (contact_batch.h), 2 and 3
+                   // with lubrication of the bridges (normal, and normal + tangential)
+  int friction;    // any type pair with mu > 0
+  int damping;     // any type pair with zeta > 0
   double dt;
-  double dt_fraction;  // warn when dt exceeds this fraction of the contact time
+  double dt_fraction;    // warn when dt exceeds this fraction of the contact time
   int dt_warned;
   int dt_run_warned;       // the in-run check warned (once per run)
   bigint dt_next_check;    // first step of the next in-run check (at a neighbour list rebuild)
@@ -116,7 +131,8 @@ class PairWetHertzMindlin : public Pair {
   void set_uniform_lanes();
   template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN>
   void scan_atom(KernelState &, int);
-  template <int WET, int EVFLAG, int NEWTON> bool bridge_apart(KernelState &, const KernelAtom &, int);
+  template <int WET, int EVFLAG, int NEWTON>
+  bool bridge_apart(KernelState &, const KernelAtom &, int);
   template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
   void gather_contact(KernelState &, const KernelAtom &, int, double *);
   template <int FRICTION, int EVFLAG, int NEWTON> void flush_batch(KernelState &);
