@@ -3,9 +3,13 @@
 #   Debian packages -> LAMMPS from Debian's source package (cached outside the clone) -> the plugin -> build/env.sh
 # Usage: tools/setup.sh            (LAMMPS 4 Feb 2025, build dir ./build)
 #        LAMMPS_VERSION=20260704 tools/setup.sh   (LAMMPS 4 Jul 2026, build dir ./build-20260704)
+#        GRANULAR_WET_COMPILER=clang GRANULAR_WET_TESTS=OFF tools/setup.sh   (the plugin built with clang,
+#                                                     build dir ./build-clang)
 # Environment: GRANULAR_WET_CACHE (default ~/.cache/granular_wet), GRANULAR_WET_BUILD (plugin build dir),
 #              GRANULAR_WET_JOBS (parallel build jobs, default nproc).
 #              GRANULAR_WET_TESTS (ON/OFF: build the tests too, default ON).
+#              GRANULAR_WET_COMPILER (gcc or clang: the compiler of the plugin, default gcc; LAMMPS itself
+#              is always built with gcc).
 # Exit codes: 0 ok, 2 bad usage, 3 something this machine cannot provide (a package, the LAMMPS source),
 #             4 a build failed (message says which, and where the log is).
 set -euo pipefail
@@ -16,7 +20,13 @@ export LAMMPS_VERSION=${LAMMPS_VERSION:-20250204}
 
 CACHE=${GRANULAR_WET_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/granular_wet}
 LMP_HOME=$CACHE/lammps-$LAMMPS_VERSION
-if [ "$LAMMPS_VERSION" = 20250204 ]; then DEFAULT_BUILD=$ROOT/build; else DEFAULT_BUILD=$ROOT/build-$LAMMPS_VERSION; fi
+COMPILER=${GRANULAR_WET_COMPILER:-gcc}
+case $COMPILER in
+  gcc) COMPILER_OPTS=(); SUFFIX= ;;
+  clang) COMPILER_OPTS=(-D CMAKE_C_COMPILER=clang -D CMAKE_CXX_COMPILER=clang++); SUFFIX=-clang ;;
+  *) printf '[setup] ERROR: GRANULAR_WET_COMPILER must be gcc or clang, got %s\n' "$COMPILER" >&2; exit 2 ;;
+esac
+if [ "$LAMMPS_VERSION" = 20250204 ]; then DEFAULT_BUILD=$ROOT/build$SUFFIX; else DEFAULT_BUILD=$ROOT/build$SUFFIX-$LAMMPS_VERSION; fi
 BUILD=${GRANULAR_WET_BUILD:-$DEFAULT_BUILD}
 JOBS=${GRANULAR_WET_JOBS:-$(nproc)}
 
@@ -40,6 +50,15 @@ if [ ${#missing[@]} -gt 0 ]; then
   as_root apt-get update -qq || die "apt-get update failed"
   DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "${missing[@]}" \
     || die "cannot install Debian packages: ${missing[*]}"
+fi
+# clang, for the check that the plugin also builds with it (tools/test.sh): wanted, not needed
+if ! command -v clang++ >/dev/null; then
+  say "installing Debian package: clang"
+  { as_root apt-get update -qq && DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq \
+      --no-install-recommends clang; } || say "clang is not installable here: the clang build check is skipped"
+fi
+if [ "$COMPILER" = clang ] && ! command -v clang++ >/dev/null; then
+  die "GRANULAR_WET_COMPILER=clang, but clang++ is not installed and cannot be installed"
 fi
 
 # ---------------------------------------------------------------- 2. LAMMPS source tarball
@@ -117,12 +136,12 @@ build_lammps() {
 
 # ---------------------------------------------------------------- 4. the plugin and build/env.sh
 build_plugin() {
-  say "building the plugin in $BUILD"
+  say "building the plugin in $BUILD ($COMPILER)"
   mkdir -p "$BUILD"
   cmake -S "$ROOT" -B "$BUILD" -D CMAKE_BUILD_TYPE=Release \
     -D LAMMPS_SOURCE_DIR="$LMP_HOME/src" -D CMAKE_PREFIX_PATH="$LMP_HOME/install" \
     -D GRANULAR_WET_LAMMPS_VERSION="$LAMMPS_VERSION" -D GRANULAR_WET_TESTS="${GRANULAR_WET_TESTS:-ON}" \
-    -D GRANULAR_WET_PYTHON=/usr/bin/python3 \
+    -D GRANULAR_WET_PYTHON=/usr/bin/python3 "${COMPILER_OPTS[@]}" \
     >"$BUILD/configure.log" 2>&1 \
     || { cat "$BUILD/configure.log" >&2; die "plugin configure failed" 4; }
   if ! cmake --build "$BUILD" -j "$JOBS" >"$BUILD/build.log" 2>&1; then
