@@ -76,11 +76,7 @@ FixSigma22Ly::FixSigma22Ly(LAMMPS *lmp, int narg, char **arg) :
     gdot(0.0), xy_prev(0.0), xy_prev_set(false), diam(0.0), rho(0.0), vgrains(0.0), f0(0.0),
     temperature(nullptr), pressure(nullptr)
 {
-  // a missing positional argument: the message names it (missing_cmd_args is for a keyword's value)
-  if (narg < 4)
-    error->all(FLERR,
-               "Illegal fix {} command: missing target (fix ID all {} target [keyword value ...])",
-               STYLE, STYLE);
+  if (narg < 4) utils::missing_cmd_args(FLERR, fmt::format("fix {} target", STYLE), error);
   if (igroup != 0)
     error->all(FLERR, 1, "Fix {} must use group all (it moves the whole box), got group {}", STYLE,
                arg[1]);

@@ -217,13 +217,11 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
 {
-  // missing positional arguments: the message names them (missing_cmd_args is for a
-  // keyword's value)
-  if (narg < 6)
-    error->all(
-        FLERR,
-        "Incorrect args for pair_coeff {}: expected I J E nu mu zeta [keywords], got {} args",
-        STYLE, narg);
+  // a missing coefficient: the LAMMPS message, naming the first one missing
+  if (narg < 6) {
+    static const char *const names[6] = {"I", "J", "E", "nu", "mu", "zeta"};
+    utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, names[narg]), error);
+  }
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;

@@ -62,7 +62,7 @@ const std::vector<Case> &cases()
       {"two", "pair_style wet/hertz/mindlin dt_fraction 0.1 extra", "Unknown pair_style wet/hertz/mindlin keyword: extra \\(allowed: dt_fraction, simd\\)"},
       {"pair", "pair_coeff * * 1e5 0.3 0.3 0.1 0.2", "Unknown pair_coeff wet/hertz/mindlin keyword: 0.2 \\(allowed: damp_t"},
       {"pair", "pair_coeff * * 1e5 0.3 0.3 0.1 damp_t", "Illegal pair_coeff wet/hertz/mindlin damp_t command: missing argument"},
-      {"pair", "pair_coeff * * 1e5 0.3", "expected I J E nu mu zeta \\[keywords\\], got 4 args"},
+      {"pair", "pair_coeff * * 1e5 0.3", "Illegal pair_coeff wet/hertz/mindlin mu command: missing argument"},
       {"pair", "pair_coeff * * 1e400 0.3 0.3 0.1", "Floating point number 1e400 in input script or data file is out of range"},
       {"pair", "pair_coeff * * 0 0.3 0.3 0.1", "Young's modulus E must be > 0, got 0"},
       {"pair", "pair_coeff * * 1e5 -1 0.3 0.1", "Poisson ratio nu must be in \\(-1, 0.5\\), got -1"},

@@ -322,7 +322,7 @@ TEST(FixSigma22Ly, Errors)
   };
   {
     auto s = fresh();
-    EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly\n", "Illegal fix sigma22/ly command: missing target");
+    EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly\n", "Illegal fix sigma22/ly target command: missing argument");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly 0.0\n", "target sigma22 must be > 0");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly -1\n", "target sigma22 must be > 0");
     EXPECT_LMP_ERROR(*s, "fix s all sigma22/ly abc\n", "Expected floating point");

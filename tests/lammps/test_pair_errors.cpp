@@ -51,7 +51,7 @@ TEST(PairErrors, MissingCoefficients)
   s.cmd("pair_style wet/hertz/mindlin");
   EXPECT_LMP_ERROR(s, "run 0", "[Aa]ll pair coeffs are not set|coefficients for type 1 are not set");
   EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3"),
-              ::testing::ContainsRegex("expected I J E nu mu zeta"));
+              ::testing::ContainsRegex("Illegal pair_coeff wet/hertz/mindlin zeta command: missing argument"));
 }
 
 TEST(PairErrors, BadValues)
