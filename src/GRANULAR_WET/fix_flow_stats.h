@@ -41,19 +41,11 @@ class FixFlowStats : public Fix {
   double memory_usage() override;
 
   // array columns, 0-based
-  enum {
-    C_MEAN,
-    C_ERROR,
-    C_RELERR,
-    C_TAU,
-    C_TAUERR,
-    C_PLATEAU,
-    C_ERRERR,
-    C_ERRTAU,
-    C_TAUSHORT,
-    C_NEEDED,
-    NCOLS
-  };
+  // the array columns, one row as the doc lists them
+  // clang-format off
+  enum { C_MEAN, C_ERROR, C_RELERR, C_TAU, C_TAUERR, C_PLATEAU, C_ERRERR, C_ERRTAU, C_TAUSHORT,
+         C_NEEDED, NCOLS };
+  // clang-format on
   // vector entries, 0-based
   enum { V_RELERR, V_NSTEADY, V_STEADYSTEP, V_WALL, V_STRAIN, V_NPLATEAU, V_NSAMPLES, NVEC };
 

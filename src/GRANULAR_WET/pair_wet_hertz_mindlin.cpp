@@ -594,14 +594,15 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
 
   // one kernel per scene: no per-contact branch or call for what the scene does not use
-  // clang-format off: one row per WET level, as the index is built
+  // one row per WET level, as the index is built
+  // clang-format off
   static constexpr Kernel table[64] = {
 #define GW_K(w, f, d, e, n) &PairWetHertzMindlin::eval<w, f, d, e, n>
 #define GW_K4(w, f, d) \
   GW_K(w, f, d, 0, 0), GW_K(w, f, d, 0, 1), GW_K(w, f, d, 1, 0), GW_K(w, f, d, 1, 1)
-      GW_K4(0, 0, 0), GW_K4(0, 0, 1), GW_K4(0, 1, 0), GW_K4(0, 1, 1), GW_K4(1, 0, 0),
-      GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1), GW_K4(2, 0, 0), GW_K4(2, 0, 1),
-      GW_K4(2, 1, 0), GW_K4(2, 1, 1),
+      GW_K4(0, 0, 0), GW_K4(0, 0, 1), GW_K4(0, 1, 0), GW_K4(0, 1, 1),
+      GW_K4(1, 0, 0), GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1),
+      GW_K4(2, 0, 0), GW_K4(2, 0, 1), GW_K4(2, 1, 0), GW_K4(2, 1, 1),
       // tangential lubrication always runs with the friction terms (init_style sets friction)
       GW_K4(3, 1, 0), GW_K4(3, 1, 1), GW_K4(3, 1, 0), GW_K4(3, 1, 1)
 #undef GW_K4

@@ -53,23 +53,11 @@ class PairWetHertzMindlin : public Pair {
   static constexpr int NHIST = 4;
 
   // single() extras (svector), see doc/pair_wet_hertz_mindlin.rst
-  enum {
-    SV_FN,
-    SV_FCAP,
-    SV_FT,
-    SV_GAP,
-    SV_BRIDGE,
-    SV_FTX,
-    SV_FTY,
-    SV_FTZ,
-    SV_CONTACT,
-    SV_F0,
-    SV_FVN,
-    SV_FVX,
-    SV_FVY,
-    SV_FVZ,
-    NSV
-  };
+  // the svector layout, one row as the doc lists it
+  // clang-format off
+  enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0,
+         SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
+  // clang-format on
 
   // derived per type-pair parameters used in the kernel
   struct Param {
