@@ -17,7 +17,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
-#include "pair.h"
+#include "pair_wet_hertz_mindlin.h"
 #include "update.h"
 
 #include <cmath>
@@ -26,10 +26,9 @@
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
-// the svector layout of pair wet/hertz/mindlin's single()
+// the svector layout of single(): the pair's own enum (PairWetHertzMindlin::SV_*)
 namespace {
-enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0,
-       SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
+using PWHM = PairWetHertzMindlin;
 constexpr int NACC = 3 * 6 + 3;    // normal, tangential, capillary tensors; contacts, bridges, open
 }    // namespace
 
@@ -41,8 +40,10 @@ ComputeFlowStress::ComputeFlowStress(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 4) {
     if (narg < 4) utils::missing_cmd_args(FLERR, "compute flow/stress", error);
-    error->all(FLERR, 4, "Illegal compute flow/stress command: expected one argument (temp-ID or "
-               "NULL) after the style, got {} arguments", narg - 3);
+    error->all(FLERR, 4,
+               "Illegal compute flow/stress command: expected one argument (temp-ID or "
+               "NULL) after the style, got {} arguments",
+               narg - 3);
   }
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "Compute flow/stress requires atom style sphere (radius and rmass)");
@@ -53,11 +54,15 @@ ComputeFlowStress::ComputeFlowStress(LAMMPS *lmp, int narg, char **arg) :
     id_temp = arg[3];
     auto *t = modify->get_compute_by_id(id_temp);
     if (!t)
-      error->all(FLERR, 3, "Illegal compute flow/stress command: temperature compute ID {} does "
-                 "not exist", id_temp);
+      error->all(FLERR, 3,
+                 "Illegal compute flow/stress command: temperature compute ID {} does "
+                 "not exist",
+                 id_temp);
     if (t->tempflag == 0 || t->vector_flag == 0)
-      error->all(FLERR, 3, "Illegal compute flow/stress command: compute {} does not compute a "
-                 "temperature tensor", id_temp);
+      error->all(FLERR, 3,
+                 "Illegal compute flow/stress command: compute {} does not compute a "
+                 "temperature tensor",
+                 id_temp);
   }
 
   vector_flag = 1;
@@ -94,32 +99,38 @@ void ComputeFlowStress::init()
 {
   if (!force->pair || !force->pair_match("^wet/hertz/mindlin", 0))
     error->all(FLERR, "Compute flow/stress requires pair style wet/hertz/mindlin");
-  if (force->pair->single_enable == 0 || force->pair->single_extra < NSV)
-    error->all(FLERR, "Compute flow/stress: pair style {} does not provide the {} single() values "
-               "it needs", force->pair_style, static_cast<int>(NSV));
+  if (force->pair->single_enable == 0 || force->pair->single_extra < PWHM::NSV)
+    error->all(FLERR,
+               "Compute flow/stress: pair style {} does not provide the {} single() values "
+               "it needs",
+               force->pair_style, static_cast<int>(PWHM::NSV));
 
   temperature = nullptr;
   if (!id_temp.empty()) {
     temperature = modify->get_compute_by_id(id_temp);
     if (!temperature)
-      error->all(FLERR, "Temperature compute ID {} for compute flow/stress does not exist", id_temp);
+      error->all(FLERR, "Temperature compute ID {} for compute flow/stress does not exist",
+                 id_temp);
     if (temperature->igroup != igroup && comm->me == 0)
-      error->warning(FLERR, "Compute flow/stress {} and its temperature compute {} use different "
-                     "groups", id, id_temp);
+      error->warning(FLERR,
+                     "Compute flow/stress {} and its temperature compute {} use different "
+                     "groups",
+                     id, id_temp);
     // in a sheared box a temperature without a streaming-profile bias counts the mean shear flow
-    // itself as kinetic stress (a term m (gamma_dot y)^2 in the yy and xy entries that grows with the
-    // box): LAMMPS accepts it, but it is not the granular temperature
+    // itself as kinetic stress (a term m (gamma_dot y)^2 in the yy and xy entries that grows with
+    // the box): LAMMPS accepts it, but it is not the granular temperature
     if (!temperature->tempbias && comm->me == 0)
       for (const auto &ifix : modify->get_fix_list())
         if (ifix->box_change & Fix::BOX_CHANGE_SHAPE) {
-          error->warning(FLERR, "Compute flow/stress {}: temperature compute {} (style {}) has no "
-                         "streaming-profile bias, but fix {} shears the box: the kinetic stress then "
-                         "includes the mean shear flow; use compute temp/deform", id, id_temp,
-                         temperature->style, ifix->id);
+          error->warning(
+              FLERR,
+              "Compute flow/stress {}: temperature compute {} (style {}) has no "
+              "streaming-profile bias, but fix {} shears the box: the kinetic stress then "
+              "includes the mean shear flow; use compute temp/deform",
+              id, id_temp, temperature->style, ifix->id);
           break;
         }
   }
-
 }
 
 /* ----------------------------------------------------------------------
@@ -134,60 +145,91 @@ void ComputeFlowStress::init()
 
 void ComputeFlowStress::pair_loop(bool peratom)
 {
+  if (peratom) reset_counts();
+  list = force->pair->list;
+  if (!list || !list->ilist)
+    error->all(FLERR,
+               "Compute flow/stress {} was invoked before pair style {} built its neighbor "
+               "list: do a run (run 0 is enough) first",
+               id, force->pair_style);
+
+  double acc[NACC];
+  for (double &a : acc) a = 0.0;
+  tally_pairs(acc, peratom);
+  // ghost counts belong to their owners, whatever the newton setting (pairs were taken once)
+  if (peratom) comm->reverse_comm(this);
+
+  double all[NACC];
+  MPI_Allreduce(acc, all, NACC, MPI_DOUBLE, MPI_SUM, world);
+  set_stress(all);
+  set_vector(all);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom counts, owned and ghost atoms, zeroed (grown with atom->nmax)
+------------------------------------------------------------------------- */
+
+void ComputeFlowStress::reset_counts()
+{
+  if (atom->nmax > nmax) {
+    memory->destroy(counts);
+    nmax = atom->nmax;
+    memory->create(counts, nmax, NPERATOM, "flow/stress:counts");
+    array_atom = counts;
+  }
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NPERATOM; k++) counts[i][k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   with newton off a pair of an owned atom i and a ghost j is in the lists of two ranks: it is taken
+   on one of them (the tag rule of compute pair/local)
+------------------------------------------------------------------------- */
+
+static bool taken_here(double **x, const tagint *tag, int i, int j)
+{
+  const tagint itag = tag[i], jtag = tag[j];
+  if (itag > jtag) return (itag + jtag) % 2 != 0;
+  if (itag < jtag) return (itag + jtag) % 2 != 1;
+  if (x[j][2] < x[i][2]) return false;
+  if (x[j][2] == x[i][2]) {
+    if (x[j][1] < x[i][1]) return false;
+    if (x[j][1] == x[i][1] && x[j][0] < x[i][0]) return false;
+  }
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   the virials of the normal, tangential and bridge forces (acc[0..17], 6 each) and the contacts,
+   bridges and bridges beyond contact (acc[18..20]) of this rank's pairs; per-atom counts when asked
+------------------------------------------------------------------------- */
+
+void ComputeFlowStress::tally_pairs(double *acc, bool peratom)
+{
   double **x = atom->x;
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   int *type = atom->type;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   Pair *pair = force->pair;
-
-  if (peratom) {
-    if (atom->nmax > nmax) {
-      memory->destroy(counts);
-      nmax = atom->nmax;
-      memory->create(counts, nmax, NPERATOM, "flow/stress:counts");
-      array_atom = counts;
-    }
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < NPERATOM; k++) counts[i][k] = 0.0;
-  }
-
-  list = pair->list;
-  if (!list || !list->ilist)
-    error->all(FLERR, "Compute flow/stress {} was invoked before pair style {} built its neighbor "
-               "list: do a run (run 0 is enough) first", id, force->pair_style);
-
-  double acc[NACC];
-  for (double &a : acc) a = 0.0;
   double *wn = acc, *wt = acc + 6, *wc = acc + 12;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!(mask[i] & groupbit)) continue;
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const tagint itag = tag[i];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
+      // pairs excluded by special bonds have no force
+      const double factor_lj = force->special_lj[sbmask(jlist[jj])];
+      if (factor_lj == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
       if (!(mask[j] & groupbit)) continue;
-      if (newton_pair == 0 && j >= nlocal) {
-        const tagint jtag = tag[j];
-        if (itag > jtag) {
-          if ((itag + jtag) % 2 == 0) continue;
-        } else if (itag < jtag) {
-          if ((itag + jtag) % 2 == 1) continue;
-        } else {
-          if (x[j][2] < zi) continue;
-          if (x[j][2] == zi) {
-            if (x[j][1] < yi) continue;
-            if (x[j][1] == yi && x[j][0] < xi) continue;
-          }
-        }
-      }
+      if (newton_pair == 0 && j >= nlocal && !taken_here(x, tag, i, j)) continue;
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       // beyond any bridge: no force (the pair's own cutoff covers 2 R_max + D_rupt)
@@ -195,10 +237,10 @@ void ComputeFlowStress::pair_loop(bool peratom)
       if (rsq >= pair->cutsq[type[i]][type[j]] && rsq >= reach * reach) continue;
 
       double fforce = 0.0;
-      pair->single(i, j, type[i], type[j], rsq, 1.0, 1.0, fforce);
+      pair->single(i, j, type[i], type[j], rsq, 1.0, factor_lj, fforce);
       const double *sv = pair->svector;
-      const bool contact = sv[SV_CONTACT] > 0.5;
-      const bool bridge = sv[SV_BRIDGE] > 0.5;
+      const bool contact = sv[PWHM::SV_CONTACT] > 0.5;
+      const bool bridge = sv[PWHM::SV_BRIDGE] > 0.5;
       if (!contact && !bridge) continue;
 
       const double r = sqrt(rsq);
@@ -213,13 +255,14 @@ void ComputeFlowStress::pair_loop(bool peratom)
         w[5] += del[1] * fz;
       };
       if (contact) {
-        tally(wn, sv[SV_FN] * nx, sv[SV_FN] * ny, sv[SV_FN] * nz);
-        tally(wt, sv[SV_FTX], sv[SV_FTY], sv[SV_FTZ]);
+        tally(wn, sv[PWHM::SV_FN] * nx, sv[PWHM::SV_FN] * ny, sv[PWHM::SV_FN] * nz);
+        tally(wt, sv[PWHM::SV_FTX], sv[PWHM::SV_FTY], sv[PWHM::SV_FTZ]);
       }
       // the bridge part: capillary attraction and the lubrication (viscous) forces of the meniscus
       if (bridge) {
-        const double fb = sv[SV_FVN] - sv[SV_FCAP];
-        tally(wc, fb * nx + sv[SV_FVX], fb * ny + sv[SV_FVY], fb * nz + sv[SV_FVZ]);
+        const double fb = sv[PWHM::SV_FVN] - sv[PWHM::SV_FCAP];
+        tally(wc, fb * nx + sv[PWHM::SV_FVX], fb * ny + sv[PWHM::SV_FVY],
+              fb * nz + sv[PWHM::SV_FVZ]);
       }
 
       const double c = contact ? 1.0 : 0.0, b = bridge ? 1.0 : 0.0;
@@ -237,16 +280,23 @@ void ComputeFlowStress::pair_loop(bool peratom)
       }
     }
   }
+}
 
-  // ghost counts belong to their owners, whatever the newton setting (pairs were taken once)
-  if (peratom) comm->reverse_comm(this);
+// the volume of the box (the area in 2d)
+static double box_volume(const Domain *domain)
+{
+  return (domain->dimension == 3) ? domain->xprd * domain->yprd * domain->zprd
+                                  : domain->xprd * domain->yprd;
+}
 
-  double all[NACC];
-  MPI_Allreduce(acc, all, NACC, MPI_DOUBLE, MPI_SUM, world);
+/* ----------------------------------------------------------------------
+   the rows of the global array from the summed virials (all) and the temperature compute
+------------------------------------------------------------------------- */
 
+void ComputeFlowStress::set_stress(const double *all)
+{
   const int dim = domain->dimension;
-  const double volume =
-      (dim == 3) ? domain->xprd * domain->yprd * domain->zprd : domain->xprd * domain->yprd;
+  const double volume = box_volume(domain);
   const double scale = force->nktv2p / volume;
   for (int k = 0; k < 6; k++) {
     stress[R_NORMAL][k] = all[k] * scale;
@@ -265,7 +315,19 @@ void ComputeFlowStress::pair_loop(bool peratom)
   for (int k = 0; k < 6; k++)
     stress[R_TOTAL][k] = stress[R_NORMAL][k] + stress[R_TANGENTIAL][k] + stress[R_CAPILLARY][k] +
         stress[R_KINETIC][k];
+}
 
+/* ----------------------------------------------------------------------
+   the global vector: coordination, bridges, solid fraction, mu and p22
+------------------------------------------------------------------------- */
+
+void ComputeFlowStress::set_vector(const double *all)
+{
+  const int dim = domain->dimension;
+  const double volume = box_volume(domain);
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
   // solid fraction of the group's grains (overlaps of order 1/kappa are not subtracted)
   double vsolid = 0.0;
   for (int i = 0; i < nlocal; i++)

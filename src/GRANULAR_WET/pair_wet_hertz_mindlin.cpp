@@ -30,7 +30,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace GranularWet;
@@ -40,6 +39,12 @@ static constexpr double BIG = 1.0e300;
 // the in-run time-step check scans the neighbour list once per this many steps: one scan (about the
 // cost of the kernel's own neighbour sort in one step) per 100 steps
 static constexpr bigint DT_CHECK_EVERY = 100;
+
+// the bridge law of a type pair (F0, c, D of a contact from its R_h)
+static inline BridgeLaw bridge_of(const PairWetHertzMindlin::Param &p)
+{
+  return BridgeLaw{p.fcap, p.cvol, p.dvol, p.ratio != 0};
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -173,29 +178,35 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dt_fraction", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dt_fraction", error);
       dt_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
-        error->all(FLERR, "Pair_style {} dt_fraction must be a positive number, got {}", STYLE, arg[iarg + 1]);
+        error->all(FLERR, iarg + 2, "Pair_style {} dt_fraction must be a positive number, got {}",
+                   STYLE, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "simd") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin simd", error);
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin simd", error);
       // yes: AVX2 where the CPU has it (default); no: the portable loop; avx2, avx512: that one
       const std::string val = arg[iarg + 1];
       if (val == "avx2" || val == "avx512") {
         const Simd isa = val == "avx2" ? Simd::AVX2 : Simd::AVX512;
         if (!cpu_has(isa))
-          error->all(FLERR, "Pair_style {} simd {}: this CPU (or build) has no {}; use simd yes or no", STYLE,
-                     val, val == "avx2" ? "AVX2/FMA" : "AVX-512");
+          error->all(FLERR, iarg + 2,
+                     "Pair_style {} simd {}: this CPU (or build) has no {}; use simd yes or no",
+                     STYLE, val, val == "avx2" ? "AVX2/FMA" : "AVX-512");
         simd = static_cast<int>(isa);
       } else if (val == "yes" || val == "no") {
         simd = static_cast<int>(val == "yes" ? default_simd() : Simd::PORTABLE);
       } else {
-        error->all(FLERR, "Pair_style {} simd must be yes, no, avx2 or avx512, got {}", STYLE, val);
+        error->all(FLERR, iarg + 2, "Pair_style {} simd must be yes, no, avx2 or avx512, got {}",
+                   STYLE, val);
       }
       iarg += 2;
     } else
-      error->all(FLERR, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)", STYLE, arg[iarg]);
+      error->all(FLERR, iarg + 1, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)",
+                 STYLE, arg[iarg]);
   }
 }
 
@@ -206,9 +217,11 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
 {
-  if (narg < 6)
-    error->all(FLERR, "Incorrect args for pair_coeff {}: expected I J E nu mu zeta [keywords], got {} args",
-               STYLE, narg);
+  // a missing coefficient: the LAMMPS message, naming the first one missing
+  if (narg < 6) {
+    static const char *const names[6] = {"I", "J", "E", "nu", "mu", "zeta"};
+    utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, names[narg]), error);
+  }
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -217,7 +230,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
 
   auto number = [&](int iarg, const char *name) {
     const double val = utils::numeric(FLERR, arg[iarg], false, lmp);
-    if (!std::isfinite(val)) error->all(FLERR, "Pair_coeff {}: {} must be finite, got {}", STYLE, name, arg[iarg]);
+    if (!std::isfinite(val))
+      error->all(FLERR, iarg, "Pair_coeff {}: {} must be finite, got {}", STYLE, name, arg[iarg]);
     return val;
   };
 
@@ -225,85 +239,113 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
   const double nu_one = number(3, "nu");
   const double mu_one = number(4, "mu");
   const double zeta_one = number(5, "zeta");
-  if (E_one <= 0.0) error->all(FLERR, "Pair_coeff {}: Young's modulus E must be > 0, got {}", STYLE, E_one);
+  if (E_one <= 0.0)
+    error->all(FLERR, 2, "Pair_coeff {}: Young's modulus E must be > 0, got {}", STYLE, E_one);
   if (nu_one <= -1.0 || nu_one >= 0.5)
-    error->all(FLERR, "Pair_coeff {}: Poisson ratio nu must be in (-1, 0.5), got {}", STYLE, nu_one);
-  if (mu_one < 0.0) error->all(FLERR, "Pair_coeff {}: friction mu must be >= 0, got {}", STYLE, mu_one);
+    error->all(FLERR, 3, "Pair_coeff {}: Poisson ratio nu must be in (-1, 0.5), got {}", STYLE,
+               nu_one);
+  if (mu_one < 0.0)
+    error->all(FLERR, 4, "Pair_coeff {}: friction mu must be >= 0, got {}", STYLE, mu_one);
   if (zeta_one < 0.0)
-    error->all(FLERR, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}", STYLE, zeta_one);
+    error->all(FLERR, 5, "Pair_coeff {}: damping zeta (fraction of critical) must be >= 0, got {}",
+               STYLE, zeta_one);
 
-  double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0, eta_one = 0.0, hmin_one = 0.0;
+  double xt_one = 0.0, gamma_one = 0.0, vol_one = 0.0, theta_one = 0.0, eta_one = 0.0,
+         hmin_one = 0.0;
   int ratio_one = 0, have_vol = 0, visct_one = 0;
   int coulomb_one = COULOMB_CONTACT, overlap_one = OVERLAP_F0;
   int iarg = 6;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    // a number too many at the end is no keyword lacking its value: it falls to "Unknown keyword" below
+    // a number too many at the end is no keyword lacking its value: it falls to "Unknown
+    // keyword" below
     if (iarg + 2 > narg && !utils::is_double(key))
       utils::missing_cmd_args(FLERR, fmt::format("pair_coeff {} {}", STYLE, key), error);
     if (key == "damp_t") {
       xt_one = number(iarg + 1, "damp_t");
-      if (xt_one < 0.0) error->all(FLERR, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
+      if (xt_one < 0.0)
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: damp_t must be >= 0, got {}", STYLE, xt_one);
     } else if (key == "gamma") {
       gamma_one = number(iarg + 1, "gamma");
       if (gamma_one < 0.0)
-        error->all(FLERR, "Pair_coeff {}: surface tension gamma must be >= 0, got {}", STYLE, gamma_one);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: surface tension gamma must be >= 0, got {}",
+                   STYLE, gamma_one);
     } else if (key == "volume" || key == "vratio") {
-      if (have_vol) error->all(FLERR, "Pair_coeff {}: give one of volume or vratio, not both", STYLE);
+      if (have_vol)
+        error->all(FLERR, iarg, "Pair_coeff {}: give one of volume or vratio, not both", STYLE);
       have_vol = 1;
       ratio_one = (key == "vratio");
       vol_one = number(iarg + 1, key.c_str());
-      if (vol_one <= 0.0) error->all(FLERR, "Pair_coeff {}: {} must be > 0, got {}", STYLE, key, vol_one);
+      if (vol_one <= 0.0)
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: {} must be > 0, got {}", STYLE, key, vol_one);
     } else if (key == "theta") {
       theta_one = number(iarg + 1, "theta");
       if (theta_one < 0.0 || theta_one >= 90.0)
-        error->all(FLERR, "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE, theta_one);
+        error->all(FLERR, iarg + 1,
+                   "Pair_coeff {}: contact angle theta must be in [0, 90) degrees, got {}", STYLE,
+                   theta_one);
     } else if (key == "viscosity") {
       eta_one = number(iarg + 1, "viscosity");
       if (eta_one < 0.0)
-        error->all(FLERR, "Pair_coeff {}: liquid viscosity must be >= 0 (0: no lubrication), got {}", STYLE,
-                   eta_one);
+        error->all(FLERR, iarg + 1,
+                   "Pair_coeff {}: liquid viscosity must be >= 0 (0: no lubrication), got {}",
+                   STYLE, eta_one);
     } else if (key == "hmin") {
       hmin_one = number(iarg + 1, "hmin");
       if (hmin_one <= 0.0)
-        error->all(FLERR, "Pair_coeff {}: lubrication cut-off hmin must be a length > 0, got {}", STYLE, hmin_one);
+        error->all(FLERR, iarg + 1,
+                   "Pair_coeff {}: lubrication cut-off hmin must be a length > 0, got {}", STYLE,
+                   hmin_one);
     } else if (key == "visc_t") {
       const std::string val = arg[iarg + 1];
       if (val != "yes" && val != "no")
-        error->all(FLERR, "Pair_coeff {}: visc_t must be yes or no, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: visc_t must be yes or no, got {}", STYLE, val);
       visct_one = val == "yes";
     } else if (key == "coulomb") {
       const std::string val = arg[iarg + 1];
       if (val != "contact" && val != "total")
-        error->all(FLERR, "Pair_coeff {}: coulomb must be contact or total, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: coulomb must be contact or total, got {}",
+                   STYLE, val);
       coulomb_one = val == "total" ? COULOMB_TOTAL : COULOMB_CONTACT;
     } else if (key == "overlap_cap") {
       const std::string val = arg[iarg + 1];
       if (val != "F0" && val != "zero")
-        error->all(FLERR, "Pair_coeff {}: overlap_cap must be F0 or zero, got {}", STYLE, val);
+        error->all(FLERR, iarg + 1, "Pair_coeff {}: overlap_cap must be F0 or zero, got {}", STYLE,
+                   val);
       overlap_one = val == "zero" ? OVERLAP_ZERO : OVERLAP_F0;
     } else
-      error->all(FLERR,
-                 "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, theta, viscosity, "
-                 "hmin, visc_t, coulomb, overlap_cap)", STYLE, key);
+      error->all(FLERR, iarg,
+                 "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, "
+                 "theta, viscosity, "
+                 "hmin, visc_t, coulomb, overlap_cap)",
+                 STYLE, key);
     iarg += 2;
   }
   if (gamma_one > 0.0 && !have_vol)
-    error->all(FLERR, "Pair_coeff {}: gamma > 0 needs the bridge volume: add volume V or vratio V/a^3", STYLE);
+    error->all(FLERR,
+               "Pair_coeff {}: gamma > 0 needs the bridge volume: add volume V or vratio V/a^3",
+               STYLE);
   if (have_vol && gamma_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: a bridge volume was given without surface tension: add gamma G > 0", STYLE);
+    error->all(FLERR,
+               "Pair_coeff {}: a bridge volume was given without surface tension: add gamma G > 0",
+               STYLE);
   // the lubrication acts through the bridges: without them the keywords would silently do nothing
   if (eta_one > 0.0 && gamma_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: viscosity acts on liquid bridges only: add gamma G > 0 and volume V "
-               "(or vratio r)", STYLE);
+    error->all(FLERR,
+               "Pair_coeff {}: viscosity acts on liquid bridges only: add gamma G > 0 and volume V "
+               "(or vratio r)",
+               STYLE);
   if ((hmin_one > 0.0 || visct_one) && eta_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: {} has no effect without a liquid viscosity: add viscosity eta > 0", STYLE,
-               hmin_one > 0.0 ? "hmin" : "visc_t yes");
+    error->all(FLERR,
+               "Pair_coeff {}: {} has no effect without a liquid viscosity: add viscosity eta > 0",
+               STYLE, hmin_one > 0.0 ? "hmin" : "visc_t yes");
   // both choices concern the bridge: on a dry pair they would silently do nothing
   if ((coulomb_one != COULOMB_CONTACT || overlap_one != OVERLAP_F0) && gamma_one == 0.0)
-    error->all(FLERR, "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: add "
-               "gamma G > 0 and volume V (or vratio r)", STYLE,
-               coulomb_one != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
+    error->all(
+        FLERR,
+        "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: add "
+        "gamma G > 0 and volume V (or vratio r)",
+        STYLE, coulomb_one != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++) {
@@ -326,7 +368,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       count++;
     }
   }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair_coeff {}: no type pair selected", STYLE);
+  if (count == 0)
+    error->all(FLERR, "Incorrect args for pair_coeff {}: no type pair selected", STYLE);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -334,13 +377,18 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
 void PairWetHertzMindlin::init_style()
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag)
-    error->all(FLERR, "Pair {} requires atom attributes radius, rmass, omega (use atom_style sphere)", STYLE);
+    error->all(FLERR,
+               "Pair {} requires atom attributes radius, rmass, omega (use atom_style sphere)",
+               STYLE);
   if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair {} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
+    error->all(FLERR, "Pair {} requires ghost atoms to store velocity: use comm_modify vel yes",
+               STYLE);
   for (const auto &ifix : modify->get_fix_list())
-    if (ifix->rigid_flag) error->all(FLERR, "Pair {} does not support rigid bodies (fix {})", STYLE, ifix->style);
+    if (ifix->rigid_flag)
+      error->all(FLERR, "Pair {} does not support rigid bodies (fix {})", STYLE, ifix->style);
 
-  // scene flags from the per-type and explicit coefficients (mixed values vanish when one side does)
+  // scene flags from the per-type and explicit coefficients (a mixed value vanishes when one
+  // side's does)
   wet = friction = damping = 0;
   int viscous = 0, viscous_t = 0;
   for (int i = 1; i <= atom->ntypes; i++)
@@ -359,7 +407,8 @@ void PairWetHertzMindlin::init_style()
   if (viscous) wet = viscous_t ? WET_VISC_T : WET_VISC;
   if (viscous_t) friction = 1;
   for (int i = 1; i <= atom->ntypes; i++)
-    if (!setflag[i][i]) error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
+    if (!setflag[i][i])
+      error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
 
   // bridges live beyond contact: keep their history for any gap, and do not let a size-based
   // list drop pairs farther apart than the skin at a rebuild (the type cutoff covers D_rupt)
@@ -381,21 +430,25 @@ void PairWetHertzMindlin::init_style()
     fix_history->pair = this;
   } else {
     fix_history = dynamic_cast<FixNeighHistory *>(modify->get_fix_by_id(history_id));
-    if (!fix_history) error->all(FLERR, "Pair {} could not find its history fix {}", STYLE, history_id);
+    if (!fix_history)
+      error->all(FLERR, "Pair {} could not find its history fix {}", STYLE, history_id);
   }
 
   auto fixlist = modify->get_fix_by_style("^freeze");
-  if (fixlist.size() > 1) error->all(FLERR, "Pair {}: only one fix freeze at a time is allowed", STYLE);
+  if (fixlist.size() > 1)
+    error->all(FLERR, "Pair {}: only one fix freeze at a time is allowed", STYLE);
   freeze_group_bit = fixlist.empty() ? 0 : fixlist.front()->groupbit;
 
   // largest radius per type sets the cutoffs
   const int ntypes = atom->ntypes;
   for (int i = 1; i <= ntypes; i++) onerad[i] = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
+  for (int i = 0; i < atom->nlocal; i++)
+    onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   double rmax = 0.0;
   for (int i = 1; i <= ntypes; i++) rmax = MAX(rmax, maxrad[i]);
-  if (rmax <= 0.0) error->all(FLERR, "Pair {} needs atoms with a positive radius before a run", STYLE);
+  if (rmax <= 0.0)
+    error->all(FLERR, "Pair {} needs atoms with a positive radius before a run", STYLE);
   for (int i = 1; i <= ntypes; i++)
     if (maxrad[i] <= 0.0) maxrad[i] = rmax;    // types with no atoms yet: do not shrink the bins
 }
@@ -413,9 +466,11 @@ void PairWetHertzMindlin::set_param(int i, int j)
     kn = 4.0 / 3.0 * effective_youngs(E[i][i], nu[i][i], E[j][j], nu[j][j]);
     kt = 8.0 * effective_shear(E[i][i], nu[i][i], E[j][j], nu[j][j]);
     if ((gamma[i][i] > 0.0 && gamma[j][j] > 0.0) && vratio[i][i] != vratio[j][j])
-      error->all(FLERR,
-                 "Pair {}: types {} and {} give the bridge volume in different ways (volume vs vratio): "
-                 "set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+      error->all(
+          FLERR,
+          "Pair {}: types {} and {} give the bridge volume in different ways (volume vs vratio): "
+          "set pair_coeff {} {} explicitly",
+          STYLE, i, j, i, j);
     E[i][j] = nu[i][j] = 0.0;    // not used for a mixed pair
     mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
     zeta[i][j] = sqrt(zeta[i][i] * zeta[j][j]);
@@ -426,9 +481,11 @@ void PairWetHertzMindlin::set_param(int i, int j)
     vratio[i][j] = vratio[i][i] | vratio[j][j];
     eta[i][j] = sqrt(eta[i][i] * eta[j][j]);
     if (eta[i][j] > 0.0 && (hmin[i][i] > 0.0) != (hmin[j][j] > 0.0))
-      error->all(FLERR,
-                 "Pair {}: types {} and {} give the lubrication cut-off in different ways (hmin h vs the "
-                 "default 0.01 R*): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+      error->all(
+          FLERR,
+          "Pair {}: types {} and {} give the lubrication cut-off in different ways (hmin h vs the "
+          "default 0.01 R*): set pair_coeff {} {} explicitly",
+          STYLE, i, j, i, j);
     hmin[i][j] = sqrt(hmin[i][i] * hmin[j][j]);
     visc_t[i][j] = visc_t[i][i] & visc_t[j][j];
     // the model's choices are not material properties that can be averaged: two wet types that
@@ -436,12 +493,16 @@ void PairWetHertzMindlin::set_param(int i, int j)
     if (gamma[i][i] > 0.0 && gamma[j][j] > 0.0) {
       if (coulomb[i][i] != coulomb[j][j])
         error->all(FLERR,
-                   "Pair {}: types {} and {} bound friction by different normal forces (coulomb contact vs "
-                   "total): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+                   "Pair {}: types {} and {} bound friction by different normal forces (coulomb "
+                   "contact vs "
+                   "total): set pair_coeff {} {} explicitly",
+                   STYLE, i, j, i, j);
       if (overlap[i][i] != overlap[j][j])
-        error->all(FLERR,
-                   "Pair {}: types {} and {} give different bridge forces in overlap (overlap_cap F0 vs "
-                   "zero): set pair_coeff {} {} explicitly", STYLE, i, j, i, j);
+        error->all(
+            FLERR,
+            "Pair {}: types {} and {} give different bridge forces in overlap (overlap_cap F0 vs "
+            "zero): set pair_coeff {} {} explicitly",
+            STYLE, i, j, i, j);
     }
     coulomb[i][j] = gamma[i][j] > 0.0 ? coulomb[i][i] : COULOMB_CONTACT;
     overlap[i][j] = gamma[i][j] > 0.0 ? overlap[i][i] : OVERLAP_F0;
@@ -455,16 +516,10 @@ void PairWetHertzMindlin::set_param(int i, int j)
   p.xt = xt[i][j];
   p.ratio = vratio[i][j];
   if (gamma[i][j] > 0.0 && volume[i][j] > 0.0) {
-    const double th = theta[i][j] * PI / 180.0;
-    p.fcap = 2.0 * PI * gamma[i][j] * cos(th);
-    if (p.ratio) {
-      // V = r a_h^3 with a_h = 2 R_h: c = (16 r / pi) R_h^2, D = (1 + th/2) 2 r^(1/3) R_h
-      p.cvol = 16.0 * volume[i][j] / PI;
-      p.dvol = (1.0 + 0.5 * th) * 2.0 * cbrt(volume[i][j]);
-    } else {
-      p.cvol = 2.0 * volume[i][j] / PI;
-      p.dvol = rupture_distance(volume[i][j], th);
-    }
+    const BridgeLaw law = bridge_law(gamma[i][j], volume[i][j], p.ratio, theta[i][j]);
+    p.fcap = law.fcap;
+    p.cvol = law.cvol;
+    p.dvol = law.dvol;
   } else {
     p.fcap = 0.0;
     p.cvol = 1.0;
@@ -478,18 +533,18 @@ void PairWetHertzMindlin::set_param(int i, int j)
   p.coulomb = p.fcap > 0.0 ? coulomb[i][j] : COULOMB_CONTACT;
   p.overlap = p.fcap > 0.0 ? overlap[i][j] : OVERLAP_F0;
   if (p.fcap > 0.0 && !wet && allocated && fix_history)
-    error->all(FLERR, "Pair {}: type pair {} {} became wet during a dry run (fix adapt?): give gamma > 0 "
-               "before the run so that bridges are tracked", STYLE, i, j);
+    error->all(FLERR,
+               "Pair {}: type pair {} {} became wet during a dry run (fix adapt?): give gamma > 0 "
+               "before the run so that bridges are tracked",
+               STYLE, i, j);
   param[i][j] = param[j][i] = p;
 }
 
 // largest rupture distance of a type pair (largest grains: R_h grows with both radii)
 double PairWetHertzMindlin::max_rupture(int i, int j) const
 {
-  const Param &p = param[i][j];
-  if (!p.ratio) return p.dvol;
   const double rh = 2.0 * maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
-  return p.dvol * rh;
+  return bridge_of(param[i][j]).drupt(rh);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -515,13 +570,16 @@ double PairWetHertzMindlin::init_one(int i, int j)
   }
   double cut = maxrad[i] + maxrad[j];
   if (wet) {
-    // a bridge that reaches beyond a grain diameter is not a pendular bridge (it would merge with its
-    // neighbours: the funicular regime), and its reach would swell the neighbour lists without bound
+    // a bridge that reaches beyond a grain diameter is not a pendular bridge (it would merge with
+    // its neighbours: the funicular regime), and its reach would swell the neighbour lists
+    // without bound
     const double drupt = max_rupture(i, j), dmax = 2.0 * MAX(maxrad[i], maxrad[j]);
     if (drupt > dmax)
       error->all(FLERR,
-                 "Pair {}: the bridge of types {} {} ruptures at D = {:.6g}, beyond the largest grain diameter "
-                 "{:.6g}: its volume is outside the pendular regime the capillary law describes; use V << a^3 "
+                 "Pair {}: the bridge of types {} {} ruptures at D = {:.6g}, beyond the largest "
+                 "grain diameter "
+                 "{:.6g}: its volume is outside the pendular regime the capillary law describes; "
+                 "use V << a^3 "
                  "(volume V with V^(1/3) below the diameter, or vratio below 1)",
                  STYLE, i, j, drupt, dmax);
     cut += drupt;
@@ -531,25 +589,17 @@ double PairWetHertzMindlin::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
-static inline void bridge_geometry(const PairWetHertzMindlin::Param &p, double rh, double &c, double &drupt)
-{
-  if (p.ratio) {
-    c = p.cvol * rh * rh;
-    drupt = p.dvol * rh;
-  } else {
-    c = p.cvol / rh;
-    drupt = p.dvol;
-  }
-}
-
 void PairWetHertzMindlin::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
   // one kernel per scene: no per-contact branch or call for what the scene does not use
+  // one row per WET level, as the index is built
+  // clang-format off
   static constexpr Kernel table[64] = {
 #define GW_K(w, f, d, e, n) &PairWetHertzMindlin::eval<w, f, d, e, n>
-#define GW_K4(w, f, d) GW_K(w, f, d, 0, 0), GW_K(w, f, d, 0, 1), GW_K(w, f, d, 1, 0), GW_K(w, f, d, 1, 1)
+#define GW_K4(w, f, d) \
+  GW_K(w, f, d, 0, 0), GW_K(w, f, d, 0, 1), GW_K(w, f, d, 1, 0), GW_K(w, f, d, 1, 1)
       GW_K4(0, 0, 0), GW_K4(0, 0, 1), GW_K4(0, 1, 0), GW_K4(0, 1, 1),
       GW_K4(1, 0, 0), GW_K4(1, 0, 1), GW_K4(1, 1, 0), GW_K4(1, 1, 1),
       GW_K4(2, 0, 0), GW_K4(2, 0, 1), GW_K4(2, 1, 0), GW_K4(2, 1, 1),
@@ -558,16 +608,18 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
 #undef GW_K4
 #undef GW_K
   };
+  // clang-format on
   const int index = (wet << 4) | (friction << 3) | (damping << 2) | ((evflag ? 1 : 0) << 1) |
       (force->newton_pair ? 1 : 0);
   (this->*table[index])();
 
   if (update->setupflag && !dt_warned) check_timestep();
-  // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed or
-  // loaded later (a loose packing compressed into stiff contacts); warned once per run. Not at neighbour
-  // list rebuilds: a jammed packing under growing load stiffens without moving enough to rebuild the list.
-  // Not in a minimization (whichflag 2), which has no time step
-  if (!update->setupflag && update->whichflag == 1 && !dt_run_warned && update->ntimestep >= dt_next_check)
+  // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed
+  // or loaded later (a loose packing compressed into stiff contacts); warned once per run. Not at
+  // neighbour list rebuilds: a jammed packing under growing load stiffens without moving enough to
+  // rebuild the list. Not in a minimization (whichflag 2), which has no time step
+  if (!update->setupflag && update->whichflag == 1 && !dt_run_warned &&
+      update->ntimestep >= dt_next_check)
     check_timestep_run();
 }
 
@@ -576,328 +628,414 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
    spring advances by v_t dt with the dt of this step, not the one read at init
 ------------------------------------------------------------------------- */
 
-void PairWetHertzMindlin::reset_dt() { dt = update->dt; }
-
-/* ---------------------------------------------------------------------- */
-
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetHertzMindlin::eval()
+void PairWetHertzMindlin::reset_dt()
 {
-  const int inum = list->inum;
-  if (inum == 0) return;
-  // per-atom vectors are contiguous n x 3 blocks: one base pointer each, no row pointer loads
-  const double *const x = atom->x[0];
-  const double *const v = atom->v[0];
-  const double *const omega = atom->omega[0];
-  double *const f = atom->f[0];
-  double *const torque = atom->torque[0];
-  const double *radius = atom->radius;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const bool history_update = update->setupflag == 0;
-  const int fbit = freeze_group_bit;
-
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firsthist = fix_history->firstvalue;
-
-  // contacts are gathered into a batch (structure of arrays) across atoms, computed by one SIMD
-  // loop and scattered back: their square roots and divisions overlap
-  ContactBatch &b = *batch;
-  int nb = 0;
-  int b_i[BATCH], b_j[BATCH];
-  double *b_hist[BATCH];
-  using BatchFn = void (*)(ContactBatch &, double);
-  BatchFn run = history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1>
-                               : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0>;
-#ifdef GRANULAR_WET_X86_SIMD
-  if (simd == static_cast<int>(Simd::AVX2))
-    run = history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1>
-                         : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0>;
-  else if (simd == static_cast<int>(Simd::AVX512))
-    run = history_update ? &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 1>
-                         : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0>;
-#endif
-
-  // one atom type (the usual scene: polydispersity through the diameters): the parameters are the
-  // same for all lanes, set once here instead of per contact
-  const bool uniform = atom->ntypes == 1;
-  if (uniform) {
-    const Param &p = param[1][1];
-    for (int k = 0; k < BATCH; k++) {
-      b.kn[k] = p.kn;
-      b.kt[k] = p.kt;
-      b.mu[k] = p.mu;
-      b.zeta[k] = p.zeta;
-      b.xt[k] = p.xt;
-      b.fcap[k] = p.fcap;
-      b.cvol[k] = p.cvol;
-      b.dvol[k] = p.dvol;
-      b.ratio[k] = p.ratio;
-      b.visc[k] = p.visc;
-      b.visct[k] = p.visct;
-      b.hmin[k] = p.hmin;
-      b.hrel[k] = p.hrel;
-      b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
-      b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
-    }
-  }
-
-  auto flush = [&]() {
-    run(b, dt);
-    for (int k = 0; k < nb; k++) {
-      const int i = b_i[k], j = b_j[k];
-      const bool jown = NEWTON || j < nlocal;
-      f[3 * i] += b.fx[k];
-      f[3 * i + 1] += b.fy[k];
-      f[3 * i + 2] += b.fz[k];
-      if (jown) {
-        f[3 * j] -= b.fx[k];
-        f[3 * j + 1] -= b.fy[k];
-        f[3 * j + 2] -= b.fz[k];
-      }
-      if (FRICTION) {
-        torque[3 * i] += b.tix[k];
-        torque[3 * i + 1] += b.tiy[k];
-        torque[3 * i + 2] += b.tiz[k];
-        if (jown) {
-          torque[3 * j] += b.tjx[k];
-          torque[3 * j + 1] += b.tjy[k];
-          torque[3 * j + 2] += b.tjz[k];
-        }
-        // force evaluations in set-up (start of every run) leave the history as it is, so that
-        // splitting a run or restarting it does not change the trajectory
-        if (history_update) {
-          double *hist = b_hist[k];
-          hist[0] = b.ux[k];
-          hist[1] = b.uy[k];
-          hist[2] = b.uz[k];
-          hist[3] = b.ac[k];
-        }
-      }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k], b.fz[k],
-                     b.dx[k], b.dy[k], b.dz[k]);
-    }
-    nb = 0;
-  };
-
-  // contacts with frozen grains (fix freeze) take m* from the moving grain: a scene without them
-  // runs the scan without that test (FROZEN false) and with mfix = 0 in every lane
-  if (!fbit)
-    for (int k = 0; k < BATCH; k++) b.mfix[k] = 0.0;
-  auto scan_atoms = [&](auto frozen) {
-    constexpr bool FROZEN = decltype(frozen)::value;
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
-      const double vxi = v[3 * i], vyi = v[3 * i + 1], vzi = v[3 * i + 2];
-      const double radi = radius[i];
-      const double mi = rmass[i];
-      const double wxi = radi * omega[3 * i], wyi = radi * omega[3 * i + 1], wzi = radi * omega[3 * i + 2];
-      const bool ifrozen = FROZEN && (mask[i] & fbit);
-      const Param *prow = param[type[i]];
-      int *touch = firsttouch[i];
-      double *allhist = firsthist[i];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      if (2 * jnum > (int) scan.size()) scan.resize(2 * jnum);
-      int *const in_contact = scan.data();
-      int *const apart = scan.data() + jnum;
-
-      // sort the neighbours without branches (contact or not is random: a branch would mispredict):
-      // contacts, and pairs that were touching (or bridged) before but are apart now
-      int nc = 0, na = 0;
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double delx = xi - x[3 * j];
-        const double dely = yi - x[3 * j + 1];
-        const double delz = zi - x[3 * j + 2];
-        const double rsq = delx * delx + dely * dely + delz * delz;
-        const double radsum = radi + radius[j];
-        const int c = rsq < radsum * radsum;
-        in_contact[nc] = jj;
-        apart[na] = jj;
-        na += (c ^ 1) & (touch[jj] != 0);
-        nc += c;
-      }
-
-      for (int m = 0; m < na; m++) {
-        const int jj = apart[m];
-        const int j = jlist[jj] & NEIGHMASK;
-        double *hist = &allhist[NHIST * jj];
-        // the tangential spring is gone once the grains separate
-        hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
-        if (WET) {
-          const double delx = xi - x[3 * j];
-          const double dely = yi - x[3 * j + 1];
-          const double delz = zi - x[3 * j + 2];
-          const double rsq = delx * delx + dely * dely + delz * delz;
-          const double radj = radius[j];
-          const double radsum = radi + radj;
-          const Param &p = prow[type[j]];
-          const double r = sqrt(rsq);
-          const double d = r - radsum;
-          const double rh = 2.0 * radi * radj / radsum;
-          double c, drupt;
-          bridge_geometry(p, rh, c, drupt);
-          if (d < drupt) {
-            const double f0 = p.fcap * rh;
-            // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
-            double fpair = -capillary_force(f0, c, d, p.overlap) / r;
-            const bool jown = NEWTON || j < nlocal;
-            double fxp = 0.0, fyp = 0.0, fzp = 0.0;    // the non-central part (tangential lubrication)
-            if (WET >= WET_VISC) {
-              // lubrication of the bridge at gap d (the same laws as in contact_lane)
-              const double rstar = 0.5 * rh;
-              const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
-              const double rinv = 1.0 / r;
-              const double vn = (dvx * delx + dvy * dely + dvz * delz) * rinv;
-              const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
-              fpair -= lubrication_coefficient(p.visc, rstar, c, hl) * vn * rinv;
-              if (WET >= WET_VISC_T) {
-                const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
-                const double wr0 = wxi + radj * omega[3 * j], wr1 = wyi + radj * omega[3 * j + 1],
-                             wr2 = wzi + radj * omega[3 * j + 2];
-                const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
-                fxp = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
-                fyp = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
-                fzp = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
-                // torque -(n x F_t), lever arm to the middle of the gap
-                const double tx = -(ny * fzp - nz * fyp);
-                const double ty = -(nz * fxp - nx * fzp);
-                const double tz = -(nx * fyp - ny * fxp);
-                const double li = radi + 0.5 * d, lj = radj + 0.5 * d;
-                torque[3 * i] += tx * li;
-                torque[3 * i + 1] += ty * li;
-                torque[3 * i + 2] += tz * li;
-                if (jown) {
-                  torque[3 * j] += tx * lj;
-                  torque[3 * j + 1] += ty * lj;
-                  torque[3 * j + 2] += tz * lj;
-                }
-              }
-            }
-            // without tangential lubrication the central force alone, as before it existed
-            if (WET >= WET_VISC_T) {
-              fxp += delx * fpair;
-              fyp += dely * fpair;
-              fzp += delz * fpair;
-            } else {
-              fxp = delx * fpair;
-              fyp = dely * fpair;
-              fzp = delz * fpair;
-            }
-            f[3 * i] += fxp;
-            f[3 * i + 1] += fyp;
-            f[3 * i + 2] += fzp;
-            if (jown) {
-              f[3 * j] -= fxp;
-              f[3 * j + 1] -= fyp;
-              f[3 * j + 2] -= fzp;
-            }
-            if (EVFLAG) {
-              // the energy is the conservative bridge potential: the lubrication only dissipates
-              const double e = eflag_either ? capillary_energy(f0, c, d, drupt, p.overlap) : 0.0;
-              if (WET >= WET_VISC_T)
-                ev_tally_xyz(i, j, nlocal, NEWTON, e, 0.0, fxp, fyp, fzp, delx, dely, delz);
-              else
-                ev_tally(i, j, nlocal, NEWTON, e, 0.0, fpair, delx, dely, delz);
-            }
-            continue;
-          }
-        }
-        touch[jj] = 0;    // bridge ruptured (or dry pair separated)
-      }
-
-      // in contact (a bridge forms, or stays, at contact): into the batch. rij is computed again
-      // here rather than stored for every neighbour by the sort above (most are not contacts)
-      for (int m = 0; m < nc; m++) {
-        const int jj = in_contact[m];
-        const int j = jlist[jj] & NEIGHMASK;
-        touch[jj] = 1;
-        const int k = nb;
-        b_i[k] = i;
-        b_j[k] = j;
-        const double delx = xi - x[3 * j];
-        const double dely = yi - x[3 * j + 1];
-        const double delz = zi - x[3 * j + 2];
-        b.dx[k] = delx;
-        b.dy[k] = dely;
-        b.dz[k] = delz;
-        b.rsq[k] = delx * delx + dely * dely + delz * delz;
-        const double radj = radius[j];
-        b.radi[k] = radi;
-        b.radj[k] = radj;
-        b.vx[k] = vxi - v[3 * j];
-        b.vy[k] = vyi - v[3 * j + 1];
-        b.vz[k] = vzi - v[3 * j + 2];
-        if (DAMP) {
-          b.mi[k] = mi;
-          b.mj[k] = rmass[j];
-          if (FROZEN) {
-            double mfix = 0.0;
-            if (ifrozen) mfix = rmass[j];
-            if (mask[j] & fbit) mfix = mi;
-            b.mfix[k] = mfix;
-          }
-        }
-        if (FRICTION) {
-          double *hist = &allhist[NHIST * jj];
-          b_hist[k] = hist;
-          b.wx[k] = wxi + radj * omega[3 * j];
-          b.wy[k] = wyi + radj * omega[3 * j + 1];
-          b.wz[k] = wzi + radj * omega[3 * j + 2];
-          b.ux[k] = hist[0];
-          b.uy[k] = hist[1];
-          b.uz[k] = hist[2];
-          b.ac[k] = hist[3];
-        }
-        if (!uniform) {
-          const Param &p = prow[type[j]];
-          b.kn[k] = p.kn;
-          if (DAMP) b.zeta[k] = p.zeta;
-          if (FRICTION) {
-            b.kt[k] = p.kt;
-            b.mu[k] = p.mu;
-            if (DAMP) b.xt[k] = p.xt;
-          }
-          if (WET) {
-            b.fcap[k] = p.fcap;
-            b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
-            if (FRICTION) b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
-            if (EVFLAG || WET >= WET_VISC) {
-              b.cvol[k] = p.cvol;
-              b.dvol[k] = p.dvol;
-              b.ratio[k] = p.ratio;
-            }
-            if (WET >= WET_VISC) {
-              b.visc[k] = p.visc;
-              b.visct[k] = p.visct;
-              b.hmin[k] = p.hmin;
-              b.hrel[k] = p.hrel;
-            }
-          }
-        }
-        if (++nb == BATCH) flush();
-      }
-    }
-  };
-  if (DAMP && fbit)
-    scan_atoms(std::true_type{});
-  else
-    scan_atoms(std::false_type{});
-  if (nb) flush();
+  dt = update->dt;
 }
 
 /* ----------------------------------------------------------------------
-   the shortest contact time sqrt(m_eff / K_N) of the contacts present (their overlaps reflect the current
-   load) and the shortest viscous time m_eff / c_v of the lubricated bridges present (c_v at h_min, its
-   largest value: overlap or nearly), over all ranks (BIG: none). One scan for the set-up check and the
-   in-run check, so that both judge dt by the same times. Collective
+   the kernel: for each atom i, sort its neighbours (contacts, pairs apart), compute the bridges of
+   the pairs apart at once and gather the contacts into a batch (structure of arrays) across atoms;
+   a full batch is computed by one SIMD loop and scattered back, so that the square roots and
+   divisions of its contacts overlap
+------------------------------------------------------------------------- */
+
+// what the kernel reads and writes in one compute(), and the batch being filled
+struct PairWetHertzMindlin::KernelState {
+  // per-atom vectors are contiguous n x 3 blocks: one base pointer each, no row pointer loads
+  const double *x, *v, *omega;
+  double *f, *torque;
+  const double *radius, *rmass;
+  const int *type, *mask;
+  int nlocal;
+  int fbit;        // group bit of fix freeze (0: none)
+  int excluded;    // bit s set: pairs of special level s get no force (special_lj[s] = 0)
+  bool update;     // advance the contact history (not in the set-up of a run)
+  bool uniform;    // one atom type: the lanes' parameters are set once
+  void (*run)(ContactBatch &, double);
+  int nb;    // contacts in the batch, and their atoms and history
+  int bi[BATCH], bj[BATCH];
+  double *bhist[BATCH];
+};
+
+// the atom i whose neighbours are scanned
+struct PairWetHertzMindlin::KernelAtom {
+  int i;
+  double x, y, z, vx, vy, vz;
+  double wx, wy, wz;    // R_i omega_i
+  double rad, m;
+  bool frozen;
+  const Param *prow;    // param[type[i]]
+};
+
+// the special-bond levels (1-2, 1-3, 1-4) with special_lj = 0 as bits: their pairs get no force,
+// as in the stock granular styles. A bit test per neighbour, no load
+static inline int excluded_levels(const double *special_lj)
+{
+  int m = 0;
+  for (int s = 1; s < 4; s++)
+    if (special_lj[s] == 0.0) m |= 1 << s;
+  return m;
+}
+
+static inline int is_excluded(int jraw, int excluded)
+{
+  return (excluded >> ((jraw >> SBBITS) & 3)) & 1;
+}
+
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetHertzMindlin::eval()
+{
+  if (list->inum == 0) return;
+  KernelState s;
+  s.x = atom->x[0];
+  s.v = atom->v[0];
+  s.omega = atom->omega[0];
+  s.f = atom->f[0];
+  s.torque = atom->torque[0];
+  s.radius = atom->radius;
+  s.rmass = atom->rmass;
+  s.type = atom->type;
+  s.mask = atom->mask;
+  s.nlocal = atom->nlocal;
+  s.fbit = freeze_group_bit;
+  s.excluded = excluded_levels(force->special_lj);
+  s.update = update->setupflag == 0;
+  s.uniform = atom->ntypes == 1;
+  s.run = batch_loop<WET, FRICTION, DAMP, EVFLAG>(s.update);
+  s.nb = 0;
+  if (s.uniform) set_uniform_lanes();
+  // contacts with frozen grains (fix freeze) take m* from the moving grain: a scene without them
+  // runs the scan without that test (FROZEN false) and with mfix = 0 in every lane
+  if (!s.fbit)
+    for (int k = 0; k < BATCH; k++) batch->mfix[k] = 0.0;
+
+  if (DAMP && s.fbit)
+    for (int ii = 0; ii < list->inum; ii++)
+      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, true>(s, list->ilist[ii]);
+  else
+    for (int ii = 0; ii < list->inum; ii++)
+      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, false>(s, list->ilist[ii]);
+  if (s.nb) flush_batch<FRICTION, EVFLAG, NEWTON>(s);
+}
+
+// the batch loop of this scene for the instruction set chosen (pair_style simd)
+template <int WET, int FRICTION, int DAMP, int EVFLAG>
+PairWetHertzMindlin::BatchLoop PairWetHertzMindlin::batch_loop(bool history_update) const
+{
+#ifdef GRANULAR_WET_X86_SIMD
+  if (simd == static_cast<int>(Simd::AVX2))
+    return history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1>
+                          : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0>;
+  if (simd == static_cast<int>(Simd::AVX512))
+    return history_update ? &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 1>
+                          : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0>;
+#endif
+  return history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1>
+                        : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0>;
+}
+
+// one atom type (the usual scene: polydispersity through the diameters): the parameters are the
+// same for all lanes, set once per compute() instead of per contact
+void PairWetHertzMindlin::set_uniform_lanes()
+{
+  ContactBatch &b = *batch;
+  const Param &p = param[1][1];
+  for (int k = 0; k < BATCH; k++) {
+    b.kn[k] = p.kn;
+    b.kt[k] = p.kt;
+    b.mu[k] = p.mu;
+    b.zeta[k] = p.zeta;
+    b.xt[k] = p.xt;
+    b.fcap[k] = p.fcap;
+    b.cvol[k] = p.cvol;
+    b.dvol[k] = p.dvol;
+    b.ratio[k] = p.ratio;
+    b.visc[k] = p.visc;
+    b.visct[k] = p.visct;
+    b.hmin[k] = p.hmin;
+    b.hrel[k] = p.hrel;
+    b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
+    b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
+  }
+}
+
+// the neighbours of atom i: sorted into contacts and pairs apart that were touching (or bridged);
+// the bridges of the pairs apart are computed here, the contacts go into the batch
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN>
+GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
+{
+  const double *const x = s.x;
+  KernelAtom a;
+  a.i = i;
+  a.x = x[3 * i];
+  a.y = x[3 * i + 1];
+  a.z = x[3 * i + 2];
+  a.vx = s.v[3 * i];
+  a.vy = s.v[3 * i + 1];
+  a.vz = s.v[3 * i + 2];
+  a.rad = s.radius[i];
+  a.m = s.rmass[i];
+  a.wx = a.rad * s.omega[3 * i];
+  a.wy = a.rad * s.omega[3 * i + 1];
+  a.wz = a.rad * s.omega[3 * i + 2];
+  a.frozen = FROZEN && (s.mask[i] & s.fbit);
+  a.prow = param[s.type[i]];
+  int *touch = fix_history->firstflag[i];
+  double *allhist = fix_history->firstvalue[i];
+  const int *jlist = list->firstneigh[i];
+  const int jnum = list->numneigh[i];
+  if (2 * jnum > (int) scan.size()) scan.resize(2 * jnum);
+  int *const in_contact = scan.data();
+  int *const apart = scan.data() + jnum;
+
+  // sort without branches (contact or not is random: a branch would mispredict); pairs excluded by
+  // special bonds are neither
+  const double *const radius = s.radius;
+  const double xi = a.x, yi = a.y, zi = a.z, radi = a.rad;
+  const int excluded = s.excluded;
+  int nc = 0, na = 0;
+  for (int jj = 0; jj < jnum; jj++) {
+    const int jraw = jlist[jj];
+    const int j = jraw & NEIGHMASK;
+    const double delx = xi - x[3 * j];
+    const double dely = yi - x[3 * j + 1];
+    const double delz = zi - x[3 * j + 2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double radsum = radi + radius[j];
+    const int keep = is_excluded(jraw, excluded) ^ 1;
+    const int c = (rsq < radsum * radsum) & keep;
+    in_contact[nc] = jj;
+    apart[na] = jj;
+    na += (c ^ 1) & (touch[jj] != 0) & keep;
+    nc += c;
+  }
+
+  for (int m = 0; m < na; m++) {
+    const int jj = apart[m];
+    double *hist = &allhist[NHIST * jj];
+    // the tangential spring is gone once the grains separate
+    hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
+    if (!WET || !bridge_apart<WET, EVFLAG, NEWTON>(s, a, jlist[jj] & NEIGHMASK))
+      touch[jj] = 0;    // bridge ruptured (or dry pair separated)
+  }
+
+  // in contact (a bridge forms, or stays, at contact): into the batch
+  for (int m = 0; m < nc; m++) {
+    const int jj = in_contact[m];
+    touch[jj] = 1;
+    gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN>(s, a, jlist[jj] & NEIGHMASK,
+                                                        &allhist[NHIST * jj]);
+    if (++s.nb == BATCH) flush_batch<FRICTION, EVFLAG, NEWTON>(s);
+  }
+}
+
+// the bridge of a pair apart (not in contact) that was bridged: its force if it holds (true), or
+// false when it ruptures
+template <int WET, int EVFLAG, int NEWTON>
+GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const KernelAtom &a, int j)
+{
+  const double *const x = s.x, *const v = s.v, *const omega = s.omega;
+  double *const f = s.f, *const torque = s.torque;
+  const int i = a.i;
+  const double delx = a.x - x[3 * j];
+  const double dely = a.y - x[3 * j + 1];
+  const double delz = a.z - x[3 * j + 2];
+  const double rsq = delx * delx + dely * dely + delz * delz;
+  const double radj = s.radius[j];
+  const double radsum = a.rad + radj;
+  const Param &p = a.prow[s.type[j]];
+  const double r = sqrt(rsq);
+  const double d = r - radsum;
+  const double rh = 2.0 * a.rad * radj / radsum;
+  const BridgeLaw law = bridge_of(p);
+  const double drupt = law.drupt(rh);
+  if (!(d < drupt)) return false;
+  const double f0 = law.f0(rh), c = law.c(rh);
+  // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
+  double fpair = -capillary_force(f0, c, d, p.overlap) / r;
+  const bool jown = NEWTON || j < s.nlocal;
+  double fxp = 0.0, fyp = 0.0, fzp = 0.0;    // the non-central part (tangential lubrication)
+  if (WET >= WET_VISC) {
+    // lubrication of the bridge at gap d (the same laws as in contact_lane)
+    const double rstar = 0.5 * rh;
+    const double dvx = a.vx - v[3 * j], dvy = a.vy - v[3 * j + 1], dvz = a.vz - v[3 * j + 2];
+    const double rinv = 1.0 / r;
+    const double vn = (dvx * delx + dvy * dely + dvz * delz) * rinv;
+    const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
+    fpair -= lubrication_coefficient(p.visc, rstar, c, hl) * vn * rinv;
+    if (WET >= WET_VISC_T) {
+      const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
+      const double wr0 = a.wx + radj * omega[3 * j], wr1 = a.wy + radj * omega[3 * j + 1],
+                   wr2 = a.wz + radj * omega[3 * j + 2];
+      const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
+      fxp = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
+      fyp = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
+      fzp = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
+      // torque -(n x F_t), lever arm to the middle of the gap
+      const double tx = -(ny * fzp - nz * fyp);
+      const double ty = -(nz * fxp - nx * fzp);
+      const double tz = -(nx * fyp - ny * fxp);
+      const double li = a.rad + 0.5 * d, lj = radj + 0.5 * d;
+      torque[3 * i] += tx * li;
+      torque[3 * i + 1] += ty * li;
+      torque[3 * i + 2] += tz * li;
+      if (jown) {
+        torque[3 * j] += tx * lj;
+        torque[3 * j + 1] += ty * lj;
+        torque[3 * j + 2] += tz * lj;
+      }
+    }
+  }
+  // without tangential lubrication the central force alone, as before it existed
+  if (WET >= WET_VISC_T) {
+    fxp += delx * fpair;
+    fyp += dely * fpair;
+    fzp += delz * fpair;
+  } else {
+    fxp = delx * fpair;
+    fyp = dely * fpair;
+    fzp = delz * fpair;
+  }
+  f[3 * i] += fxp;
+  f[3 * i + 1] += fyp;
+  f[3 * i + 2] += fzp;
+  if (jown) {
+    f[3 * j] -= fxp;
+    f[3 * j + 1] -= fyp;
+    f[3 * j + 2] -= fzp;
+  }
+  if (EVFLAG) {
+    // the energy is the conservative bridge potential: the lubrication only dissipates
+    const double e = eflag_either ? capillary_energy(f0, c, d, drupt, p.overlap) : 0.0;
+    if (WET >= WET_VISC_T)
+      ev_tally_xyz(i, j, s.nlocal, NEWTON, e, 0.0, fxp, fyp, fzp, delx, dely, delz);
+    else
+      ev_tally(i, j, s.nlocal, NEWTON, e, 0.0, fpair, delx, dely, delz);
+  }
+  return true;
+}
+
+// a contact into lane s.nb of the batch. rij is computed again here rather than stored for every
+// neighbour by the sort (most are not contacts)
+template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
+GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const KernelAtom &a,
+                                                          int j, double *hist)
+{
+  ContactBatch &b = *batch;
+  const double *const x = s.x, *const v = s.v, *const omega = s.omega;
+  const int k = s.nb;
+  s.bi[k] = a.i;
+  s.bj[k] = j;
+  const double delx = a.x - x[3 * j];
+  const double dely = a.y - x[3 * j + 1];
+  const double delz = a.z - x[3 * j + 2];
+  b.dx[k] = delx;
+  b.dy[k] = dely;
+  b.dz[k] = delz;
+  b.rsq[k] = delx * delx + dely * dely + delz * delz;
+  const double radj = s.radius[j];
+  b.radi[k] = a.rad;
+  b.radj[k] = radj;
+  b.vx[k] = a.vx - v[3 * j];
+  b.vy[k] = a.vy - v[3 * j + 1];
+  b.vz[k] = a.vz - v[3 * j + 2];
+  if (DAMP) {
+    b.mi[k] = a.m;
+    b.mj[k] = s.rmass[j];
+    if (FROZEN) {
+      double mfix = 0.0;
+      if (a.frozen) mfix = s.rmass[j];
+      if (s.mask[j] & s.fbit) mfix = a.m;
+      b.mfix[k] = mfix;
+    }
+  }
+  if (FRICTION) {
+    s.bhist[k] = hist;
+    b.wx[k] = a.wx + radj * omega[3 * j];
+    b.wy[k] = a.wy + radj * omega[3 * j + 1];
+    b.wz[k] = a.wz + radj * omega[3 * j + 2];
+    b.ux[k] = hist[0];
+    b.uy[k] = hist[1];
+    b.uz[k] = hist[2];
+    b.ac[k] = hist[3];
+  }
+  if (!s.uniform) {
+    const Param &p = a.prow[s.type[j]];
+    b.kn[k] = p.kn;
+    if (DAMP) b.zeta[k] = p.zeta;
+    if (FRICTION) {
+      b.kt[k] = p.kt;
+      b.mu[k] = p.mu;
+      if (DAMP) b.xt[k] = p.xt;
+    }
+    if (WET) {
+      b.fcap[k] = p.fcap;
+      b.ozero[k] = p.overlap == OVERLAP_ZERO ? 1.0 : 0.0;
+      if (FRICTION) b.ctot[k] = p.coulomb == COULOMB_TOTAL ? 1.0 : 0.0;
+      if (EVFLAG || WET >= WET_VISC) {
+        b.cvol[k] = p.cvol;
+        b.dvol[k] = p.dvol;
+        b.ratio[k] = p.ratio;
+      }
+      if (WET >= WET_VISC) {
+        b.visc[k] = p.visc;
+        b.visct[k] = p.visct;
+        b.hmin[k] = p.hmin;
+        b.hrel[k] = p.hrel;
+      }
+    }
+  }
+}
+
+// compute the batch and add its forces, torques (and energy, virial) to the atoms
+template <int FRICTION, int EVFLAG, int NEWTON>
+void PairWetHertzMindlin::flush_batch(KernelState &s)
+{
+  ContactBatch &b = *batch;
+  double *const f = s.f, *const torque = s.torque;
+  s.run(b, dt);
+  for (int k = 0; k < s.nb; k++) {
+    const int i = s.bi[k], j = s.bj[k];
+    const bool jown = NEWTON || j < s.nlocal;
+    f[3 * i] += b.fx[k];
+    f[3 * i + 1] += b.fy[k];
+    f[3 * i + 2] += b.fz[k];
+    if (jown) {
+      f[3 * j] -= b.fx[k];
+      f[3 * j + 1] -= b.fy[k];
+      f[3 * j + 2] -= b.fz[k];
+    }
+    if (FRICTION) {
+      torque[3 * i] += b.tix[k];
+      torque[3 * i + 1] += b.tiy[k];
+      torque[3 * i + 2] += b.tiz[k];
+      if (jown) {
+        torque[3 * j] += b.tjx[k];
+        torque[3 * j + 1] += b.tjy[k];
+        torque[3 * j + 2] += b.tjz[k];
+      }
+      // force evaluations in set-up (start of every run) leave the history as it is, so that
+      // splitting a run or restarting it does not change the trajectory
+      if (s.update) {
+        double *hist = s.bhist[k];
+        hist[0] = b.ux[k];
+        hist[1] = b.uy[k];
+        hist[2] = b.uz[k];
+        hist[3] = b.ac[k];
+      }
+    }
+    if (EVFLAG)
+      ev_tally_xyz(i, j, s.nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k],
+                   b.fz[k], b.dx[k], b.dy[k], b.dz[k]);
+  }
+  s.nb = 0;
+}
+
+/* ----------------------------------------------------------------------
+   the shortest contact time sqrt(m_eff / K_N) of the contacts present (their overlaps reflect the
+   current load) and the shortest viscous time m_eff / c_v of the lubricated bridges present (c_v at
+   h_min, its largest value: overlap or nearly), over all ranks (BIG: none). One scan for the set-up
+   check and the in-run check, so that both judge dt by the same times. Collective
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::shortest_times(double &tcontact, double &tvisc) const
@@ -909,9 +1047,11 @@ void PairWetHertzMindlin::shortest_times(double &tcontact, double &tvisc) const
   const double *radius = atom->radius;
   const double *rmass = atom->rmass;
   const int *type = atom->type;
+  const int excluded = excluded_levels(force->special_lj);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (is_excluded(list->firstneigh[i][jj], excluded)) continue;
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
@@ -923,8 +1063,7 @@ void PairWetHertzMindlin::shortest_times(double &tcontact, double &tvisc) const
       const double rstar = radius[i] * radius[j] / radsum;
       const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       if (viscous && p.visc > 0.0) {
-        double c, drupt;
-        bridge_geometry(p, 2.0 * rstar, c, drupt);
+        const double c = bridge_of(p).c(2.0 * rstar);
         const double cv = lubrication_coefficient(p.visc, rstar, c, p.hmin + p.hrel * rstar);
         tmin[1] = MIN(tmin[1], meff / cv);
       }
@@ -950,17 +1089,20 @@ void PairWetHertzMindlin::check_timestep()
   shortest_times(tall, tvall);
   dt_warned = 1;
   if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
-                   "of the current contacts: use dt <= {:.6g}",
-                   STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
+    error->warning(
+        FLERR,
+        "Pair {}: timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) = {:.6g} "
+        "of the current contacts: use dt <= {:.6g}",
+        STYLE, update->dt, dt_fraction, tall, dt_fraction * tall);
   if (tvall < BIG && update->dt > dt_fraction * tvall && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair {}: timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} of the "
-                   "lubricated bridges (c_v = 6 pi eta R*^2/h_min [bracket]^2; unstable above 2 m*/c_v = {:.6g}): "
-                   "use dt <= {:.6g}",
-                   STYLE, update->dt, dt_fraction, tvall, lubrication_stable_dt(1.0, 1.0 / tvall),
-                   dt_fraction * tvall);
+    error->warning(
+        FLERR,
+        "Pair {}: timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} of the "
+        "lubricated bridges (c_v = 6 pi eta R*^2/h_min [bracket]^2; unstable above 2 m*/c_v = "
+        "{:.6g}): "
+        "use dt <= {:.6g}",
+        STYLE, update->dt, dt_fraction, tvall, lubrication_stable_dt(1.0, 1.0 / tvall),
+        dt_fraction * tvall);
 }
 
 /* ----------------------------------------------------------------------
@@ -980,17 +1122,20 @@ void PairWetHertzMindlin::check_timestep_run()
   dt_run_warned = 1;
   if (comm->me != 0) return;
   if (contact)
-    error->warning(FLERR,
-                   "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
-                   "= {:.6g} of the contacts at this step of the run: use dt <= {:.6g}",
-                   STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
+    error->warning(
+        FLERR,
+        "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest contact time sqrt(m*/K_N) "
+        "= {:.6g} of the contacts at this step of the run: use dt <= {:.6g}",
+        STYLE, update->ntimestep, update->dt, dt_fraction, tall, dt_fraction * tall);
   if (viscous)
-    error->warning(FLERR,
-                   "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = {:.6g} "
-                   "of the lubricated bridges at this step of the run (unstable above 2 m*/c_v = {:.6g}): use "
-                   "dt <= {:.6g}",
-                   STYLE, update->ntimestep, update->dt, dt_fraction, tvall,
-                   lubrication_stable_dt(1.0, 1.0 / tvall), dt_fraction * tvall);
+    error->warning(
+        FLERR,
+        "Pair {}: at step {}, timestep {:.6g} exceeds {} of the shortest viscous time m*/c_v = "
+        "{:.6g} "
+        "of the lubricated bridges at this step of the run (unstable above 2 m*/c_v = {:.6g}): use "
+        "dt <= {:.6g}",
+        STYLE, update->ntimestep, update->dt, dt_fraction, tvall,
+        lubrication_stable_dt(1.0, 1.0 / tvall), dt_fraction * tvall);
 }
 
 /* ----------------------------------------------------------------------
@@ -1002,49 +1147,57 @@ void PairWetHertzMindlin::check_physics()
   if (comm->me != 0) return;
   bool rotates = false, translates_only = false;
   for (const auto &ifix : modify->get_fix_list()) {
-    // a sheared box without remap v: a ghost image across the sheared boundary carries the velocity of
-    // its owner without the jump gamma_dot L of the streaming profile, so damping and the tangential
-    // spring of contacts across that boundary see a wrong relative velocity
-    if ((friction || damping) && utils::strmatch(ifix->style, "^deform") && (ifix->box_change & Fix::BOX_CHANGE_SHAPE)) {
+    // a sheared box without remap v: a ghost image across the sheared boundary carries the velocity
+    // of its owner without the jump gamma_dot L of the streaming profile, so damping and the
+    // tangential spring of contacts across that boundary see a wrong relative velocity
+    if ((friction || damping) && utils::strmatch(ifix->style, "^deform") &&
+        (ifix->box_change & Fix::BOX_CHANGE_SHAPE)) {
       auto *def = dynamic_cast<FixDeform *>(ifix);
       if (def && def->remapflag != Domain::V_REMAP)
         error->warning(FLERR,
-                       "Pair {}: fix deform {} tilts the box without remap v: the relative velocity of contacts "
-                       "across the sheared boundary misses the shear velocity jump, so their damping and friction "
+                       "Pair {}: fix deform {} tilts the box without remap v: the relative "
+                       "velocity of contacts "
+                       "across the sheared boundary misses the shear velocity jump, so their "
+                       "damping and friction "
                        "are wrong; use fix deform ... remap v",
                        STYLE, ifix->id);
     }
     if (!ifix->time_integrate) continue;
     const std::string style = ifix->style;
     if (style.find("sphere") != std::string::npos) rotates = true;
-    for (const char *t : {"nve", "nvt", "npt", "nph", "nve/limit", "nve/noforce", "nve/omp", "nvt/omp"})
+    for (const char *t :
+         {"nve", "nvt", "npt", "nph", "nve/limit", "nve/noforce", "nve/omp", "nvt/omp"})
       if (style == t) translates_only = true;
   }
   // friction makes torques; an integrator of positions only leaves the grains without rotation
   if (friction && translates_only && !rotates)
-    error->warning(FLERR,
-                   "Pair {}: friction (mu > 0) makes torques, but no fix integrates the rotation of the grains "
-                   "(fix nve and the like move positions only): the grains cannot roll; use fix nve/sphere",
-                   STYLE);
+    error->warning(
+        FLERR,
+        "Pair {}: friction (mu > 0) makes torques, but no fix integrates the rotation of the "
+        "grains "
+        "(fix nve and the like move positions only): the grains cannot roll; use fix nve/sphere",
+        STYLE);
 }
 
 /* ---------------------------------------------------------------------- */
 
-double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                                   double /*factor_lj*/, double &fforce)
+double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rsq,
+                                   double /*factor_coul*/, double factor_lj, double &fforce)
 {
   for (int m = 0; m < NSV; m++) svector[m] = 0.0;
   fforce = 0.0;
+  // excluded by special bonds: no contact, no bridge (as in the kernel)
+  if (factor_lj == 0.0) return 0.0;
   const Param &p = param[itype][jtype];
   const double radi = atom->radius[i], radj = atom->radius[j];
   const double radsum = radi + radj;
   const double r = sqrt(rsq);
   const double rstar = radi * radj / radsum;
   const double rh = 2.0 * rstar;
-  double c, drupt;
-  bridge_geometry(p, rh, c, drupt);
+  const BridgeLaw law = bridge_of(p);
+  const double f0 = law.f0(rh), c = law.c(rh), drupt = law.drupt(rh);
   svector[SV_GAP] = r - radsum;
-  svector[SV_F0] = p.fcap * rh;
+  svector[SV_F0] = f0;
 
   // this pair's history: in i's list, or in j's list with the tangential sign flipped
   double hist[NHIST] = {0.0, 0.0, 0.0, 0.0};
@@ -1102,7 +1255,7 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
     if (wet && flag && r - radsum < drupt && p.fcap > 0.0) {
       const double d = r - radsum;
       svector[SV_BRIDGE] = 1.0;
-      svector[SV_FCAP] = capillary_force(p.fcap * rh, c, d, p.overlap);
+      svector[SV_FCAP] = capillary_force(f0, c, d, p.overlap);
       if (p.visc > 0.0) {
         // the kernel's lubrication of a bridge beyond contact, with the current velocities
         double **v = atom->v, **omega = atom->omega;
@@ -1114,14 +1267,15 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
         }
         const double vn = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
         const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
-        svector[SV_FVN] = lubrication_normal_force(p.visc, rstar, c, p.hmin + p.hrel * rstar, d, vn);
+        svector[SV_FVN] =
+            lubrication_normal_force(p.visc, rstar, c, p.hmin + p.hrel * rstar, d, vn);
         const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
         svector[SV_FVX] = -ct * (dv[0] - vn * n[0] - (w[1] * n[2] - w[2] * n[1]));
         svector[SV_FVY] = -ct * (dv[1] - vn * n[1] - (w[2] * n[0] - w[0] * n[2]));
         svector[SV_FVZ] = -ct * (dv[2] - vn * n[2] - (w[0] * n[1] - w[1] * n[0]));
       }
       fforce = (svector[SV_FVN] - svector[SV_FCAP]) / r;
-      return capillary_energy(p.fcap * rh, c, d, drupt, p.overlap);
+      return capillary_energy(f0, c, d, drupt, p.overlap);
     }
     return 0.0;
   }
@@ -1201,9 +1355,11 @@ void PairWetHertzMindlin::count_bridges(double &contacts, double &bridges, doubl
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton = force->newton_pair;
+  const int excluded = excluded_levels(force->special_lj);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (is_excluded(list->firstneigh[i][jj], excluded)) continue;
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const double w = (newton || j < nlocal) ? 1.0 : 0.5;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
@@ -1261,8 +1417,8 @@ void PairWetHertzMindlin::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        const double vals[8] = {E[i][j],     nu[i][j],     mu[i][j],     zeta[i][j],
-                                xt[i][j],    gamma[i][j],  volume[i][j], theta[i][j]};
+        const double vals[8] = {E[i][j],  nu[i][j],    mu[i][j],     zeta[i][j],
+                                xt[i][j], gamma[i][j], volume[i][j], theta[i][j]};
         fwrite(vals, sizeof(double), 8, fp);
         fwrite(&vratio[i][j], sizeof(int), 1, fp);
         const double lub[2] = {eta[i][j], hmin[i][j]};
@@ -1303,8 +1459,11 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       MPI_Bcast(choice, 2, MPI_INT, 0, world);
       if ((choice[0] != COULOMB_CONTACT && choice[0] != COULOMB_TOTAL) ||
           (choice[1] != OVERLAP_F0 && choice[1] != OVERLAP_ZERO))
-        error->all(FLERR, "Pair {}: restart file has unknown coulomb/overlap_cap values {} {} for types {} {}: "
-                   "the file is corrupt", STYLE, choice[0], choice[1], i, j);
+        error->all(
+            FLERR,
+            "Pair {}: restart file has unknown coulomb/overlap_cap values {} {} for types {} {}: "
+            "the file is corrupt",
+            STYLE, choice[0], choice[1], i, j);
       coulomb[i][j] = choice[0];
       overlap[i][j] = choice[1];
       eta[i][j] = lub[0];
@@ -1320,9 +1479,9 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
     }
 }
 
-// The settings start with the negative number -format; files written before the tag (format 1) started
-// with dt_fraction (> 0), so that they still read. Format 2 added the viscosity (eta, hmin, visc_t),
-// format 3 the model's choices (coulomb, overlap_cap) per type pair
+// The settings start with the negative number -format; files written before the tag (format 1)
+// started with dt_fraction (> 0), so that they still read. Format 2 added the viscosity (eta, hmin,
+// visc_t), format 3 the model's choices (coulomb, overlap_cap) per type pair
 static constexpr double RESTART_FORMAT = 3.0;
 
 void PairWetHertzMindlin::write_restart_settings(FILE *fp)
@@ -1337,35 +1496,44 @@ void PairWetHertzMindlin::read_restart_settings(FILE *fp)
   double first = 0.0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &first, sizeof(double), 1, fp, nullptr, error);
-    if (first < 0.0) utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
-    else dt_fraction = first;
+    if (first < 0.0)
+      utils::sfread(FLERR, &dt_fraction, sizeof(double), 1, fp, nullptr, error);
+    else
+      dt_fraction = first;
   }
   MPI_Bcast(&first, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&dt_fraction, 1, MPI_DOUBLE, 0, world);
-  // the first value is a tag -N (N a whole number) or an untagged file's dt_fraction (> 0); anything else
-  // (NaN, an infinity, zero, a fraction below zero) is no layout this style wrote: not read as dt_fraction
+  // the first value is a tag -N (N a whole number) or an untagged file's dt_fraction (> 0);
+  // anything else (NaN, an infinity, zero, a fraction below zero) is no layout this style wrote:
+  // not read as dt_fraction
   if (!std::isfinite(first) || first == 0.0 || (first < 0.0 && first != std::floor(first)))
-    error->all(FLERR, "Pair {}: restart file starts with {} where a format tag (a negative whole number) or "
-               "dt_fraction (> 0) belongs: the file is corrupt or was not written by this pair style", STYLE, first);
+    error->all(
+        FLERR,
+        "Pair {}: restart file starts with {} where a format tag (a negative whole number) or "
+        "dt_fraction (> 0) belongs: the file is corrupt or was not written by this pair style",
+        STYLE, first);
   if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
-    error->all(FLERR, "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
-               STYLE, dt_fraction);
+    error->all(
+        FLERR,
+        "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
+        STYLE, dt_fraction);
   // -first is a whole number here; compared as a double so that a huge tag cannot overflow the int
   if (first < 0.0 && -first > RESTART_FORMAT)
-    error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}", STYLE,
-               -first, (int) RESTART_FORMAT);
+    error->all(FLERR, "Pair {}: restart file has coefficient format {}, this build reads up to {}",
+               STYLE, -first, (int) RESTART_FORMAT);
   restart_version = first < 0.0 ? (int) std::lround(-first) : 1;
 }
 
 /* ---------------------------------------------------------------------- */
 
-static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double xt, double gamma,
-                             double volume, double theta, int ratio, double eta, double hmin, int visc_t,
-                             int coulomb, int overlap)
+static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double xt,
+                             double gamma, double volume, double theta, int ratio, double eta,
+                             double hmin, int visc_t, int coulomb, int overlap)
 {
   fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g} damp_t {:.17g}", E, nu, mu, zeta, xt);
   if (gamma > 0.0)
-    fmt::print(fp, " gamma {:.17g} {} {:.17g} theta {:.17g}", gamma, ratio ? "vratio" : "volume", volume, theta);
+    fmt::print(fp, " gamma {:.17g} {} {:.17g} theta {:.17g}", gamma, ratio ? "vratio" : "volume",
+               volume, theta);
   if (gamma > 0.0 && eta > 0.0) {
     fmt::print(fp, " viscosity {:.17g} visc_t {}", eta, visc_t ? "yes" : "no");
     if (hmin > 0.0) fmt::print(fp, " hmin {:.17g}", hmin);
@@ -1380,8 +1548,9 @@ void PairWetHertzMindlin::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
     fmt::print(fp, "{}", i);
-    write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], xt[i][i], gamma[i][i], volume[i][i],
-                     theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i], coulomb[i][i], overlap[i][i]);
+    write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], xt[i][i], gamma[i][i],
+                     volume[i][i], theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i],
+                     coulomb[i][i], overlap[i][i]);
   }
 }
 
@@ -1392,9 +1561,9 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       if (i != j && E[i][j] == 0.0) continue;
       fmt::print(fp, "{} {}", i, j);
-      write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j], volume[i][j],
-                       theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j], coulomb[i][j],
-                       overlap[i][j]);
+      write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j],
+                       volume[i][j], theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j],
+                       coulomb[i][j], overlap[i][j]);
     }
 }
 
