@@ -447,6 +447,11 @@ void PairWetHertzMindlin::init_style()
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   double rmax = 0.0;
   for (int i = 1; i <= ntypes; i++) rmax = MAX(rmax, maxrad[i]);
+  if (atom->natoms == 0)
+    error->all(FLERR,
+               "Pair {} has no atoms to run with (all lost? an unstable run loses them: check the "
+               "timestep against the contact time)",
+               STYLE);
   if (rmax <= 0.0)
     error->all(FLERR, "Pair {} needs atoms with a positive radius before a run", STYLE);
   for (int i = 1; i <= ntypes; i++)
@@ -1088,6 +1093,7 @@ void PairWetHertzMindlin::check_timestep()
   double tall, tvall;
   shortest_times(tall, tvall);
   dt_warned = 1;
+  check_timestep_unstable(tall, tvall);
   if (tall < BIG && update->dt > dt_fraction * tall && comm->me == 0)
     error->warning(
         FLERR,
@@ -1106,6 +1112,31 @@ void PairWetHertzMindlin::check_timestep()
 }
 
 /* ----------------------------------------------------------------------
+   a timestep beyond the integration's stability: an error, not a warning. Sheared packings lose
+   atoms from about one contact time (the stability matrix of doc/stability.rst: first unstable
+   time step 1.09 t_c over kappa 1e3-1e6, P* 0.1-10, V 1e-4-5e-2, size ratios up to 3), and the
+   lubrication's explicit update is unstable above twice the viscous time. Collective: tall, tvall are
+   global
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::check_timestep_unstable(double tall, double tvall)
+{
+  if (tall < BIG && update->dt > tall)
+    error->all(FLERR,
+               "Pair {}: timestep {:.6g} exceeds the shortest contact time sqrt(m*/K_N) = {:.6g} "
+               "of the contacts at step {}: the integration is unstable from about one contact "
+               "time; use dt <= {:.6g} ({} of it)",
+               STYLE, update->dt, tall, update->ntimestep, dt_fraction * tall, dt_fraction);
+  const double tv_stable = tvall < BIG ? lubrication_stable_dt(1.0, 1.0 / tvall) : BIG;
+  if (update->dt > tv_stable)
+    error->all(FLERR,
+               "Pair {}: timestep {:.6g} exceeds the stability limit 2 m*/c_v = {:.6g} of the "
+               "lubricated bridges at step {}: the viscous force would grow without bound; use dt <= "
+               "{:.6g} ({} of m*/c_v)",
+               STYLE, update->dt, tv_stable, update->ntimestep, dt_fraction * tvall, dt_fraction);
+}
+
+/* ----------------------------------------------------------------------
    during the run, every DT_CHECK_EVERY steps: the same comparison for the contacts and lubricated
    bridges present then (formed or loaded after the start). Collective: every rank calls it on the
    same step. Warns once per run, for whichever time is exceeded first
@@ -1116,6 +1147,7 @@ void PairWetHertzMindlin::check_timestep_run()
   dt_next_check = update->ntimestep + DT_CHECK_EVERY;
   double tall, tvall;
   shortest_times(tall, tvall);
+  check_timestep_unstable(tall, tvall);
   const bool contact = tall < BIG && update->dt > dt_fraction * tall;
   const bool viscous = tvall < BIG && update->dt > dt_fraction * tvall;
   if (!contact && !viscous) return;

@@ -126,6 +126,7 @@ class PairWetHertzMindlin : public Pair {
   template <int FRICTION, int EVFLAG, int NEWTON> void flush_batch(KernelState &);
   void check_timestep();
   void check_timestep_run();
+  void check_timestep_unstable(double tall, double tvall);
   void shortest_times(double &tcontact, double &tvisc) const;
   void check_physics();
 

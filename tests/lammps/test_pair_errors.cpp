@@ -128,7 +128,7 @@ std::string run0_log(double dt, const std::string &pair_cmds = PS)
 
 TEST(PairErrors, TimestepWarning)
 {
-  // overlap 0.01: sqrt(m*/K_N) = 2.4e-3, so dt = 1e-3 is far above 1/20 of it, 1e-5 is not
+  // overlap 0.01: sqrt(m*/K_N) = 6.9e-3, so dt = 1e-3 is far above 1/20 of it, 1e-5 is not
   EXPECT_THAT(run0_log(1e-3), ::testing::ContainsRegex("timestep 0.001 exceeds 0.05 of the shortest contact time"));
   EXPECT_THAT(run0_log(1e-5), ::testing::Not(::testing::HasSubstr("exceeds")));
   // dt_fraction sets the threshold; a repeated pair_style command without it returns to the default
@@ -136,6 +136,31 @@ TEST(PairErrors, TimestepWarning)
               ::testing::ContainsRegex("exceeds 0.0001 of the shortest contact time"));
   EXPECT_THAT(run0_log(1e-5, "pair_style wet/hertz/mindlin dt_fraction 1e-4\npair_style wet/hertz/mindlin\n"),
               ::testing::Not(::testing::HasSubstr("exceeds")));
+}
+
+// beyond the contact time the integration is unstable (doc/stability.rst: sheared packings lose atoms from
+// 1.09 t_c): an error that says what to use, at set-up and when such a contact forms during the run
+TEST(PairErrors, TimestepBeyondTheContactTimeIsAnError)
+{
+  Session s;
+  s.cmds(two_grains(0.99) + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\n");
+  s.cmd("timestep 1e-2");    // sqrt(m*/K_N) = 6.9e-3 at overlap 0.01
+  EXPECT_LMP_ERROR(s, "run 0 post no",
+                   "timestep 0.01 exceeds the shortest contact time sqrt\\(m\\*/K_N\\) = 0.0069[0-9]* of the contacts "
+                   "at step 0: the integration is unstable from about one contact time; use dt <= 0.000345[0-9]* "
+                   "\\(0.05 of it\\)");
+  Session ok;
+  ok.cmds(two_grains(0.99) + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\n");
+  ok.cmd("timestep 5e-3");    // above 1/20 (a warning) but below the contact time: runs
+  EXPECT_NO_THROW(ok.cmd("run 0 post no"));
+}
+
+// an unstable run that lost every atom is told so, not asked for radii
+TEST(PairErrors, NoAtomsLeft)
+{
+  Session s;
+  s.cmds(two_grains(0.99) + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\nthermo_modify lost ignore\ndelete_atoms group all\n");
+  EXPECT_LMP_ERROR(s, "run 0 post no", "has no atoms to run with \\(all lost\\?");
 }
 
 TEST(PairErrors, ViscosityKeywords)

@@ -357,7 +357,7 @@ TEST(TwoGrains, LubricationWorkEqualsKineticEnergyLost)
 
 // stability: a bridged pair at a gap below h_min (the largest viscous coefficient c_v = 6 pi eta R*^2/h_min
 // [..]^2), capillarity negligible, grains released with a small relative velocity. Velocity Verlet
-// multiplies the half-step velocity by 1 - dt c_v/m* per step: stable up to dt = 2 m*/c_v. The set-up
+// multiplies the half-step velocity by 1 - dt c_v/m* per step: stable up to dt = 2 m*/c_v, and beyond it the pair refuses to run. The set-up
 // warning gives that limit
 TEST(TwoGrains, LargestStableTimestepWithViscosity)
 {
@@ -373,11 +373,16 @@ TEST(TwoGrains, LargestStableTimestepWithViscosity)
     s.cmd("run 0 post no");
     s.cmds(fmt::format("set atom 2 x 1.005 vx {}\nfix 1 all nve/sphere\nthermo 100000\ntimestep {:.17g}\n", v0,
                        frac * dtc));
+    if (frac > 1.0) {
+      // beyond the limit the pair refuses to run, naming it
+      EXPECT_LMP_ERROR(s, "run 400 post no",
+                       fmt::format("exceeds the stability limit 2 m\\*/c_v = {:.6g} of the lubricated bridges", dtc));
+      continue;
+    }
     // the set-up force uses the full-step v0: the first half kick leaves |1 - dt c_v/(2 m*)| v0, 0.02 v0 here
     s.cmd("run 400 post no");
     const double v = s.eval("vx[2]-vx[1]");
-    if (frac < 1.0) EXPECT_LT(std::fabs(v), 1e-2 * v0) << "dt = " << frac << " x 2 m*/c_v";
-    else EXPECT_GT(std::fabs(v), 100.0 * v0) << "dt = " << frac << " x 2 m*/c_v";
+    EXPECT_LT(std::fabs(v), 1e-2 * v0) << "dt = " << frac << " x 2 m*/c_v";
     const double gap = s.eval("x[2]-x[1]") - 1.0;
     EXPECT_GT(gap, 0.0);
     EXPECT_LT(gap, hmin);

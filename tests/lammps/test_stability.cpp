@@ -100,6 +100,15 @@ TEST(Stability, TimestepWarningForContactsFormedDuringTheRun)
   EXPECT_NEAR(fine.eval("lx"), 1.9, 1e-9);
 }
 
+// A contact formed during the run whose contact time is shorter than the time step stops the run with the
+// error that says what to use (the set-up check saw no contact)
+TEST(Stability, TimestepBeyondTheContactTimeOfAContactFormedDuringTheRun)
+{
+  Session s;
+  s.cmds(squeezed_pair(1e-2));
+  EXPECT_LMP_ERROR(s, "run 2000", "at step [1-9][0-9]*: the integration is unstable from about one contact time; use dt <=");
+}
+
 // The in-run check includes the viscous time m*/c_v of the lubricated bridges, as the set-up check does.
 // The bridges form at contact during the squeeze (none at the start: the set-up check is silent). With
 // eta = 1, c_v at h_min = 0.01 R* is about 6 pi eta R*^2/h_min = 471 and m*/c_v = 5.6e-4: dt = 1e-4 exceeds
