@@ -183,12 +183,7 @@ def main():
     t0 = time.time()
     lines, ok = (study_mpi if a.study == "mpi" else study_skin)(a, plugin)
     lines.append("(%.0f s)" % (time.time() - t0))
-    text = "\n".join(lines) + "\n"
-    sys.stdout.write(text)
-    if a.save:
-        with open(a.save + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(a.save + ".tmp", a.save)
+    rbs.report(lines, a.save)
     return 0 if ok else 1
 
 

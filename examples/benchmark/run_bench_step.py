@@ -112,6 +112,16 @@ def time_variant(a, plugin, name, restart, rep):
     return parse_timing(log)
 
 
+def report(lines, save=None):
+    """Print the report, and write it to save (atomically: a killed run leaves no half file)."""
+    text = "\n".join(lines) + "\n"
+    sys.stdout.write(text)
+    if save:
+        with open(save + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(save + ".tmp", save)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--N", type=int, default=4000)
@@ -161,12 +171,7 @@ def main():
               "ours_wet / ours_dry whole step    %.3f   (target <= 1.3: %s)" % (r2, "met" if ok[1] else "MISSED"),
               "control + measurement share       %.3f   (ours_dry - bare_dry)/ours_dry (target <= 0.05: %s)"
               % (r3, "met" if ok[2] else "MISSED")]
-    text = "\n".join(lines) + "\n"
-    sys.stdout.write(text)
-    if a.save:
-        with open(a.save + ".tmp", "w") as f:
-            f.write(text)
-        os.replace(a.save + ".tmp", a.save)
+    report(lines, a.save)
     return 0 if all(ok) else 1
 
 
