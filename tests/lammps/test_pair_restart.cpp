@@ -155,6 +155,7 @@ TEST(PairRestart, LosingBridgesWouldShow)
   b.cmd("read_data " + file);
   b.cmd("pair_style wet/hertz/mindlin");
   b.cmd("pair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3");
+  b.cmd("timestep 1e-4");    // LJ's default 0.005 exceeds the contact time: an error
   const Counts without = count_bridges(b);
   EXPECT_GT(with.open, 0);
   EXPECT_EQ(without.open, 0);
