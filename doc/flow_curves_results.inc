@@ -6,6 +6,7 @@
 ==  =======  ==============  ================  ====  ======  =======  ====================  =================  =================
 P*  I        mu*             Phi               Z     strain  CPU (s)  tol                   paper sim mu*/Phi  paper exp mu*/Phi
 ==  =======  ==============  ================  ====  ======  =======  ====================  =================  =================
+2   0.01     0.380 +- 0.002  0.6023 +- 0.0004  5.50  10.10   1570     no (Phi: no plateau)
 3   0.01     0.342 +- 0.002  0.6067 +- 0.0003  5.45  10.10   1527     no (Phi: no plateau)
 3   0.03     0.352 +- 0.001  0.6044 +- 0.0002  5.07  20.09   989      no (Phi: no plateau)
 3   0.09999  0.396 +- 0.001  0.5962 +- 0.0002  3.95  30.09   487      no (Phi: no plateau)
@@ -16,6 +17,7 @@ P*  I        mu*             Phi               Z     strain  CPU (s)  tol       
 ==  =======  ==============  ==============  =======  =========  ===========  =============  ==========
 P*  I        mu*             mu*_c           dry mu*  sigma22_c  sigma22_cap  bridges/grain  share open
 ==  =======  ==============  ==============  =======  =========  ===========  =============  ==========
+2   0.01     0.380 +- 0.002  0.264 +- 0.002  --       1.607      -0.607       7.13           0.23
 3   0.01     0.342 +- 0.002  0.264 +- 0.001  --       1.410      -0.410       7.22           0.25
 3   0.03     0.352 +- 0.001  0.273 +- 0.001  --       1.402      -0.403       7.18           0.29
 3   0.09999  0.396 +- 0.001  0.312 +- 0.001  --       1.374      -0.378       7.00           0.44
@@ -26,31 +28,30 @@ P*  I        mu*             mu*_c           dry mu*  sigma22_c  sigma22_cap  br
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.001_P3          default       2.50           0.344 +- 0.004  0.6064 +- 0.0003  3167
-I0.1_P2            default       not started    --              --                0
-I0.03_P2           default       not started    --              --                0
-I0.01_P2           default       not started    --              --                0
-I0.1_Pdry          default       not started    --              --                0
-I0.03_Pdry         default       not started    --              --                0
-I0.01_Pdry         default       not started    --              --                0
-I0.1_P1            default       not started    --              --                0
-I0.03_P1           default       not started    --              --                0
-I0.01_P1           default       not started    --              --                0
-I0.1_P0.5          default       not started    --              --                0
-I0.03_P0.5         default       not started    --              --                0
-I0.01_P0.5         default       not started    --              --                0
-I0.001_P2          default       not started    --              --                0
+I0.001_P3          default       3.50           0.342 +- 0.004  0.6062 +- 0.0003  4405
+I0.001_P2          default       0.80           0.359 +- 0.004  0.6016 +- 0.0002  1239
 I0.001_Pdry        default       not started    --              --                0
 I0.003_P3          default       not started    --              --                0
 I0.003_P2          default       not started    --              --                0
+I0.1_P2            default       not started    --              --                0
+I0.03_P2           default       not started    --              --                0
+I0.1_Pdry          default       not started    --              --                0
+I0.03_Pdry         default       not started    --              --                0
+I0.01_Pdry         default       not started    --              --                0
 I0.003_Pdry        default       not started    --              --                0
+I0.1_P1            default       not started    --              --                0
+I0.03_P1           default       not started    --              --                0
+I0.01_P1           default       not started    --              --                0
 I0.003_P1          default       not started    --              --                0
-I0.003_P0.5        default       not started    --              --                0
 I0.001_P1          default       not started    --              --                0
+I0.1_P0.5          default       not started    --              --                0
+I0.03_P0.5         default       not started    --              --                0
+I0.01_P0.5         default       not started    --              --                0
+I0.003_P0.5        default       not started    --              --                0
 I0.001_P0.5        default       not started    --              --                0
+I0.003_P2_N4000    N 4000        not started    --              --                0
 I0.01_P2_N4000     N 4000        not started    --              --                0
 I0.01_P2_kappa1e5  kappa 100000  not started    --              --                0
-I0.003_P2_N4000    N 4000        not started    --              --                0
 I0.1_Pdry_stock    stock         not started    --              --                0
 I0.03_Pdry_stock   stock         not started    --              --                0
 I0.01_Pdry_stock   stock         not started    --              --                0
