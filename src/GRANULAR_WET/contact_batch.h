@@ -42,8 +42,9 @@ struct alignas(64) ContactBatch {
   // frozen grain, used instead of mi mj/(mi+mj))
   double dx[BATCH], dy[BATCH], dz[BATCH], rsq[BATCH];
   double radi[BATCH], radj[BATCH], mi[BATCH], mj[BATCH], mfix[BATCH];
-  // vi - vj and Ri wi + Rj wj
+  // vi - vj and Ri wi + Rj wj; wi + wj (with EVFLAG only: the dissipation's lever arms)
   double vx[BATCH], vy[BATCH], vz[BATCH], wx[BATCH], wy[BATCH], wz[BATCH];
+  double ox[BATCH], oy[BATCH], oz[BATCH];
   // type-pair parameters (PairWetHertzMindlin::Param)
   double kn[BATCH], kt[BATCH], mu[BATCH], zeta[BATCH], xt[BATCH], fcap[BATCH];
   double cvol[BATCH], dvol[BATCH], ratio[BATCH];
@@ -55,11 +56,13 @@ struct alignas(64) ContactBatch {
   // out: force on i, torques on i and j; with EVFLAG also the normal force (contact part, >= 0),
   // the bridge force acting in overlap (F0, or 0 with overlap_cap zero), the tangential force, the
   // conservative energy, and the lubrication forces of the bridge (normal, positive = repulsive,
-  // and tangential)
+  // and tangential); the energy dissipated in the step by the normal damping, the tangential
+  // contact and the lubrication (contact_law.h; used by pair_style dissipation yes)
   double fx[BATCH], fy[BATCH], fz[BATCH];
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
   double fvn[BATCH], fvx[BATCH], fvy[BATCH], fvz[BATCH];
+  double dnorm[BATCH], dtan[BATCH], dlub[BATCH];
 
   void set(int k, const ContactInput &c)
   {
@@ -78,6 +81,7 @@ struct alignas(64) ContactBatch {
     wx[k] = c.w[0];
     wy[k] = c.w[1];
     wz[k] = c.w[2];
+    ox[k] = oy[k] = oz[k] = 0.0;
     kn[k] = c.kn;
     kt[k] = c.kt;
     mu[k] = c.mu;
@@ -109,6 +113,7 @@ struct alignas(64) ContactBatch {
       mi[k] = mj[k] = 1.0;
       mfix[k] = 0.0;
       vx[k] = vy[k] = vz[k] = wx[k] = wy[k] = wz[k] = 0.0;
+      ox[k] = oy[k] = oz[k] = 0.0;
       kn[k] = kt[k] = 1.0;
       mu[k] = zeta[k] = xt[k] = fcap[k] = 0.0;
       cvol[k] = 1.0;
@@ -196,6 +201,7 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
   }
   double fx = fntot * nx, fy = fntot * ny, fz = fntot * nz;
   double ft0 = 0.0, ft1 = 0.0, ft2 = 0.0, etan = 0.0, fvt0 = 0.0, fvt1 = 0.0, fvt2 = 0.0;
+  double dtan = 0.0, dlub_t = 0.0;
 
   if (FRICTION) {
     const double vt0 = vr0 - vnnr * nx, vt1 = vr1 - vnnr * ny, vt2 = vr2 - vnnr * nz;
@@ -204,6 +210,7 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
     const double vtr1 = vt1 - (wr2 * nx - wr0 * nz);
     const double vtr2 = vt2 - (wr0 * ny - wr1 * nx);
     const double kt_eff = b.kt[k] * a_c;
+    const double u_old[3] = {ux, uy, uz};
     // the Coulomb bound mu N: N = F_N, or (coulomb total) the net normal force with the bridge
     const double fcrit = b.mu[k] * (WET ? coulomb_normal_force(fn, f0, b.ctot[k] != 0.0) : fn);
 
@@ -282,8 +289,18 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
     b.tjy[k] = ty * lj;
     b.tjz[k] = tz * lj;
     if (EVFLAG) {
-      const double u[3] = {ux, uy, uz};
+      // the work of the tangential forces on the grains: their torques act with the lever arms
+      // li, lj, so the contact moves by v_t - (li wi + lj wj) x n, not by vtr (which has the radii,
+      // as the spring does): vtr + (h/2) (wi + wj) x n
+      const double o0 = 0.5 * h * b.ox[k], o1 = 0.5 * h * b.oy[k], o2 = 0.5 * h * b.oz[k];
+      const double vtr[3] = {vtr0 + (o1 * nz - o2 * ny), vtr1 + (o2 * nx - o0 * nz),
+                             vtr2 + (o0 * ny - o1 * nx)};
+      const double u[3] = {ux, uy, uz}, ft[3] = {ft0, ft1, ft2};
+      const double fd[3] = {-cdt * vtr0, -cdt * vtr1, -cdt * vtr2};
+      const double fvt[3] = {fvt0, fvt1, fvt2};
       etan = mindlin_energy(kt_eff, u);
+      dtan = tangential_dissipation(u_old, b.kt[k] * aprev, ft, fd, vtr, dt, etan);
+      dlub_t = force_dissipation(fvt, vtr, dt);
     }
   }
   b.fx[k] = fx;
@@ -299,6 +316,9 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
     b.fvx[k] = fvt0;
     b.fvy[k] = fvt1;
     b.fvz[k] = fvt2;
+    b.dnorm[k] = DAMP ? normal_damping_dissipation(fn, fel, vnnr, dt) : 0.0;
+    b.dtan[k] = dtan;
+    b.dlub[k] = -fvn * vnnr * dt + dlub_t;
   }
 
   if (EVFLAG) {

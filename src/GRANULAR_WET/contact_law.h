@@ -168,6 +168,47 @@ inline double mindlin_energy(double kt_eff, const double *u)
   return 0.5 * kt_eff * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
 }
 
+/* ---------------- energy dissipated in one step (pair_style dissipation yes) ---------------- */
+
+// Velocity Verlet moves a contact by v dt in a step (v: the half-step relative velocity the force is
+// computed with) and applies to it the mean of the force at the step's start and end. The kernel
+// keeps no earlier force, so a dissipative force enters with its value at the step's end (an O(dt)
+// error per contact lifetime, halving with dt); the spring, whose earlier force is in the history,
+// enters with the mean. Signs: the forces act on grain i, v is v_i - v_j, the result is the energy
+// taken out of the grains' motion and not stored (>= 0 for the damping and lubrication forces).
+
+// the normal viscous damping: its part fn - fel of the normal contact force (never tensile, so
+// that the part may also be the elastic force cut off), vn > 0 separating
+inline double normal_damping_dissipation(double fn, double fel, double vn, double dt)
+{
+  return -(fn - fel) * vn * dt;
+}
+
+// a force f (3 components) on the relative velocity v (lubrication)
+inline double force_dissipation(const double *f, const double *v, double dt)
+{
+  return -(f[0] * v[0] + f[1] * v[1] + f[2] * v[2]) * dt;
+}
+
+// the tangential contact in one step: the work of its force on v dt, minus the change of the spring's
+// energy to e_new. The force at the end f_new (after the Coulomb cap) is -kt u_new + f_damp, its
+// damping part f_damp = -c_t vt (also when capped: the cap puts u back on the cone so that this
+// holds). The spring part enters as the mean of -kt_old u_old at the start (kt_old = 8 G* a_prev of
+// the last step) and -kt u_new at the end, the damping part with its value at the end. Zero for an
+// elastic step at fixed stiffness; > 0 for sliding (the cap), unloading (the rescale) and tangential
+// damping; < 0 while a loaded spring stiffens (the simplified Mindlin law creates energy then)
+inline double tangential_dissipation(const double *u_old, double kt_old, const double *f_new,
+                                     const double *f_damp, const double *v, double dt,
+                                     double e_new)
+{
+  double work = 0.0, uu = 0.0;
+  for (int k = 0; k < 3; k++) {
+    work += (f_new[k] + f_damp[k] - kt_old * u_old[k]) * v[k];
+    uu += u_old[k] * u_old[k];
+  }
+  return -0.5 * work * dt - (e_new - 0.5 * kt_old * uu);
+}
+
 /* ---------------- capillary bridge (Maugis, pendular, perfectly wetting) ---------------- */
 
 // F0 = 2 pi Gamma R_h cos(theta): force at contact and inside overlap

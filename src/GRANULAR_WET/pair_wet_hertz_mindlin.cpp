@@ -72,6 +72,10 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   onerad = maxrad = nullptr;
   wet = friction = damping = 0;
   dt = 0.0;
+  dissipation = 0;
+  for (double &d : dissip) d = 0.0;
+  pvector = new double[NDISS];
+  for (int k = 0; k < NDISS; k++) pvector[k] = 0.0;
   dt_fraction = 0.05;
   dt_warned = 0;
   dt_run_warned = 0;
@@ -98,6 +102,7 @@ PairWetHertzMindlin::~PairWetHertzMindlin()
 {
   if (copymode) return;
   delete[] svector;
+  delete[] pvector;
   delete batch;
   if (!fix_history && modify->get_fix_by_id(history_id + "_DUMMY"))
     modify->delete_fix(history_id + "_DUMMY");
@@ -167,7 +172,7 @@ void PairWetHertzMindlin::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style wet/hertz/mindlin [dt_fraction f]
+   pair_style wet/hertz/mindlin [dt_fraction f] [simd yes|no|avx2|avx512] [dissipation yes|no]
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::settings(int narg, char **arg)
@@ -175,6 +180,8 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
   // a repeated pair_style command starts from the defaults
   dt_fraction = 0.05;
   simd = static_cast<int>(default_simd());
+  dissipation = 0;
+  for (double &d : dissip) d = 0.0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
@@ -204,10 +211,18 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
                    STYLE, val);
       }
       iarg += 2;
+    } else if (strcmp(arg[iarg], "dissipation") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dissipation", error);
+      dissipation = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else
-      error->all(FLERR, iarg + 1, "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd)",
+      error->all(FLERR, iarg + 1,
+                 "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd, dissipation)",
                  STYLE, arg[iarg]);
   }
+  // compute pair of this style has the dissipated energies as its vector only when they are tallied
+  nextra = dissipation ? NDISS : 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -614,9 +629,13 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
 #undef GW_K
   };
   // clang-format on
-  const int index = (wet << 4) | (friction << 3) | (damping << 2) | ((evflag ? 1 : 0) << 1) |
+  // the dissipation is tallied on the energy path, taken every step when asked for
+  const int evpath = evflag || dissipation ? 1 : 0;
+  const int index = (wet << 4) | (friction << 3) | (damping << 2) | (evpath << 1) |
       (force->newton_pair ? 1 : 0);
   (this->*table[index])();
+  if (dissipation)
+    for (int k = 0; k < NDISS; k++) pvector[k] = dissip[k];
 
   if (update->setupflag && !dt_warned) check_timestep();
   // during the run every DT_CHECK_EVERY steps (the same steps on every rank), for contacts formed
@@ -656,11 +675,13 @@ struct PairWetHertzMindlin::KernelState {
   int fbit;        // group bit of fix freeze (0: none)
   int excluded;    // bit s set: pairs of special level s get no force (special_lj[s] = 0)
   bool update;     // advance the contact history (not in the set-up of a run)
+  bool dissip;     // tally the dissipated energy (pair_style dissipation, not in set-up)
   bool uniform;    // one atom type: the lanes' parameters are set once
   void (*run)(ContactBatch &, double);
   int nb;    // contacts in the batch, and their atoms and history
   int bi[BATCH], bj[BATCH];
   double *bhist[BATCH];
+  bool bnew[BATCH];    // the contact is new: its bridge forms (with dissip)
 };
 
 // the atom i whose neighbours are scanned
@@ -705,6 +726,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
   s.fbit = freeze_group_bit;
   s.excluded = excluded_levels(force->special_lj);
   s.update = update->setupflag == 0;
+  s.dissip = EVFLAG && dissipation && s.update;
   s.uniform = atom->ntypes == 1;
   s.run = batch_loop<WET, FRICTION, DAMP, EVFLAG>(s.update);
   s.nb = 0;
@@ -720,7 +742,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
   else
     for (int ii = 0; ii < list->inum; ii++)
       scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, false>(s, list->ilist[ii]);
-  if (s.nb) flush_batch<FRICTION, EVFLAG, NEWTON>(s);
+  if (s.nb) flush_batch<WET, FRICTION, EVFLAG, NEWTON>(s);
 }
 
 // the batch loop of this scene for the instruction set chosen (pair_style simd)
@@ -818,7 +840,12 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
   for (int m = 0; m < na; m++) {
     const int jj = apart[m];
     double *hist = &allhist[NHIST * jj];
-    // the tangential spring is gone once the grains separate
+    // the tangential spring is gone once the grains separate, and its energy with it
+    if (FRICTION && s.dissip) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double w = NEWTON || j < s.nlocal ? 1.0 : 0.5;
+      dissip[DISS_TANGENTIAL] += w * mindlin_energy(a.prow[s.type[j]].kt * hist[3], hist);
+    }
     hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
     if (!WET || !bridge_apart<WET, EVFLAG, NEWTON>(s, a, jlist[jj] & NEIGHMASK))
       touch[jj] = 0;    // bridge ruptured (or dry pair separated)
@@ -827,10 +854,11 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
   // in contact (a bridge forms, or stays, at contact): into the batch
   for (int m = 0; m < nc; m++) {
     const int jj = in_contact[m];
+    if (WET && EVFLAG) s.bnew[s.nb] = touch[jj] == 0;
     touch[jj] = 1;
     gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN>(s, a, jlist[jj] & NEIGHMASK,
                                                         &allhist[NHIST * jj]);
-    if (++s.nb == BATCH) flush_batch<FRICTION, EVFLAG, NEWTON>(s);
+    if (++s.nb == BATCH) flush_batch<WET, FRICTION, EVFLAG, NEWTON>(s);
   }
 }
 
@@ -867,15 +895,31 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
     const double rinv = 1.0 / r;
     const double vn = (dvx * delx + dvy * dely + dvz * delz) * rinv;
     const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
-    fpair -= lubrication_coefficient(p.visc, rstar, c, hl) * vn * rinv;
+    const double cv = lubrication_coefficient(p.visc, rstar, c, hl);
+    fpair -= cv * vn * rinv;
+    double lost = cv * vn * vn * dt;    // the lubrication's dissipation (used with s.dissip)
     if (WET >= WET_VISC_T) {
       const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
       const double wr0 = a.wx + radj * omega[3 * j], wr1 = a.wy + radj * omega[3 * j + 1],
                    wr2 = a.wz + radj * omega[3 * j + 2];
       const double ct = lubrication_tangential_coefficient(p.visct, rstar, hl);
-      fxp = -ct * (dvx - vn * nx - (wr1 * nz - wr2 * ny));
-      fyp = -ct * (dvy - vn * ny - (wr2 * nx - wr0 * nz));
-      fzp = -ct * (dvz - vn * nz - (wr0 * ny - wr1 * nx));
+      const double vt[3] = {dvx - vn * nx - (wr1 * nz - wr2 * ny),
+                            dvy - vn * ny - (wr2 * nx - wr0 * nz),
+                            dvz - vn * nz - (wr0 * ny - wr1 * nx)};
+      fxp = -ct * vt[0];
+      fyp = -ct * vt[1];
+      fzp = -ct * vt[2];
+      if (EVFLAG && s.dissip) {
+        // its work on the grains: with the lever arms li, lj of the torques below, the surfaces
+        // move by vt - (d/2) (wi + wj) x n
+        const double o0 = 0.5 * d * (omega[3 * i] + omega[3 * j]);
+        const double o1 = 0.5 * d * (omega[3 * i + 1] + omega[3 * j + 1]);
+        const double o2 = 0.5 * d * (omega[3 * i + 2] + omega[3 * j + 2]);
+        const double fv[3] = {fxp, fyp, fzp};
+        const double vw[3] = {vt[0] - (o1 * nz - o2 * ny), vt[1] - (o2 * nx - o0 * nz),
+                              vt[2] - (o0 * ny - o1 * nx)};
+        lost += force_dissipation(fv, vw, dt);
+      }
       // torque -(n x F_t), lever arm to the middle of the gap
       const double tx = -(ny * fzp - nz * fyp);
       const double ty = -(nz * fxp - nx * fzp);
@@ -890,6 +934,7 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
         torque[3 * j + 2] += tz * lj;
       }
     }
+    if (EVFLAG && s.dissip) dissip[DISS_LUBRICATION] += (jown ? 1.0 : 0.5) * lost;
   }
   // without tangential lubrication the central force alone, as before it existed
   if (WET >= WET_VISC_T) {
@@ -959,6 +1004,11 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const 
     b.wx[k] = a.wx + radj * omega[3 * j];
     b.wy[k] = a.wy + radj * omega[3 * j + 1];
     b.wz[k] = a.wz + radj * omega[3 * j + 2];
+    if (EVFLAG) {
+      b.ox[k] = omega[3 * a.i] + omega[3 * j];
+      b.oy[k] = omega[3 * a.i + 1] + omega[3 * j + 1];
+      b.oz[k] = omega[3 * a.i + 2] + omega[3 * j + 2];
+    }
     b.ux[k] = hist[0];
     b.uy[k] = hist[1];
     b.uz[k] = hist[2];
@@ -993,7 +1043,7 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const 
 }
 
 // compute the batch and add its forces, torques (and energy, virial) to the atoms
-template <int FRICTION, int EVFLAG, int NEWTON>
+template <int WET, int FRICTION, int EVFLAG, int NEWTON>
 void PairWetHertzMindlin::flush_batch(KernelState &s)
 {
   ContactBatch &b = *batch;
@@ -1032,6 +1082,23 @@ void PairWetHertzMindlin::flush_batch(KernelState &s)
     if (EVFLAG)
       ev_tally_xyz(i, j, s.nlocal, NEWTON, eflag_either ? b.eng[k] : 0.0, 0.0, b.fx[k], b.fy[k],
                    b.fz[k], b.dx[k], b.dy[k], b.dz[k]);
+    if (EVFLAG && s.dissip) {
+      // a pair with a ghost is computed on both of its ranks without newton: half on each
+      const double w = jown ? 1.0 : 0.5;
+      dissip[DISS_NORMAL] += w * b.dnorm[k];
+      dissip[DISS_TANGENTIAL] += w * b.dtan[k];
+      dissip[DISS_LUBRICATION] += w * b.dlub[k];
+      if (WET && s.bnew[k]) {
+        // a bridge forms at contact with the potential U(d) < 0 of its gap (zero at rupture): the
+        // work -U(d) its rupture will cost is the capillary hysteresis of the cycle, booked here
+        const double radsum = b.radi[k] + b.radj[k];
+        const double rh = 2.0 * b.radi[k] * b.radj[k] / radsum;
+        const BridgeLaw law = bridge_law(b, k);
+        dissip[DISS_CAPILLARY] -= w *
+            capillary_energy(law.f0(rh), law.c(rh), std::sqrt(b.rsq[k]) - radsum, law.drupt(rh),
+                             b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+      }
+    }
   }
   s.nb = 0;
 }

@@ -59,6 +59,10 @@ class PairWetHertzMindlin : public Pair {
          SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
   // clang-format on
 
+  // the energy dissipated since the pair style was defined (pair_style dissipation yes), per kind;
+  // compute pair's vector, summed over the ranks
+  enum { DISS_NORMAL, DISS_TANGENTIAL, DISS_CAPILLARY, DISS_LUBRICATION, NDISS };
+
   // derived per type-pair parameters used in the kernel
   struct Param {
     double kn;       // (4/3) E*
@@ -93,6 +97,8 @@ class PairWetHertzMindlin : public Pair {
   int friction;    // any type pair with mu > 0
   int damping;     // any type pair with zeta > 0
   double dt;
+  int dissipation;            // tally the energy dissipated, every step (pair_style dissipation)
+  double dissip[NDISS];       // this rank's part of it
   double dt_fraction;    // warn when dt exceeds this fraction of the contact time
   int dt_warned;
   int dt_run_warned;       // the in-run check warned (once per run)
@@ -123,7 +129,7 @@ class PairWetHertzMindlin : public Pair {
   bool bridge_apart(KernelState &, const KernelAtom &, int);
   template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
   void gather_contact(KernelState &, const KernelAtom &, int, double *);
-  template <int FRICTION, int EVFLAG, int NEWTON> void flush_batch(KernelState &);
+  template <int WET, int FRICTION, int EVFLAG, int NEWTON> void flush_batch(KernelState &);
   void check_timestep();
   void check_timestep_run();
   void check_timestep_unstable(double tall, double tvall);

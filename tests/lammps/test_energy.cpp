@@ -4,7 +4,11 @@
 // the damping model (the Hertz-dashpot equation of motion, integrated here independently), independent of
 // the impact velocity, and that of stock pair granular with the Tsuji damping of the same force law (whose
 // input e is not the restitution); (3) a bridge cycle (approach from afar, elastic contact, separation past rupture)
-// dissipates exactly the capillary work, the integral of the Maugis force from contact to rupture.
+// dissipates exactly the capillary work, the integral of the Maugis force from contact to rupture, which
+// the pair's dissipation tally (pair_style dissipation yes) books; (4) a sheared dense packing, dry and wet:
+// the work of the Lees-Edwards boundaries equals the change of the stored energy (kinetic, rotational,
+// elastic, capillary) plus the dissipation the pair tallies (normal damping, tangential contact, capillary
+// hysteresis, lubrication).
 #include "lmp_session.h"
 #include "scenes.h"
 
@@ -240,7 +244,8 @@ TEST(Energy, BridgeCycleDissipatesTheCapillaryWork)
     Session s;
     head_on(s, 0.02, 1.0, fmt::format("pair_coeff * * 1e5 0.3 0.0 0.0 gamma {} volume {} overlap_cap {}", gamma, V, cap),
             1e-5);
-    s.cmds("compute pe all pe\nthermo_style custom step pe ke\n");
+    s.cmds("pair_style wet/hertz/mindlin dissipation yes\ncompute pe all pe\ncompute dis all pair wet/hertz/mindlin\n"
+           "thermo_style custom step pe ke c_dis[3]\n");
     const double ke0 = kinetic(s);
     EXPECT_NEAR(ke0, 0.5 * MSTAR, 1e-12);
     s.cmd("run 1 post no");
@@ -267,8 +272,121 @@ TEST(Energy, BridgeCycleDissipatesTheCapillaryWork)
     const double tol = std::string(cap) == "F0" ? f0 * 1.0 * 1e-5 : 1e-5 * W;
     EXPECT_NEAR(ke0 - kinetic(s), W, tol) << cap;
     EXPECT_LT(worst, tol) << cap << ": ke + pe drifted from KE0 - W";
+    // the tally books -U at the formation: W up to the same first-step error
+    EXPECT_NEAR(s.eval("c_dis[3]"), W, tol) << cap << ": the capillary dissipation tallied";
     std::printf("[energy] bridge cycle (overlap_cap %s): KE lost %.7f, W %.7f (relative %.2g); |ke + pe - "
                 "(KE0 - W)| <= %.2g W\n",
                 cap, ke0 - kinetic(s), W, (ke0 - kinetic(s) - W) / W, worst / W);
   }
+}
+
+// (4) The energy balance of a sheared dense packing (256 grains, fcc at a solid fraction of 0.73, d in
+// [0.95, 1.05]) under fix deform xy erate 0.2 remap v, no thermostat, 1 time unit (strain 0.2) after a
+// warm-up: the work of the boundaries, -int gammadot V P_xy dt (P_xy with the peculiar kinetic part of
+// compute temp/deform, by the trapezoid rule every step), equals the change of ke (peculiar) + erotate +
+// pe plus the energy the pair tallies as dissipated (compute pair, pair_style dissipation yes). Measured
+// (doc/stability.rst): |residual| <= 3.4e-4 of the dissipated energy (7.5e-5 of the work) at dt = 5e-5.
+// The bound, 1e-3 of the dissipated energy, fails without any one of the terms (measured with each left
+// out): the torques' lever arms in the work of the tangential forces (residual 1 to 3 % of the dissipated
+// energy), the damping part of the tangential force (2 % at damp_t 0.5 wet, 60 % at damp_t 1 dry), the
+// capillary hysteresis (24 %).
+namespace {
+struct Balance {
+  double work = 0.0, stored = 0.0, dissipated = 0.0, parts[4] = {0.0, 0.0, 0.0, 0.0};
+  double residual() const { return work - stored - dissipated; }
+};
+
+Balance sheared_packing(const std::string &coeff_extra, const std::string &newton, double dt)
+{
+  Session s;
+  s.cmds("newton " + newton + "\n" + dense_box(4, 4, 4) + fmt::format("timestep {:.17g}\n", dt) +
+         "pair_style wet/hertz/mindlin dissipation yes\npair_coeff * * 1e5 0.3 0.3 0.2 " + coeff_extra + "\n" +
+         R"(fix nve all nve/sphere
+fix def all deform 1 xy erate 0.2 remap v flip yes
+compute tdef all temp/deform
+compute_modify tdef extra/dof 0
+compute p all pressure tdef
+compute erot all erotate/sphere
+compute dis all pair wet/hertz/mindlin
+variable pw equal -0.2*vol*c_p[4]
+compute pe all pe
+variable E equal 1.5*atoms*c_tdef+c_erot+c_pe
+variable D equal c_dis[1]+c_dis[2]+c_dis[3]+c_dis[4]
+thermo_style custom step v_pw v_E v_D
+thermo 1000
+)");
+  // warm-up: contacts and bridges form, and a run sets fix deform's rate (run 0 leaves it zero, which
+  // temp/deform would then not subtract)
+  s.cmd("run 1000 post no");
+  const double e0 = s.eval("v_E"), d0 = s.eval("v_D"), p0 = s.eval("v_pw");
+  double parts0[4];
+  for (int k = 0; k < 4; k++) parts0[k] = s.eval(fmt::format("c_dis[{}]", k + 1));
+  const int n = static_cast<int>(std::lround(1.0 / dt));
+  s.cmd("fix wb all ave/time 1 1 1 v_pw ave running");
+  s.cmd(fmt::format("run {} post no", n));
+  Balance b;
+  // samples at the n + 1 steps from the start of the run: their sum, less half of both ends
+  b.work = (s.eval("f_wb") * (n + 1) - 0.5 * (p0 + s.eval("v_pw"))) * dt;
+  b.stored = s.eval("v_E") - e0;
+  b.dissipated = s.eval("v_D") - d0;
+  for (int k = 0; k < 4; k++) b.parts[k] = s.eval(fmt::format("c_dis[{}]", k + 1)) - parts0[k];
+  return b;
+}
+}    // namespace
+
+TEST(Energy, ShearedPackingBoundaryWorkIsStoredPlusDissipated)
+{
+  const struct {
+    const char *name, *coeffs;
+    bool wet, viscous;
+  } cases[] = {
+      {"dry", "", false, false},
+      {"dry, tangential damping", "damp_t 1.0", false, false},
+      {"wet", "gamma 20 volume 1e-3", true, false},
+      {"wet, viscous (normal and tangential), tangential damping",
+       "gamma 20 volume 1e-3 viscosity 0.5 visc_t yes damp_t 0.5", true, true},
+      {"wet, coulomb total, overlap_cap zero", "gamma 20 volume 1e-3 coulomb total overlap_cap zero", true, false},
+  };
+  for (const auto &c : cases) {
+    for (const char *newton : {"on", "off"}) {
+      if (std::string(newton) == "off" && !c.viscous) continue;    // newton off: the case with every term
+      const Balance b = sheared_packing(c.coeffs, newton, 5e-5);
+      const std::string what = std::string(c.name) + ", newton " + newton;
+      EXPECT_GT(b.work, 1e3) << what;
+      EXPECT_LT(std::fabs(b.residual()), 1e-3 * b.dissipated) << what << ": work " << b.work << " stored " << b.stored
+                                                        << " dissipated " << b.dissipated;
+      // the damping and lubrication forces only dissipate; the bridges' hysteresis is there when wet
+      EXPECT_GT(b.parts[0], 0.0) << what;
+      EXPECT_GT(b.parts[1], 0.0) << what << ": friction";
+      if (c.wet)
+        EXPECT_GT(b.parts[2], 0.0) << what;
+      else
+        EXPECT_EQ(b.parts[2], 0.0) << what;
+      if (c.viscous)
+        EXPECT_GT(b.parts[3], 0.0) << what;
+      else
+        EXPECT_EQ(b.parts[3], 0.0) << what;
+      std::printf("[energy] sheared packing, %s: work %.2f = stored %.2f + dissipated %.2f (normal %.2f, tangential "
+                  "%.2f, capillary %.2f, lubrication %.2f); residual %.3g of the work\n",
+                  what.c_str(), b.work, b.stored, b.dissipated, b.parts[0], b.parts[1], b.parts[2], b.parts[3],
+                  b.residual() / b.work);
+    }
+  }
+}
+
+// Without pair_style dissipation yes compute pair has no vector (its c_x[1] is LAMMPS's error for a compute
+// without one, not a zero), and a
+// repeated pair_style command restarts the tally from zero
+TEST(Energy, DissipationTallyOnlyWhenAskedFor)
+{
+  Session s;
+  s.cmds(dense_box(3, 3, 3) + dry_coeffs() + "fix nve all nve/sphere\ncompute dis all pair wet/hertz/mindlin\n");
+  EXPECT_LMP_ERROR(s, "variable dn equal c_dis[1]\nprint \"$(v_dn)\"", "Mismatched compute");
+  Session t;
+  t.cmds(dense_box(3, 3, 3) + "pair_style wet/hertz/mindlin dissipation yes\npair_coeff * * 1e5 0.3 0.3 0.2\n"
+         "fix nve all nve/sphere\ncompute dis all pair wet/hertz/mindlin\nthermo_style custom step c_dis[1]\n"
+         "run 200 post no\n");
+  EXPECT_GT(t.eval("c_dis[1]"), 0.0);
+  t.cmds("pair_style wet/hertz/mindlin dissipation yes\nrun 0 post no\n");
+  EXPECT_EQ(t.eval("c_dis[1]"), 0.0);
 }

@@ -112,6 +112,39 @@ TEST(PairMPI, SameTotalsOn1_2_4RanksNewtonOnAndOffWithViscosity)
   for (int n : {1, 2, 4}) expect_same(ref, run_on(n, "off", nsteps, VISCOUS), fmt::format("{} ranks, newton off", n));
 }
 
+// the dissipation tallies (pair_style dissipation yes, compute pair's vector: normal damping, tangential
+// contact, capillary hysteresis, lubrication) summed over the ranks are the same on 1, 2 and 4 ranks,
+// newton on and off: a pair with a ghost is booked half on each of its ranks without newton
+TEST(PairMPI, SameDissipationOn1_2_4RanksNewtonOnAndOff)
+{
+  auto tallies = [](int nranks, const std::string &newton) {
+    MPI_Comm comm = first_ranks(nranks);
+    std::array<double, 4> d{};
+    {
+      Session s(comm);
+      if (s.lmp) {
+        s.cmds("newton " + newton + "\n" + dense_box(6, 6, 6) +
+               "pair_style wet/hertz/mindlin dissipation yes\n"
+               "pair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3 viscosity 0.05 visc_t yes damp_t 0.5\n"
+               "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\n"
+               "compute dis all pair wet/hertz/mindlin\nthermo_style custom step c_dis[1]\nrun 150 post no\n");
+        for (int k = 0; k < 4; k++) d[k] = s.eval(fmt::format("c_dis[{}]", k + 1));
+      }
+    }
+    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+    MPI_Bcast(d.data(), 4, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    return d;
+  };
+  const auto ref = tallies(1, "on");
+  for (int k = 0; k < 4; k++) EXPECT_GT(ref[k], 0.0) << "tally " << k + 1;
+  for (const char *newton : {"on", "off"})
+    for (int n : {1, 2, 4}) {
+      const auto d = tallies(n, newton);
+      for (int k = 0; k < 4; k++)
+        EXPECT_NEAR(d[k], ref[k], 1e-9 * ref[k]) << n << " ranks, newton " << newton << ", tally " << k + 1;
+    }
+}
+
 void restart_4_to_1(const std::string &coeffs);
 
 TEST(PairMPI, RestartWrittenOn4ContinuesOn1) { restart_4_to_1(wet_coeffs()); }

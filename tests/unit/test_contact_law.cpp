@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 using namespace GranularWet;
 
@@ -221,6 +222,55 @@ TEST(Mindlin, LoadingThenSliding)
     const TangentialResult r = coulomb_tangential(u, vback, kt, 0.0, fcrit);
     EXPECT_NEAR(r.f[0], std::min(-fcrit + kt * step * dt, fcrit), 1e-12) << step;
   }
+}
+
+// The dissipation of the tangential contact over a loading-sliding-reversal cycle at constant stiffness:
+// zero while the spring loads elastically, mu Fn per unit slip while sliding (the Coulomb loss), and over
+// the whole cycle the work put in less the spring energy left
+TEST(Dissipation, TangentialContactLosesCoulombWorkOnlyWhileSliding)
+{
+  const double kt = 100.0, fcrit = 0.5, n[3] = {0, 0, 1}, dt = 1e-4, zero[3] = {0, 0, 0};
+  double u[3] = {0, 0, 0}, work = 0.0, lost = 0.0, f_prev[3] = {0, 0, 0};
+  auto step = [&](const double *vt) {
+    const double u_old[3] = {u[0], u[1], u[2]};
+    rotate_into_plane(u, n, kt, fcrit);
+    for (int k = 0; k < 3; k++) u[k] += vt[k] * dt;
+    const TangentialResult r = coulomb_tangential(u, vt, kt, 0.0, fcrit);
+    const double d = tangential_dissipation(u_old, kt, r.f, zero, vt, dt, mindlin_energy(kt, u));
+    // the work on the grains by the mean force of the step, as velocity Verlet applies it
+    for (int k = 0; k < 3; k++) {
+      work -= 0.5 * (f_prev[k] + r.f[k]) * vt[k] * dt;
+      f_prev[k] = r.f[k];
+    }
+    lost += d;
+    return std::make_pair(d, r.sliding);
+  };
+  const double v[3] = {1.0, 0.0, 0.0}, vback[3] = {-1.0, 0.0, 0.0};
+  for (int i = 0; i < 100; i++) {    // loads to fcrit at 50 steps, then slides
+    const auto [d, sliding] = step(v);
+    if (!sliding) EXPECT_NEAR(d, 0.0, 1e-15) << "elastic step " << i;
+    if (sliding && i > 51) EXPECT_NEAR(d, fcrit * 1.0 * dt, 1e-12) << "sliding step " << i;
+  }
+  for (int i = 0; i < 60; i++) step(vback);    // unloads elastically (100 steps to -fcrit)
+  EXPECT_NEAR(lost, fcrit * (100 - 50) * dt, 2e-3 * fcrit * 50 * dt) << "the Coulomb loss of 50 steps of slip";
+  EXPECT_NEAR(work, lost + mindlin_energy(kt, u), 1e-12) << "work in = dissipated + stored";
+}
+
+TEST(Dissipation, DampingLosesItsPowerAndNeverGains)
+{
+  // the damping part fn - fel of the normal force, on the separation speed vn
+  EXPECT_DOUBLE_EQ(normal_damping_dissipation(0.5, 1.0, 0.1, 0.01), 0.5 * 0.1 * 0.01);    // separating
+  EXPECT_DOUBLE_EQ(normal_damping_dissipation(1.5, 1.0, -0.1, 0.01), 0.5 * 0.1 * 0.01);   // approaching
+  // the never-tensile cut: the elastic force lost, still >= 0
+  EXPECT_DOUBLE_EQ(normal_damping_dissipation(0.0, 1.0, 2.0, 0.01), 1.0 * 2.0 * 0.01);
+  // a viscous force -c v on v dissipates c v^2 dt
+  const double v[3] = {1.0, -2.0, 0.5}, f[3] = {-3.0, 6.0, -1.5};
+  EXPECT_DOUBLE_EQ(force_dissipation(f, v, 0.1), 3.0 * 5.25 * 0.1);
+  // tangential damping: its part enters the tangential dissipation with its value at the end
+  const double u_old[3] = {0, 0, 0}, u_new[3] = {1e-3, 0, 0}, vt[3] = {10.0, 0, 0}, fd[3] = {-0.2, 0, 0};
+  const double ft[3] = {-100.0 * u_new[0] + fd[0], 0, 0};
+  EXPECT_NEAR(tangential_dissipation(u_old, 100.0, ft, fd, vt, 1e-4, mindlin_energy(100.0, u_new)),
+              0.2 * 10.0 * 1e-4, 1e-15);
 }
 
 TEST(Mindlin, RescaleOnUnloadingOnly)
