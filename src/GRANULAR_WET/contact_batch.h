@@ -62,7 +62,7 @@ struct alignas(64) ContactBatch {
   double tix[BATCH], tiy[BATCH], tiz[BATCH], tjx[BATCH], tjy[BATCH], tjz[BATCH];
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
   double fvn[BATCH], fvx[BATCH], fvy[BATCH], fvz[BATCH];
-  double dnorm[BATCH], dtan[BATCH], dlub[BATCH];
+  double dnorm[BATCH], dtan[BATCH], dlub[BATCH], ecap[BATCH];    // ecap: the bridge's potential
 
   void set(int k, const ContactInput &c)
   {
@@ -289,12 +289,11 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
     b.tjy[k] = ty * lj;
     b.tjz[k] = tz * lj;
     if (EVFLAG) {
-      // the work of the tangential forces on the grains: their torques act with the lever arms
-      // li, lj, so the contact moves by v_t - (li wi + lj wj) x n, not by vtr (which has the radii,
-      // as the spring does): vtr + (h/2) (wi + wj) x n
-      const double o0 = 0.5 * h * b.ox[k], o1 = 0.5 * h * b.oy[k], o2 = 0.5 * h * b.oz[k];
-      const double vtr[3] = {vtr0 + (o1 * nz - o2 * ny), vtr1 + (o2 * nx - o0 * nz),
-                             vtr2 + (o0 * ny - o1 * nx)};
+      // the work of the tangential forces on the grains, at the velocity of their lever arms li, lj
+      const double vk[3] = {vtr0, vtr1, vtr2}, ws[3] = {b.ox[k], b.oy[k], b.oz[k]};
+      const double nv[3] = {nx, ny, nz};
+      double vtr[3];
+      lever_arm_velocity(vk, 0.5 * h, ws, nv, vtr);
       const double u[3] = {ux, uy, uz}, ft[3] = {ft0, ft1, ft2};
       const double fd[3] = {-cdt * vtr0, -cdt * vtr1, -cdt * vtr2};
       const double fvt[3] = {fvt0, fvt1, fvt2};
@@ -306,7 +305,7 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
   b.fx[k] = fx;
   b.fy[k] = fy;
   b.fz[k] = fz;
-  if (EVFLAG) {    // the parts, for single() (the kernel does not need them)
+  if (EVFLAG) {    // the parts, for single(), and the dissipation of the step
     b.fn[k] = fn;
     b.f0[k] = f0;
     b.ftx[k] = ft0;
@@ -318,7 +317,7 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
     b.fvz[k] = fvt2;
     b.dnorm[k] = DAMP ? normal_damping_dissipation(fn, fel, vnnr, dt) : 0.0;
     b.dtan[k] = dtan;
-    b.dlub[k] = -fvn * vnnr * dt + dlub_t;
+    b.dlub[k] = normal_force_dissipation(fvn, vnnr, dt) + dlub_t;
   }
 
   if (EVFLAG) {
@@ -329,8 +328,10 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
       const double rh = 2.0 * rstar;
       // F0 itself (f0 is the force in overlap): the potential at d >= 0 is that of any
       // overlap_cap choice
-      e += capillary_energy(law.f0(rh), law.c(rh), -h, law.drupt(rh),
-                            b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+      const double ecap = capillary_energy(law.f0(rh), law.c(rh), -h, law.drupt(rh),
+                                           b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+      b.ecap[k] = ecap;
+      e += ecap;
     }
     b.eng[k] = e;
   }

@@ -174,20 +174,39 @@ inline double mindlin_energy(double kt_eff, const double *u)
 // computed with) and applies to it the mean of the force at the step's start and end. The kernel
 // keeps no earlier force, so a dissipative force enters with its value at the step's end (an O(dt)
 // error per contact lifetime, halving with dt); the spring, whose earlier force is in the history,
-// enters with the mean. Signs: the forces act on grain i, v is v_i - v_j, the result is the energy
-// taken out of the grains' motion and not stored (>= 0 for the damping and lubrication forces).
+// enters with the mean. Not booked: the half of a contact's last force that acts in the step in
+// which the grains separate (the force is near zero there). Signs: the forces act on grain i, v is
+// v_i - v_j, the result is the energy taken out of the grains' motion and not stored (>= 0 for the
+// damping and lubrication forces).
 
-// the normal viscous damping: its part fn - fel of the normal contact force (never tensile, so
-// that the part may also be the elastic force cut off), vn > 0 separating
-inline double normal_damping_dissipation(double fn, double fel, double vn, double dt)
+// a normal force fn (positive = repulsive) on the separation speed vn (lubrication)
+inline double normal_force_dissipation(double fn, double vn, double dt)
 {
-  return -(fn - fel) * vn * dt;
+  return -fn * vn * dt;
 }
 
-// a force f (3 components) on the relative velocity v (lubrication)
+// the normal viscous damping: its part fn - fel of the normal contact force (never tensile, so
+// that the part may also be the elastic force cut off)
+inline double normal_damping_dissipation(double fn, double fel, double vn, double dt)
+{
+  return normal_force_dissipation(fn - fel, vn, dt);
+}
+
+// a force f (3 components) on the relative velocity v (tangential lubrication)
 inline double force_dissipation(const double *f, const double *v, double dt)
 {
   return -(f[0] * v[0] + f[1] * v[1] + f[2] * v[2]) * dt;
+}
+
+// The velocity at which a tangential force does work on the grains. The kinematic contact velocity
+// vt = v_t - (R_i w_i + R_j w_j) x n has the radii, but the torques act with the lever arms R - s
+// (s = h/2 in contact, -d/2 for a bridge at gap d), so the grains move by vt + s (w_i + w_j) x n
+inline void lever_arm_velocity(const double *vt, double s, const double *wsum, const double *n,
+                               double *out)
+{
+  out[0] = vt[0] + s * (wsum[1] * n[2] - wsum[2] * n[1]);
+  out[1] = vt[1] + s * (wsum[2] * n[0] - wsum[0] * n[2]);
+  out[2] = vt[2] + s * (wsum[0] * n[1] - wsum[1] * n[0]);
 }
 
 // the tangential contact in one step: the work of its force on v dt, minus the change of the spring's

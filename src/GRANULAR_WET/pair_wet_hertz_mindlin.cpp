@@ -181,7 +181,7 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
   dt_fraction = 0.05;
   simd = static_cast<int>(default_simd());
   dissipation = 0;
-  for (double &d : dissip) d = 0.0;
+  for (int k = 0; k < NDISS; k++) dissip[k] = pvector[k] = 0.0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
@@ -726,7 +726,8 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
   s.fbit = freeze_group_bit;
   s.excluded = excluded_levels(force->special_lj);
   s.update = update->setupflag == 0;
-  s.dissip = EVFLAG && dissipation && s.update;
+  // not in a minimization (whichflag 2): its iterations have no time step
+  s.dissip = EVFLAG && dissipation && s.update && update->whichflag == 1;
   s.uniform = atom->ntypes == 1;
   s.run = batch_loop<WET, FRICTION, DAMP, EVFLAG>(s.update);
   s.nb = 0;
@@ -841,7 +842,7 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
     const int jj = apart[m];
     double *hist = &allhist[NHIST * jj];
     // the tangential spring is gone once the grains separate, and its energy with it
-    if (FRICTION && s.dissip) {
+    if (FRICTION && EVFLAG && s.dissip) {
       const int j = jlist[jj] & NEIGHMASK;
       const double w = NEWTON || j < s.nlocal ? 1.0 : 0.5;
       dissip[DISS_TANGENTIAL] += w * mindlin_energy(a.prow[s.type[j]].kt * hist[3], hist);
@@ -895,9 +896,9 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
     const double rinv = 1.0 / r;
     const double vn = (dvx * delx + dvy * dely + dvz * delz) * rinv;
     const double hl = lubrication_gap(d, p.hmin + p.hrel * rstar);
-    const double cv = lubrication_coefficient(p.visc, rstar, c, hl);
-    fpair -= cv * vn * rinv;
-    double lost = cv * vn * vn * dt;    // the lubrication's dissipation (used with s.dissip)
+    const double fvn = -lubrication_coefficient(p.visc, rstar, c, hl) * vn;
+    fpair += fvn * rinv;
+    double lost = normal_force_dissipation(fvn, vn, dt);    // used with s.dissip
     if (WET >= WET_VISC_T) {
       const double nx = delx * rinv, ny = dely * rinv, nz = delz * rinv;
       const double wr0 = a.wx + radj * omega[3 * j], wr1 = a.wy + radj * omega[3 * j + 1],
@@ -910,14 +911,12 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
       fyp = -ct * vt[1];
       fzp = -ct * vt[2];
       if (EVFLAG && s.dissip) {
-        // its work on the grains: with the lever arms li, lj of the torques below, the surfaces
-        // move by vt - (d/2) (wi + wj) x n
-        const double o0 = 0.5 * d * (omega[3 * i] + omega[3 * j]);
-        const double o1 = 0.5 * d * (omega[3 * i + 1] + omega[3 * j + 1]);
-        const double o2 = 0.5 * d * (omega[3 * i + 2] + omega[3 * j + 2]);
-        const double fv[3] = {fxp, fyp, fzp};
-        const double vw[3] = {vt[0] - (o1 * nz - o2 * ny), vt[1] - (o2 * nx - o0 * nz),
-                              vt[2] - (o0 * ny - o1 * nx)};
+        // its work on the grains, at the velocity of the lever arms li, lj of the torques below
+        const double ws[3] = {omega[3 * i] + omega[3 * j], omega[3 * i + 1] + omega[3 * j + 1],
+                              omega[3 * i + 2] + omega[3 * j + 2]};
+        const double nv[3] = {nx, ny, nz}, fv[3] = {fxp, fyp, fzp};
+        double vw[3];
+        lever_arm_velocity(vt, -0.5 * d, ws, nv, vw);
         lost += force_dissipation(fv, vw, dt);
       }
       // torque -(n x F_t), lever arm to the middle of the gap
@@ -1088,16 +1087,9 @@ void PairWetHertzMindlin::flush_batch(KernelState &s)
       dissip[DISS_NORMAL] += w * b.dnorm[k];
       dissip[DISS_TANGENTIAL] += w * b.dtan[k];
       dissip[DISS_LUBRICATION] += w * b.dlub[k];
-      if (WET && s.bnew[k]) {
-        // a bridge forms at contact with the potential U(d) < 0 of its gap (zero at rupture): the
-        // work -U(d) its rupture will cost is the capillary hysteresis of the cycle, booked here
-        const double radsum = b.radi[k] + b.radj[k];
-        const double rh = 2.0 * b.radi[k] * b.radj[k] / radsum;
-        const BridgeLaw law = bridge_law(b, k);
-        dissip[DISS_CAPILLARY] -= w *
-            capillary_energy(law.f0(rh), law.c(rh), std::sqrt(b.rsq[k]) - radsum, law.drupt(rh),
-                             b.ozero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
-      }
+      // a bridge forms at contact with the potential U(d) < 0 of its gap (zero at rupture): the
+      // work -U(d) its rupture will cost is the capillary hysteresis of the cycle, booked here
+      if (WET && s.bnew[k]) dissip[DISS_CAPILLARY] -= w * b.ecap[k];
     }
   }
   s.nb = 0;

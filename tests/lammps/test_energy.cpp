@@ -374,9 +374,8 @@ TEST(Energy, ShearedPackingBoundaryWorkIsStoredPlusDissipated)
   }
 }
 
-// Without pair_style dissipation yes compute pair has no vector (its c_x[1] is LAMMPS's error for a compute
-// without one, not a zero), and a
-// repeated pair_style command restarts the tally from zero
+// Without pair_style dissipation yes compute pair has no vector: its c_x[1] is LAMMPS's error for a compute
+// without one, not a zero. A repeated pair_style command restarts the tally from zero
 TEST(Energy, DissipationTallyOnlyWhenAskedFor)
 {
   Session s;
@@ -389,4 +388,13 @@ TEST(Energy, DissipationTallyOnlyWhenAskedFor)
   EXPECT_GT(t.eval("c_dis[1]"), 0.0);
   t.cmds("pair_style wet/hertz/mindlin dissipation yes\nrun 0 post no\n");
   EXPECT_EQ(t.eval("c_dis[1]"), 0.0);
+  // a minimization tallies nothing (its iterations have no time step)
+  t.cmds("minimize 0 0 20 200\n");
+  EXPECT_EQ(t.eval("c_dis[1]"), 0.0);
+  t.cmds("run 100 post no\n");
+  EXPECT_GT(t.eval("c_dis[1]"), 0.0);
+  // turned off, the vector that compute pair already has reads zeros
+  t.cmds("pair_style wet/hertz/mindlin\nrun 100 post no\n");
+  EXPECT_EQ(t.eval("c_dis[1]"), 0.0);
+  EXPECT_EQ(t.eval("c_dis[2]"), 0.0);
 }
