@@ -380,6 +380,12 @@ def study_rows(grid, points_dir, base_grid, base_dir):
     return rows, pending
 
 
+def relative_change(v, e, ref, e_ref):
+    """(v/ref - 1) in percent and its error, the two errors independent."""
+    q = v / ref
+    return 100.0 * (q - 1.0), 100.0 * abs(q) * math.hypot(e / v, e_ref / ref)
+
+
 def study_table(rows, pending):
     """rst: each variant beside the default point at its (P*, I), with the difference and its error."""
     ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
@@ -387,15 +393,18 @@ def study_table(rows, pending):
     for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), float(r["I_target"]),
                                          r["variant"] != "default", r["variant"])):
         d = ref.get((str(r["Pstar"]), float(r["I_target"])))
-        diff = "--"
+        diff = rel = dphi = "--"
         if d is not None and r is not d:
             diff = _pm(r["mu"] - d["mu"], math.hypot(r["mu_err"], d["mu_err"]))
+            rel = "%+.1f +- %.1f %%" % relative_change(r["mu"], r["mu_err"], d["mu"], d["mu_err"])
+            dphi = _pm(r["phi"] - d["phi"], math.hypot(r["phi_err"], d["phi_err"]), 4)
         lines.append([flowcurve.pstar_label(r["Pstar"]).replace("P* = ", ""), "%.4g" % r["I"], r["variant"],
-                      _pm(r.get("mu"), r.get("mu_err")), diff, _pm(r.get("phi"), r.get("phi_err"), 4),
+                      _pm(r.get("mu"), r.get("mu_err")), diff, rel, _pm(r.get("phi"), r.get("phi_err"), 4), dphi,
                       "%.2f" % r["Z"] if r.get("Z") is not None else "--",
                       "%.2f" % r["open"] if r.get("open") is not None else "--",
                       "%.0f" % (r.get("cpu_s") or 0), _tolerance(r)])
-    out = _rst_table(["P*", "I", "variant", "mu*", "mu* - default", "Phi", "Z", "share open", "CPU (s)", "tol"],
+    out = _rst_table(["P*", "I", "variant", "mu*", "mu* - default", "mu*/default - 1", "Phi", "Phi - default", "Z",
+                      "share open", "CPU (s)", "tol"],
                      lines) if lines else "No point of this study has finished yet.\n"
     if pending:
         out += "\nNot finished yet: %s.\n" % ", ".join(

@@ -116,6 +116,8 @@ def test_study_beside_the_default_points(tmp_path):
     text = (doc / "study.inc").read_text()
     # the difference to the default with the combined error, and the unfinished point named
     assert "0.060 +- 0.006" in text and "I0.1_P2_visc" in text
+    # and relative: 0.45/0.39 - 1 = 15.4 %, error 1.154 sqrt((0.004/0.45)^2 + (0.004/0.39)^2) = 1.6 %; Phi -0.0020
+    assert "+15.4 +- 1.6 %" in text and "-0.0020 +- 0.0007" in text
     assert (doc / "visc.png").stat().st_size > 1000
 
 
