@@ -164,6 +164,59 @@ def _rst_table(header, lines):
     return "\n".join([sep, fmt(header), sep] + [fmt(l) for l in lines] + [sep]) + "\n"
 
 
+#: the extrapolation to I -> 0 fits the points at I <= EXTRAPOLATE_IMAX (the regime of a linear mu*(I))
+EXTRAPOLATE_IMAX = 0.031
+
+
+def extrapolate(points, key, imax=EXTRAPOLATE_IMAX):
+    """Weighted least-squares line y = y0 + b I through the points (dicts with I, key and key_err) at
+    I <= imax: (y0, error of y0, b, chi^2, degrees of freedom), or None below two distinct I. The error
+    is that of the fit's covariance (not scaled by chi^2)."""
+    use = [(float(p["I"]), float(p[key]), float(p[key + "_err"])) for p in points
+           if float(p["I"]) <= imax and p.get(key) is not None and p.get(key + "_err")]
+    if len({round(x, 12) for x, _, _ in use}) < 2:
+        return None
+    x = np.array([u[0] for u in use])
+    y = np.array([u[1] for u in use])
+    w = 1.0 / np.array([u[2] for u in use]) ** 2
+    sw, sx, sxx = w.sum(), (w * x).sum(), (w * x * x).sum()
+    sy, sxy = (w * y).sum(), (w * x * y).sum()
+    det = sw * sxx - sx * sx
+    y0 = (sxx * sy - sx * sxy) / det
+    b = (sw * sxy - sx * sy) / det
+    chi2 = float((w * (y - y0 - b * x) ** 2).sum())
+    return float(y0), float(np.sqrt(sxx / det)), float(b), chi2, len(use) - 2
+
+
+def extrapolation_table(main):
+    """rst: per P*, mu* and Phi extrapolated to I -> 0 beside the measured I = 1e-3 and the paper."""
+    groups = {}
+    for r in main:
+        groups.setdefault(r["Pstar_target"], []).append(dict(r, I=float(r["I"])))
+    lines = []
+    for ps in sorted(groups, key=flowcurve.pstar_sort_key):
+        pts = groups[ps]
+        fits = {k: extrapolate(pts, k) for k in ("mu", "phi")}
+        if fits["mu"] is None:
+            continue
+        at = [p for p in pts if abs(float(p["I_target"]) - 1e-3) < 1e-12]
+        sim = _paper(ps, 1e-3, "simulation")
+        used = sorted(p["I"] for p in pts if p["I"] <= EXTRAPOLATE_IMAX)
+        cells = [flowcurve.pstar_label(ps).replace("P* = ", ""), ", ".join("%.3g" % i for i in used)]
+        for k, nd in (("mu", 3), ("phi", 4)):
+            f = fits[k]
+            cells.append("%s (chi2 %.1f/%d)" % (_pm(f[0], f[1], nd), f[3], f[4]) if f else "--")
+            cells.append(_pm(at[0][k], at[0][k + "_err"], nd) if at else "--")
+        cells.append(" / ".join(x for x in sim if x) if sim else "")
+        lines.append(cells)
+    if not lines:
+        return ""
+    return ("\n.. rubric:: Extrapolation to I -> 0: weighted line mu*(I) = mu*_0 + b I (and the same for Phi) "
+            "through the points at I <= %g, beside the measured I = 0.001\n\n" % EXTRAPOLATE_IMAX
+            + _rst_table(["P*", "I used", "mu*_0", "mu* at 0.001", "Phi_0", "Phi at 0.001", "paper sim mu*/Phi"],
+                         lines))
+
+
 def tables(rows, pending):
     """rst text: the finished points against the paper, the variants, the stock comparison, and
     the points still running."""
@@ -196,6 +249,7 @@ def tables(rows, pending):
                           "%.0f" % (r.get("cpu_s") or 0), refmu, refphi, refcpu])
         out.append(_rst_table(["variant", "P*", "I", "mu*", "Phi", "CPU (s)", "default mu*", "default Phi",
                                "default CPU (s)"], lines))
+    out.append(extrapolation_table(main))
     wet = [r for r in main if not flowcurve.is_dry(r["Pstar_target"]) and r.get("muc") is not None]
     if wet:
         out.append("\n.. rubric:: Contact part of the stress (Badetti et al. 2018): "

@@ -144,3 +144,22 @@ def test_error_against_cpu_time(tmp_path):
     assert pl[-1] and e[-1] == pytest.approx(0.01 / np.sqrt(n - cut), rel=0.15)
     assert items[0]["mu_tau_strain"] == pytest.approx(1e-3, rel=0.3)
     assert "dry" in campaign.error_cost_table(items)
+
+
+def test_extrapolation_to_zero_I():
+    # points on an exact line mu = 0.33 + 0.6 I: the intercept, the slope and chi^2 = 0; the point at I = 0.1
+    # lies beyond EXTRAPOLATE_IMAX and is left out even though it is off the line
+    pts = [{"I": i, "mu": 0.33 + 0.6 * i, "mu_err": 0.002} for i in (0.001, 0.01, 0.03)]
+    pts.append({"I": 0.1, "mu": 0.5, "mu_err": 0.001})
+    y0, e0, b, chi2, dof = campaign.extrapolate(pts, "mu")
+    assert y0 == pytest.approx(0.33, abs=1e-12) and b == pytest.approx(0.6, abs=1e-9)
+    assert chi2 == pytest.approx(0.0, abs=1e-18) and dof == 1
+    # two points: the line through them, the error of its intercept by error propagation:
+    # y0 = (x2 y1 - x1 y2)/(x2 - x1), var = (x2^2 e1^2 + x1^2 e2^2)/(x2 - x1)^2
+    two = [{"I": 0.01, "mu": 0.34, "mu_err": 0.002}, {"I": 0.03, "mu": 0.36, "mu_err": 0.001}]
+    y0, e0, b, chi2, dof = campaign.extrapolate(two, "mu")
+    assert y0 == pytest.approx(0.33) and b == pytest.approx(1.0) and dof == 0
+    assert e0 == pytest.approx((0.03 ** 2 * 0.002 ** 2 + 0.01 ** 2 * 0.001 ** 2) ** 0.5 / 0.02)
+    # a single I is no line
+    assert campaign.extrapolate(two[:1], "mu") is None
+    assert campaign.extrapolate([dict(two[0]), dict(two[0])], "mu") is None
