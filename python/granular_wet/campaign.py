@@ -475,8 +475,8 @@ def figure_viscosity(rows, path):
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
     groups = {}
     for r in rows:
-        groups.setdefault((float(r["Pstar"]), "viscous" if "visc" in r["variant"] and "hmin" not in r["variant"]
-                           else r["variant"]), []).append(r)
+        # the lines: the viscous flow curve ("visc") and the default one; checks (hmin, time step) are rows only
+        groups.setdefault((float(r["Pstar"]), "viscous" if r["variant"] == "visc" else r["variant"]), []).append(r)
     colors = {}
     for (ps, var), rs in sorted(groups.items()):
         if var not in ("viscous", "default"):
