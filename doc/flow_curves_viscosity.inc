@@ -10,4 +10,4 @@ P*  I        variant  mu*             mu* - default  mu*/default - 1  Phi       
 3   0.09999  default  0.396 +- 0.001  --             --               0.5962 +- 0.0002  --             3.95  0.44        487      no (Phi: no plateau)
 ==  =======  =======  ==============  =============  ===============  ================  =============  ====  ==========  =======  =====================================
 
-Not finished yet: I0.1_P3_visc, I0.1_P2_visc, I0.03_P3_visc, I0.03_P2_visc, I0.01_P3_visc, I0.01_P2_visc, I0.1_P2_visc_hmin0.005, I0.01_P2_visc_hmin0.005, I0.003_P3_visc, I0.003_P2_visc, I0.001_P3_visc, I0.001_P2_visc.
+Not finished yet: I0.1_P3_visc, I0.1_P2_visc, I0.1_P2_visc_hmin0.005, I0.1_P2_visc_dt0.0267, I0.03_P3_visc, I0.03_P2_visc, I0.01_P3_visc, I0.01_P2_visc, I0.01_P2_visc_hmin0.005, I0.003_P3_visc, I0.003_P2_visc, I0.001_P3_visc, I0.001_P2_visc.
