@@ -8,6 +8,8 @@ P*   I        mu*             Phi               Z     strain  CPU (s)  tol      
 ===  =======  ==============  ================  ====  ======  =======  =====================================  =================  =================
 2    0.001    0.370 +- 0.002  0.6026 +- 0.0004  5.60  4.10    5560     no (Phi: no plateau)                   0.364 / 0.597      0.340 / 0.595
 2    0.01     0.380 +- 0.002  0.6023 +- 0.0004  5.50  10.10   1570     no (Phi: no plateau)
+2    0.03     0.389 +- 0.001  0.6006 +- 0.0002  5.19  20.19   822      no (Phi: no plateau)
+2    0.1      0.431 +- 0.001  0.5933 +- 0.0002  4.21  30.04   398      no (Phi: no plateau)
 3    0.001    0.342 +- 0.004  0.6059 +- 0.0004  5.58  4.10    5812     no (mu*: no plateau, Phi: no plateau)  0.294 / 0.605      0.299 / 0.606
 3    0.01     0.342 +- 0.002  0.6067 +- 0.0003  5.45  10.10   1527     no (Phi: no plateau)
 3    0.03     0.352 +- 0.001  0.6044 +- 0.0002  5.07  20.09   989      no (Phi: no plateau)
@@ -20,7 +22,7 @@ dry  0.01     0.264 +- 0.002  0.6158 +- 0.0002  5.03  10.10   1093     no (Phi: 
 ==  =================  ===========================  ==============  ==============================  ================  =================
 P*  I used             mu*_0                        mu* at 0.001    Phi_0                           Phi at 0.001      paper sim mu*/Phi
 ==  =================  ===========================  ==============  ==============================  ================  =================
-2   0.001, 0.01        0.369 +- 0.002 (chi2 0.0/0)  0.370 +- 0.002  0.6026 +- 0.0004 (chi2 0.0/0)   0.6026 +- 0.0004  0.364 / 0.597
+2   0.001, 0.01, 0.03  0.372 +- 0.002 (chi2 1.8/1)  0.370 +- 0.002  0.6028 +- 0.0003 (chi2 0.5/1)   0.6026 +- 0.0004  0.364 / 0.597
 3   0.001, 0.01, 0.03  0.338 +- 0.002 (chi2 1.3/1)  0.342 +- 0.004  0.6067 +- 0.0003 (chi2 10.5/1)  0.6059 +- 0.0004  0.294 / 0.605
 ==  =================  ===========================  ==============  ==============================  ================  =================
 
@@ -31,6 +33,8 @@ P*  I        mu*             mu*_c           dry mu*         sigma22_c  sigma22_
 ==  =======  ==============  ==============  ==============  =========  ===========  =============  ==========
 2   0.001    0.370 +- 0.002  0.257 +- 0.002  --              1.609      -0.609       7.10           0.21
 2   0.01     0.380 +- 0.002  0.264 +- 0.002  0.264 +- 0.002  1.607      -0.607       7.13           0.23
+2   0.03     0.389 +- 0.001  0.271 +- 0.001  --              1.600      -0.601       7.11           0.27
+2   0.1      0.431 +- 0.001  0.307 +- 0.001  --              1.561      -0.564       6.94           0.39
 3   0.001    0.342 +- 0.004  0.265 +- 0.003  --              1.409      -0.409       7.19           0.22
 3   0.01     0.342 +- 0.002  0.264 +- 0.001  0.264 +- 0.002  1.410      -0.410       7.22           0.25
 3   0.03     0.352 +- 0.001  0.273 +- 0.001  --              1.402      -0.403       7.18           0.29
@@ -39,33 +43,31 @@ P*  I        mu*             mu*_c           dry mu*         sigma22_c  sigma22_
 
 .. rubric:: Points not finished yet (they continue from their checkpoints)
 
-=================  ============  =============  ==========  ==========  ==============
-point              variant       strain so far  mu* so far  Phi so far  CPU so far (s)
-=================  ============  =============  ==========  ==========  ==============
-I0.1_P2            default       not started    --          --          0
-I0.03_P2           default       not started    --          --          0
-I0.001_Pdry        default       not started    --          --          0
-I0.003_P3          default       not started    --          --          0
-I0.003_P2          default       not started    --          --          0
-I0.1_Pdry          default       not started    --          --          0
-I0.03_Pdry         default       not started    --          --          0
-I0.003_Pdry        default       not started    --          --          0
-I0.1_P1            default       not started    --          --          0
-I0.03_P1           default       not started    --          --          0
-I0.01_P1           default       not started    --          --          0
-I0.003_P1          default       not started    --          --          0
-I0.001_P1          default       not started    --          --          0
-I0.1_P0.5          default       not started    --          --          0
-I0.03_P0.5         default       not started    --          --          0
-I0.01_P0.5         default       not started    --          --          0
-I0.003_P0.5        default       not started    --          --          0
-I0.001_P0.5        default       not started    --          --          0
-I0.003_P2_N4000    N 4000        not started    --          --          0
-I0.01_P2_N4000     N 4000        not started    --          --          0
-I0.01_P2_kappa1e5  kappa 100000  not started    --          --          0
-I0.1_Pdry_stock    stock         not started    --          --          0
-I0.03_Pdry_stock   stock         not started    --          --          0
-I0.01_Pdry_stock   stock         not started    --          --          0
-I0.003_Pdry_stock  stock         not started    --          --          0
-I0.001_Pdry_stock  stock         not started    --          --          0
-=================  ============  =============  ==========  ==========  ==============
+=================  ============  =============  ==============  ================  ==============
+point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
+=================  ============  =============  ==============  ================  ==============
+I0.001_Pdry        default       0.40           0.000 +- 0.000  0.0000 +- 0.0000  429
+I0.003_P3          default       not started    --              --                0
+I0.003_P2          default       not started    --              --                0
+I0.1_Pdry          default       not started    --              --                0
+I0.03_Pdry         default       not started    --              --                0
+I0.003_Pdry        default       not started    --              --                0
+I0.1_P1            default       not started    --              --                0
+I0.03_P1           default       not started    --              --                0
+I0.01_P1           default       not started    --              --                0
+I0.003_P1          default       not started    --              --                0
+I0.001_P1          default       not started    --              --                0
+I0.1_P0.5          default       not started    --              --                0
+I0.03_P0.5         default       not started    --              --                0
+I0.01_P0.5         default       not started    --              --                0
+I0.003_P0.5        default       not started    --              --                0
+I0.001_P0.5        default       not started    --              --                0
+I0.003_P2_N4000    N 4000        not started    --              --                0
+I0.01_P2_N4000     N 4000        not started    --              --                0
+I0.01_P2_kappa1e5  kappa 100000  not started    --              --                0
+I0.1_Pdry_stock    stock         not started    --              --                0
+I0.03_Pdry_stock   stock         not started    --              --                0
+I0.01_Pdry_stock   stock         not started    --              --                0
+I0.003_Pdry_stock  stock         not started    --              --                0
+I0.001_Pdry_stock  stock         not started    --              --                0
+=================  ============  =============  ==============  ================  ==============
