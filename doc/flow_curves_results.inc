@@ -46,7 +46,7 @@ P*  I        mu*             mu*_c           dry mu*         sigma22_c  sigma22_
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.001_Pdry        default       3.60           0.258 +- 0.003  0.6174 +- 0.0003  3414
+I0.001_Pdry        default       3.80           0.258 +- 0.003  0.6174 +- 0.0002  3531
 I0.003_P3          default       not started    --              --                0
 I0.003_P2          default       not started    --              --                0
 I0.1_Pdry          default       not started    --              --                0

@@ -17,6 +17,7 @@ import io
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -416,14 +417,23 @@ SENS_COLUMNS = ["Pstar", "I", "N", "zeta", "kappa", "dt", "variant", "mu", "mu_e
                 "Z_err", "open", "open_err", "nb", "met_tolerance", "strain", "tag"]
 
 
+def _study_variant(tag):
+    """A study point's variant: its tag without the leading I and P* fields (I0.1_P2_visc_hmin0.005 ->
+    visc_hmin0.005, P3_coulomb_total -> coulomb_total)."""
+    parts = tag.split("_")
+    while len(parts) > 1 and re.fullmatch(r"I[0-9.e+-]+|P([0-9.]+|dry)", parts[0]):
+        parts.pop(0)
+    return "_".join(parts)
+
+
 def study_rows(grid, points_dir, base_grid, base_dir):
-    """A study beside the campaign: its finished points (variant = the tag after the first '_'),
+    """A study beside the campaign: its finished points (variant = the tag after its I and P* fields),
     and the campaign's default points at the same (P*, I) as the reference ('default')."""
     rows, pending = load(grid, points_dir)
     points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
     keys = {(str(p["Pstar"]), float(p["I"])) for p in points.values()}
     base, _ = load(base_grid, base_dir)
-    rows = [dict(r, variant=r["tag"].split("_", 2)[-1]) for r in rows]
+    rows = [dict(r, variant=_study_variant(r["tag"])) for r in rows]
     rows += [dict(b, variant="default") for b in base if not b["variant"]
              and (str(b["Pstar_target"]), float(b["I_target"])) in keys]
     for r in rows:
@@ -498,7 +508,57 @@ def figure_viscosity(rows, path):
     return plots._save(fig, path)
 
 
-def study(grid, points_dir, base_grid, base_dir, csv_path, inc_path, png_path=None, stream=sys.stdout):
+def figure_sensitivity(rows, path):
+    """Each variant's mu* and Phi against the default point at its (P*, I), one row per variant, grouped
+    by P*; the paper's simulation value at I = 1e-3 (and the dry 0.25) marked on its group."""
+    ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
+    items = [(r, ref[(str(r["Pstar"]), float(r["I_target"]))]) for r in rows
+             if r["variant"] != "default" and (str(r["Pstar"]), float(r["I_target"])) in ref]
+    if not items:
+        return None
+    items.sort(key=lambda it: (flowcurve.pstar_sort_key(it[0]["Pstar"]), it[0]["variant"]))
+    plt = plots._plt()
+    fig, axes = plt.subplots(1, 3, figsize=(13, 0.9 + 0.32 * len(items)), sharey=True)
+    y = np.arange(len(items))[::-1]
+    groups = {}
+    for k, (r, d) in enumerate(items):
+        groups.setdefault(str(r["Pstar"]), []).append((y[k], r, d))
+    for c, (ps, g) in enumerate(groups.items()):
+        col = "C%d" % c
+        ys = [t[0] for t in g]
+        d = g[0][2]
+        paper = ([p for p in paperdata.WET_POINTS if p["kind"] == "simulation" and str(p["Pstar"]) == ps]
+                 if ps != "dry" else [{"mu": paperdata.DRY_MU_QUASISTATIC, "phi": None}])
+        for ax, key, nd in ((axes[0], "mu", 1), (axes[1], "phi", 1)):
+            ax.errorbar([t[1][key] - t[2][key] for t in g], ys, xerr=[math.hypot(t[1][key + "_err"],
+                        t[2][key + "_err"]) for t in g], fmt="o", color=col, capsize=3)
+            # the default's own error bar as a band, the paper's value where it lies
+            e = d[key + "_err"]
+            ax.fill_betweenx([min(ys) - 0.4, max(ys) + 0.4], -e, e, color=col, alpha=0.15, lw=0)
+            for pt in paper:
+                if pt.get(key) is not None:
+                    ax.plot([pt[key] - d[key]] * 2, [min(ys) - 0.4, max(ys) + 0.4], ":", color=col, lw=2)
+        axes[2].plot([t[1]["Z"] for t in g], ys, "o", color=col, label="Z")
+        axes[2].plot([t[1]["open"] * 10 for t in g], ys, "s", mfc="none", color=col, label="10 x share open")
+        for val, m in ((d["Z"], "-"), (d.get("open") and d["open"] * 10, "--")):
+            if val is not None:
+                axes[2].plot([val] * 2, [min(ys) - 0.4, max(ys) + 0.4], m, color=col, lw=1)
+    axes[0].set_yticks(y)
+    axes[0].set_yticklabels(["%s: %s" % (flowcurve.pstar_label(r["Pstar"]), r["variant"]) for r, _ in items],
+                            fontsize=8)
+    axes[0].set_xlabel(r"$\mu^*$ - default   (dotted: the paper's simulation at I = 1e-3)")
+    axes[1].set_xlabel(r"$\Phi$ - default")
+    axes[2].set_xlabel("Z (dots), 10 x share open (squares); lines: default")
+    for ax in axes:
+        ax.axvline(0, color="k", lw=0.8) if ax is not axes[2] else None
+        ax.grid(True, axis="x", alpha=0.3)
+    fig.suptitle("one factor at a time against the campaign's default point (band: its error bar)")
+    fig.tight_layout()
+    return plots._save(fig, path)
+
+
+def study(grid, points_dir, base_grid, base_dir, csv_path, inc_path, png_path=None, stream=sys.stdout,
+          figure=figure_viscosity):
     rows, pending = study_rows(grid, points_dir, base_grid, base_dir)
     for f in (csv_path, inc_path):
         os.makedirs(os.path.dirname(os.path.abspath(f)), exist_ok=True)
@@ -508,9 +568,13 @@ def study(grid, points_dir, base_grid, base_dir, csv_path, inc_path, png_path=No
     flowcurve.atomic_write_text(inc_path, ".. This file is generated by python3 -m granular_wet.campaign; do not edit.\n\n"
                                 + study_table(rows, pending))
     stream.write("%s: %d points, %d not finished\n%s\n" % (csv_path, len(rows), len(pending), inc_path))
-    if png_path and figure_viscosity(rows, png_path):
+    if png_path and figure and figure(rows, png_path):
         stream.write("%s\n" % png_path)
     return 0
+
+
+#: The studies that have a figure of their own (doc/flow_curves_<study>.png).
+STUDY_FIGURES = {"viscosity": figure_viscosity, "sensitivity": figure_sensitivity}
 
 
 def error_cost_rows(grid, points_dir, n_points=14):
@@ -623,7 +687,7 @@ def main(argv=None):
         if a.cmd in STUDIES:
             return study(a.grid, a.points, a.base_grid, a.base_points, a.csv,
                          os.path.join(a.doc, "flow_curves_%s.inc" % a.cmd),
-                         os.path.join(a.doc, "flow_curves_viscosity.png") if a.cmd == "viscosity" else None)
+                         os.path.join(a.doc, "flow_curves_%s.png" % a.cmd), figure=STUDY_FIGURES.get(a.cmd))
         rc = report(a.grid, a.points, a.csv, a.doc, show=a.print)
         if a.grid == default_grid:
             write_error_cost(a.grid, a.points, a.doc, "error_vs_cost")
@@ -637,7 +701,7 @@ def main(argv=None):
                 if os.path.exists(g):
                     study(g, os.path.join(results, name), a.grid, a.points, os.path.join(results, name + ".csv"),
                           os.path.join(a.doc, "flow_curves_%s.inc" % name),
-                          os.path.join(a.doc, "flow_curves_viscosity.png") if name == "viscosity" else None)
+                          os.path.join(a.doc, "flow_curves_%s.png" % name), figure=STUDY_FIGURES.get(name))
         return rc
     except (OSError, ValueError) as e:
         sys.stderr.write("python3 -m granular_wet.campaign: error: %s\n" % e)

@@ -163,3 +163,37 @@ def test_extrapolation_to_zero_I():
     # a single I is no line
     assert campaign.extrapolate(two[:1], "mu") is None
     assert campaign.extrapolate([dict(two[0]), dict(two[0])], "mu") is None
+
+
+def test_sensitivity_figure_only_with_a_variant_beside_its_default(tmp_path):
+    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig", "Z": "v_Z", "open": "v_open"}
+    base = tmp_path / "campaign.json"
+    base.write_text(json.dumps({"mode": "checkpoint", "columns": cols,
+                                "points": [{"I": 0.003, "Pstar": 3.0}, {"I": 0.003, "Pstar": "dry"}]}))
+    grid = tmp_path / "sens.json"
+    grid.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "points": [
+        {"I": 0.003, "Pstar": 3.0, "tag": "P3_zeta0.7", "zeta": 0.7},
+        {"I": 0.003, "Pstar": 3.0, "tag": "P3_coulomb_total", "pair_extra": "coulomb total"},
+        {"I": 0.003, "Pstar": "dry", "tag": "Pdry_zeta0.7", "zeta": 0.7}]}))
+    write_point(str(tmp_path / "c"), "I0.003_P3", vals(0.34, 0.606, open=(0.25, 0.01)))
+    write_point(str(tmp_path / "s"), "P3_zeta0.7", vals(0.33, 0.607, open=(0.24, 0.01)))
+    png = tmp_path / "doc" / "sens.png"
+    args = (str(grid), str(tmp_path / "s"), str(base), str(tmp_path / "c"), str(tmp_path / "s.csv"),
+            str(tmp_path / "doc" / "sens.inc"), str(png))
+    # the dry variant has no default point yet and P3 none of its own: nothing to draw
+    os.makedirs(png.parent)
+    campaign.study(*args[:1], str(tmp_path / "none"), *args[2:], stream=open(os.devnull, "w"),
+                   figure=campaign.figure_sensitivity)
+    assert not png.exists()
+    campaign.study(*args, stream=open(os.devnull, "w"), figure=campaign.figure_sensitivity)
+    assert png.stat().st_size > 1000
+    with open(tmp_path / "s.csv") as f:
+        rows = {r["tag"]: r for r in csv.DictReader(f)}
+    assert float(rows["P3_zeta0.7"]["zeta"]) == 0.7 and rows["I0.003_P3"]["variant"] == "default"
+
+
+def test_study_variant_is_the_tag_after_its_I_and_Pstar_fields():
+    assert campaign._study_variant("I0.1_P2_visc_hmin0.005") == "visc_hmin0.005"
+    assert campaign._study_variant("P3_coulomb_total") == "coulomb_total"
+    assert campaign._study_variant("Pdry_kappa1e5") == "kappa1e5"
+    assert campaign._study_variant("P2_I0.01_dt0.01") == "dt0.01"
