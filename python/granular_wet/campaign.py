@@ -438,6 +438,7 @@ def study_rows(grid, points_dir, base_grid, base_dir):
              and (str(b["Pstar_target"]), float(b["I_target"])) in keys]
     for r in rows:
         p = points.get(r["tag"], {})
+        r["pair_extra"] = p.get("pair_extra", "")
         r["zeta"] = float(p.get("zeta", DEFAULTS["zeta"]))
         r["dt"] = float(p.get("dtfrac", DEFAULTS["dtfrac"])) * 0.6 / math.sqrt(r["kappa"])
         r["Pstar"] = r["Pstar_target"]
@@ -477,12 +478,27 @@ def study_table(rows, pending):
     return out
 
 
+def viscous_rise(rows):
+    """(P*, J = eta* I, mu*_visc/mu*_default - 1, its error) of each viscous point ("visc") beside the
+    default point at its (P*, I); eta* read from the point's pair_extra (viscosity eta)."""
+    ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
+    out = []
+    for r in rows:
+        m = re.search(r"\bviscosity\s+(\S+)", r.get("pair_extra") or "")
+        d = ref.get((str(r["Pstar"]), float(r["I_target"])))
+        if r["variant"] == "visc" and m and d is not None:
+            rel, err = relative_change(r["mu"], r["mu_err"], d["mu"], d["mu_err"])
+            out.append((float(r["Pstar"]), float(m.group(1)) * r["I"], rel / 100.0, err / 100.0))
+    return sorted(out)
+
+
 def figure_viscosity(rows, path):
-    """mu*(I) and Phi(I) with and without the lubrication of the bridges, per P*, with the paper's points."""
+    """mu*(I) and Phi(I) with and without the lubrication of the bridges, per P*, with the paper's points;
+    and the relative rise of mu* against the viscous number J = eta* I beside the paper's excess."""
     if not rows:
         return None
     plt = plots._plt()
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4))
     groups = {}
     for r in rows:
         # the lines: the viscous flow curve ("visc") and the default one; checks (hmin, time step) are rows only
@@ -503,6 +519,25 @@ def figure_viscosity(rows, path):
         a2.plot(pt["I"], pt["phi"], m, mfc="none", ms=9, color=colors.get(pt["Pstar"], "k"))
     plots.flow_axes(a1, a2)
     a1.legend(fontsize=7)
+    rise = viscous_rise(rows)
+    for ps in sorted({x[0] for x in rise}):
+        pts = [x for x in rise if x[0] == ps]
+        c = colors.get(ps, "k")
+        a3.errorbar([x[1] for x in pts], [100 * x[2] for x in pts], yerr=[100 * x[3] for x in pts], fmt="o-",
+                    color=c, capsize=3, label="P* = %g" % ps)
+        if ps in paperdata.INERTIAL_EXCESS:
+            a3.axhline(100 * paperdata.INERTIAL_EXCESS[ps], color=c, ls=":",
+                       label="P* = %g: the paper's experiments over its simulations" % ps)
+    a3.set_xscale("log")
+    a3.set_yscale("log")
+    from matplotlib import ticker
+    for axis in (a3.yaxis,):
+        axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: "%g" % v))
+        axis.set_minor_formatter(ticker.FuncFormatter(lambda v, _: "%g" % v if str(int(round(v)))[0] in "25" else ""))
+    a3.set_xlabel(r"$J = \eta^* I$")
+    a3.set_ylabel(r"$\mu^*_{visc}/\mu^*_{inviscid} - 1$ (%)")
+    a3.grid(True, which="both", alpha=0.3)
+    a3.legend(fontsize=7)
     fig.suptitle("viscous bridges (the paper's oil, 0.5 Pa s) against inviscid ones; open marks: the paper at I = 1e-3")
     fig.tight_layout()
     return plots._save(fig, path)

@@ -22,6 +22,8 @@ WET_POINTS = (
 #: simulations' (up to 30 % at P* = 3, 17 % at P* = 2); Phi agrees within 0.5-0.8 %.
 INERTIAL_REMARK = ("I > 3e-3: experimental mu* above simulation by up to 30% (P*=3), 17% (P*=2); "
                    "Phi within 0.5-0.8%")
+#: The same excess as numbers: the largest (experiment / simulation - 1) of mu* above I = 3e-3, by P*.
+INERTIAL_EXCESS = {3.0: 0.30, 2.0: 0.17}
 
 
 def points(Pstar=None, kind=None):

@@ -119,6 +119,11 @@ def test_study_beside_the_default_points(tmp_path):
     # and relative: 0.45/0.39 - 1 = 15.4 %, error 1.154 sqrt((0.004/0.45)^2 + (0.004/0.39)^2) = 1.6 %; Phi -0.0020
     assert "+15.4 +- 1.6 %" in text and "-0.0020 +- 0.0007" in text
     assert (doc / "visc.png").stat().st_size > 1000
+    # the rise against the viscous number J = eta* I, eta* from the point's pair_extra
+    rows, _ = campaign.study_rows(str(grid), str(tmp_path / "v"), str(base), str(tmp_path / "c"))
+    [(ps, J, rise, err)] = campaign.viscous_rise(rows)
+    assert ps == 2.0 and J == pytest.approx(1.27 * 0.01) and rise == pytest.approx(0.45 / 0.39 - 1)
+    assert err == pytest.approx(0.016, abs=5e-4)
 
 
 def test_error_against_cpu_time(tmp_path):
