@@ -48,7 +48,7 @@ P*  I        mu*             mu*_c           dry mu*         sigma22_c  sigma22_
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.003_P3          default       0.00           0.000 +- 0.000  0.0000 +- 0.0000  72
+I0.003_P3          default       1.80           0.343 +- 0.004  0.6066 +- 0.0004  728
 I0.003_P2          default       not started    --              --                0
 I0.1_Pdry          default       not started    --              --                0
 I0.03_Pdry         default       not started    --              --                0

@@ -2,4 +2,4 @@
 
 No point of this study has finished yet.
 
-Not finished yet: P3_coulomb_total, P3_cap_zero, P3_zeta0.05, P3_zeta0.7, P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5, P2_coulomb_total, P2_cap_zero.
+Not finished yet: P3_coulomb_total (strain 0.10), P3_cap_zero, P3_zeta0.05, P3_zeta0.7, P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5, P2_coulomb_total, P2_cap_zero.
