@@ -553,7 +553,7 @@ def figure_sensitivity(rows, path):
         return None
     items.sort(key=lambda it: (flowcurve.pstar_sort_key(it[0]["Pstar"]), it[0]["variant"]))
     plt = plots._plt()
-    fig, axes = plt.subplots(1, 3, figsize=(13, 0.9 + 0.32 * len(items)), sharey=True)
+    fig, axes = plt.subplots(1, 3, figsize=(13, max(3.0, 1.4 + 0.32 * len(items))), sharey=True)
     y = np.arange(len(items))[::-1]
     groups = {}
     for k, (r, d) in enumerate(items):
