@@ -50,7 +50,7 @@ P*  I        mu*             mu*_c           dry mu*         sigma22_c  sigma22_
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.003_P2          default       0.20           0.000 +- 0.000  0.0000 +- 0.0000  188
+I0.003_P2          default       3.60           0.374 +- 0.003  0.6017 +- 0.0003  1278
 I0.1_Pdry          default       not started    --              --                0
 I0.03_Pdry         default       not started    --              --                0
 I0.003_Pdry        default       not started    --              --                0
