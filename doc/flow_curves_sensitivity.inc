@@ -9,4 +9,4 @@ P*  I      variant        mu*             mu* - default    mu*/default - 1  Phi 
 3   0.003  coulomb_total  0.302 +- 0.002  -0.043 +- 0.004  -12.5 +- 1.1 %   0.6127 +- 0.0002  0.0059 +- 0.0004  5.68  0.23        1341     no (mu*: no plateau, Phi: no plateau)
 ==  =====  =============  ==============  ===============  ===============  ================  ================  ====  ==========  =======  =====================================
 
-Not finished yet: P3_cap_zero (strain 1.80), P2_cap_zero, P3_zeta0.05, P3_zeta0.7, P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.
+Not finished yet: P3_cap_zero (strain 2.00), P2_cap_zero, P3_zeta0.05, P3_zeta0.7, P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.

@@ -531,9 +531,9 @@ def figure_viscosity(rows, path):
     a3.set_xscale("log")
     a3.set_yscale("log")
     from matplotlib import ticker
-    for axis in (a3.yaxis,):
-        axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: "%g" % v))
-        axis.set_minor_formatter(ticker.FuncFormatter(lambda v, _: "%g" % v if str(int(round(v)))[0] in "25" else ""))
+    # plain numbers on the log axis: the decades, and the minor ticks at 2 and 5 of each
+    a3.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: "%g" % v))
+    a3.yaxis.set_minor_formatter(ticker.FuncFormatter(lambda v, _: "%g" % v if ("%.0e" % v)[0] in "25" else ""))
     a3.set_xlabel(r"$J = \eta^* I$")
     a3.set_ylabel(r"$\mu^*_{visc}/\mu^*_{inviscid} - 1$ (%)")
     a3.grid(True, which="both", alpha=0.3)
@@ -564,7 +564,7 @@ def figure_sensitivity(rows, path):
         d = g[0][2]
         paper = ([p for p in paperdata.WET_POINTS if p["kind"] == "simulation" and str(p["Pstar"]) == ps]
                  if ps != "dry" else [{"mu": paperdata.DRY_MU_QUASISTATIC, "phi": None}])
-        for ax, key, nd in ((axes[0], "mu", 1), (axes[1], "phi", 1)):
+        for ax, key in ((axes[0], "mu"), (axes[1], "phi")):
             ax.errorbar([t[1][key] - t[2][key] for t in g], ys, xerr=[math.hypot(t[1][key + "_err"],
                         t[2][key + "_err"]) for t in g], fmt="o", color=col, capsize=3)
             # the default's own error bar as a band, the paper's value where it lies
@@ -573,11 +573,13 @@ def figure_sensitivity(rows, path):
             for pt in paper:
                 if pt.get(key) is not None:
                     ax.plot([pt[key] - d[key]] * 2, [min(ys) - 0.4, max(ys) + 0.4], ":", color=col, lw=2)
-        axes[2].plot([t[1]["Z"] for t in g], ys, "o", color=col, label="Z")
-        axes[2].plot([t[1]["open"] * 10 for t in g], ys, "s", mfc="none", color=col, label="10 x share open")
-        for val, m in ((d["Z"], "-"), (d.get("open") and d["open"] * 10, "--")):
-            if val is not None:
-                axes[2].plot([val] * 2, [min(ys) - 0.4, max(ys) + 0.4], m, color=col, lw=1)
+        for key, scale, marker, line in (("Z", 1, "o", "-"), ("open", 10, "s", "--")):
+            if ps == "dry" and key == "open":
+                continue  # no bridges
+            axes[2].plot([scale * t[1][key] if t[1].get(key) is not None else np.nan for t in g], ys, marker,
+                         mfc=col if key == "Z" else "none", color=col)
+            if d.get(key) is not None:
+                axes[2].plot([scale * d[key]] * 2, [min(ys) - 0.4, max(ys) + 0.4], line, color=col, lw=1)
     axes[0].set_yticks(y)
     axes[0].set_yticklabels(["%s: %s" % (flowcurve.pstar_label(r["Pstar"]), r["variant"]) for r, _ in items],
                             fontsize=8)
@@ -585,8 +587,9 @@ def figure_sensitivity(rows, path):
     axes[1].set_xlabel(r"$\Phi$ - default")
     axes[2].set_xlabel("Z (dots), 10 x share open (squares); lines: default")
     for ax in axes:
-        ax.axvline(0, color="k", lw=0.8) if ax is not axes[2] else None
         ax.grid(True, axis="x", alpha=0.3)
+    for ax in axes[:2]:
+        ax.axvline(0, color="k", lw=0.8)
     fig.suptitle("one factor at a time against the campaign's default point (band: its error bar)")
     fig.tight_layout()
     return plots._save(fig, path)
