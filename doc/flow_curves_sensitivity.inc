@@ -6,7 +6,8 @@ P*  I      variant        mu*             mu* - default    mu*/default - 1  Phi 
 2   0.003  default        0.377 +- 0.003  --               --               0.6020 +- 0.0003  --                5.59  0.22        1894     no (mu*: no plateau, Phi: no plateau)
 2   0.003  coulomb_total  0.313 +- 0.004  -0.064 +- 0.005  -16.9 +- 1.2 %   0.6119 +- 0.0003  0.0099 +- 0.0004  5.76  0.22        1260     no (mu*: no plateau, Phi: no plateau)
 3   0.003  default        0.345 +- 0.003  --               --               0.6068 +- 0.0003  --                5.56  0.23        1973     no (mu*: no plateau, Phi: no plateau)
+3   0.003  cap_zero       0.298 +- 0.003  -0.047 +- 0.005  -13.6 +- 1.3 %   0.6133 +- 0.0003  0.0065 +- 0.0004  5.39  0.27        1232     no (mu*: no plateau, Phi: no plateau)
 3   0.003  coulomb_total  0.302 +- 0.002  -0.043 +- 0.004  -12.5 +- 1.1 %   0.6127 +- 0.0002  0.0059 +- 0.0004  5.68  0.23        1341     no (mu*: no plateau, Phi: no plateau)
 ==  =====  =============  ==============  ===============  ===============  ================  ================  ====  ==========  =======  =====================================
 
-Not finished yet: P3_cap_zero (strain 2.00), P2_cap_zero, P3_zeta0.05, P3_zeta0.7, P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.
+Not finished yet: P2_cap_zero (strain 0.20), P3_zeta0.05, P3_zeta0.7, P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.
