@@ -53,7 +53,7 @@ P*  I        mu*             mu*_c           dry mu*         sigma22_c  sigma22_
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.03_Pdry         default       20.19          0.282 +- 0.001  0.6121 +- 0.0002  470
+I0.03_Pdry         default       20.79          0.282 +- 0.001  0.6121 +- 0.0002  470
 I0.003_Pdry        default       not started    --              --                0
 I0.1_P1            default       not started    --              --                0
 I0.03_P1           default       not started    --              --                0

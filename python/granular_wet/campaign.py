@@ -414,7 +414,8 @@ def report(grid, points_dir, csv_path, doc, stream=sys.stdout, show=False):
 #: Studies beside the campaign: examples/flow_curves/<name>.json, results/<name>/, doc/flow_curves_<name>.inc
 STUDIES = ("sensitivity", "viscosity", "controller", "bias")
 SENS_COLUMNS = ["Pstar", "I", "N", "zeta", "kappa", "dt", "variant", "mu", "mu_err", "phi", "phi_err", "Z", "cpu_s",
-                "Z_err", "open", "open_err", "nb", "met_tolerance", "strain", "tag"]
+                "Z_err", "open", "open_err", "nb", "muc", "muc_err", "s22cap", "s12cap", "met_tolerance", "strain",
+                "tag"]
 
 
 def _study_variant(tag):
@@ -467,9 +468,12 @@ def study_table(rows, pending):
                       _pm(r.get("mu"), r.get("mu_err")), diff, rel, _pm(r.get("phi"), r.get("phi_err"), 4), dphi,
                       "%.2f" % r["Z"] if r.get("Z") is not None else "--",
                       "%.2f" % r["open"] if r.get("open") is not None else "--",
+                      _pm(r.get("muc"), r.get("muc_err")),
+                      "%.3f" % r["s22cap"] if r.get("s22cap") is not None else "--",
                       "%.0f" % (r.get("cpu_s") or 0), _tolerance(r)])
+    # mu*_c and sigma22_cap: the effective-stress split (contacts' own friction, bridges' pull)
     out = _rst_table(["P*", "I", "variant", "mu*", "mu* - default", "mu*/default - 1", "Phi", "Phi - default", "Z",
-                      "share open", "CPU (s)", "tol"],
+                      "share open", "mu*_c", "s22_cap", "CPU (s)", "tol"],
                      lines) if lines else "No point of this study has finished yet.\n"
     if pending:
         out += "\nNot finished yet: %s.\n" % ", ".join(

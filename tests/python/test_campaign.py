@@ -171,7 +171,8 @@ def test_extrapolation_to_zero_I():
 
 
 def test_sensitivity_figure_only_with_a_variant_beside_its_default(tmp_path):
-    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig", "Z": "v_Z", "open": "v_open"}
+    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig", "Z": "v_Z", "open": "v_open", "muc": "v_muc",
+            "s22cap": "v_s22cap"}
     base = tmp_path / "campaign.json"
     base.write_text(json.dumps({"mode": "checkpoint", "columns": cols,
                                 "points": [{"I": 0.003, "Pstar": 3.0}, {"I": 0.003, "Pstar": "dry"}]}))
@@ -181,7 +182,8 @@ def test_sensitivity_figure_only_with_a_variant_beside_its_default(tmp_path):
         {"I": 0.003, "Pstar": 3.0, "tag": "P3_coulomb_total", "pair_extra": "coulomb total"},
         {"I": 0.003, "Pstar": "dry", "tag": "Pdry_zeta0.7", "zeta": 0.7}]}))
     write_point(str(tmp_path / "c"), "I0.003_P3", vals(0.34, 0.606, open=(0.25, 0.01)))
-    write_point(str(tmp_path / "s"), "P3_zeta0.7", vals(0.33, 0.607, open=(0.24, 0.01)))
+    write_point(str(tmp_path / "s"), "P3_zeta0.7", vals(0.33, 0.607, open=(0.24, 0.01), muc=(0.251, 0.003),
+                                                      s22cap=(-0.4125, 0.001)))
     png = tmp_path / "doc" / "sens.png"
     args = (str(grid), str(tmp_path / "s"), str(base), str(tmp_path / "c"), str(tmp_path / "s.csv"),
             str(tmp_path / "doc" / "sens.inc"), str(png))
@@ -195,6 +197,10 @@ def test_sensitivity_figure_only_with_a_variant_beside_its_default(tmp_path):
     with open(tmp_path / "s.csv") as f:
         rows = {r["tag"]: r for r in csv.DictReader(f)}
     assert float(rows["P3_zeta0.7"]["zeta"]) == 0.7 and rows["I0.003_P3"]["variant"] == "default"
+    # the effective-stress split beside each row: the contacts' friction and the bridges' pull
+    assert float(rows["P3_zeta0.7"]["muc"]) == 0.251 and float(rows["P3_zeta0.7"]["s22cap"]) == -0.4125
+    assert "0.251 +- 0.003" in (tmp_path / "doc" / "sens.inc").read_text() and "-0.412" in (
+        tmp_path / "doc" / "sens.inc").read_text()
 
 
 def test_study_variant_is_the_tag_after_its_I_and_Pstar_fields():
