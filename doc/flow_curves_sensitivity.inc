@@ -9,7 +9,8 @@ P*   I      variant        mu*             mu* - default    mu*/default - 1  Phi
 3    0.003  default        0.345 +- 0.003  --               --               0.6068 +- 0.0003  --                5.56  0.23        0.266 +- 0.003  -0.411   1973     no (mu*: no plateau, Phi: no plateau)
 3    0.003  cap_zero       0.298 +- 0.003  -0.047 +- 0.005  -13.6 +- 1.3 %   0.6133 +- 0.0003  0.0065 +- 0.0004  5.39  0.27        0.266 +- 0.003  -0.075   1232     no (mu*: no plateau, Phi: no plateau)
 3    0.003  coulomb_total  0.302 +- 0.002  -0.043 +- 0.004  -12.5 +- 1.1 %   0.6127 +- 0.0002  0.0059 +- 0.0004  5.68  0.23        0.233 +- 0.002  -0.423   1341     no (mu*: no plateau, Phi: no plateau)
+3    0.003  zeta0.05       0.340 +- 0.003  -0.004 +- 0.004  -1.2 +- 1.2 %    0.6076 +- 0.0003  0.0009 +- 0.0004  5.56  0.23        0.262 +- 0.002  -0.412   1215     no (mu*: no plateau, Phi: no plateau)
 dry  0.003  default        0.263 +- 0.002  --               --               0.6163 +- 0.0003  --                5.24  0.00        0.263 +- 0.002  0.000    1502     no (Phi: no plateau)
 ===  =====  =============  ==============  ===============  ===============  ================  ================  ====  ==========  ==============  =======  =======  =====================================
 
-Not finished yet: P3_zeta0.05 (strain 2.20), P3_zeta0.7, P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.
+Not finished yet: P3_zeta0.7 (strain 0.40), P3_kappa1e3, P3_kappa1e5, P3_dthalf, P3_damp_t1, P3_N4000, P2_zeta0.7, P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.
