@@ -262,7 +262,7 @@ def tables(rows, pending):
             lines.append(["%g" % float(r["Pstar_target"]), "%.4g" % r["I"], _pm(r.get("mu"), r.get("mu_err")),
                           _pm(r.get("muc"), r.get("muc_err")), _pm(d.get("mu"), d.get("mu_err")) if d else "--",
                           "%.3f" % r["s22c"] if r.get("s22c") is not None else "--",
-                          "%.3f" % r["s22cap"] if r.get("s22cap") is not None else "--",
+                          _pm(r.get("s22cap"), None),
                           "%.2f" % r["nb"] if r.get("nb") is not None else "--",
                           "%.2f" % r["open"] if r.get("open") is not None else "--"])
         out.append(_rst_table(["P*", "I", "mu*", "mu*_c", "dry mu*", "sigma22_c", "sigma22_cap", "bridges/grain",
@@ -446,6 +446,16 @@ def study_rows(grid, points_dir, base_grid, base_dir):
     return rows, pending
 
 
+def _point(r):
+    """(P*, I) of a study row: the key by which a variant finds its default point."""
+    return (str(r["Pstar"]), float(r["I_target"]))
+
+
+def _defaults(rows):
+    """The default rows of a study, by (P*, I)."""
+    return {_point(r): r for r in rows if r["variant"] == "default"}
+
+
 def relative_change(v, e, ref, e_ref):
     """(v/ref - 1) in percent and its error, the two errors independent."""
     q = v / ref
@@ -454,11 +464,11 @@ def relative_change(v, e, ref, e_ref):
 
 def study_table(rows, pending):
     """rst: each variant beside the default point at its (P*, I), with the difference and its error."""
-    ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
+    ref = _defaults(rows)
     lines = []
     for r in sorted(rows, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar"]), float(r["I_target"]),
                                          r["variant"] != "default", r["variant"])):
-        d = ref.get((str(r["Pstar"]), float(r["I_target"])))
+        d = ref.get(_point(r))
         diff = rel = dphi = "--"
         if d is not None and r is not d:
             diff = _pm(r["mu"] - d["mu"], math.hypot(r["mu_err"], d["mu_err"]))
@@ -469,7 +479,7 @@ def study_table(rows, pending):
                       "%.2f" % r["Z"] if r.get("Z") is not None else "--",
                       "%.2f" % r["open"] if r.get("open") is not None else "--",
                       _pm(r.get("muc"), r.get("muc_err")),
-                      "%.3f" % r["s22cap"] if r.get("s22cap") is not None else "--",
+                      _pm(r.get("s22cap"), None),
                       "%.0f" % (r.get("cpu_s") or 0), _tolerance(r)])
     # mu*_c and sigma22_cap: the effective-stress split (contacts' own friction, bridges' pull)
     out = _rst_table(["P*", "I", "variant", "mu*", "mu* - default", "mu*/default - 1", "Phi", "Phi - default", "Z",
@@ -485,11 +495,11 @@ def study_table(rows, pending):
 def viscous_rise(rows):
     """(P*, J = eta* I, mu*_visc/mu*_default - 1, its error) of each viscous point ("visc") beside the
     default point at its (P*, I); eta* read from the point's pair_extra (viscosity eta)."""
-    ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
+    ref = _defaults(rows)
     out = []
     for r in rows:
         m = re.search(r"\bviscosity\s+(\S+)", r.get("pair_extra") or "")
-        d = ref.get((str(r["Pstar"]), float(r["I_target"])))
+        d = ref.get(_point(r))
         if r["variant"] == "visc" and m and d is not None:
             rel, err = relative_change(r["mu"], r["mu_err"], d["mu"], d["mu_err"])
             out.append((float(r["Pstar"]), float(m.group(1)) * r["I"], rel / 100.0, err / 100.0))
@@ -550,9 +560,8 @@ def figure_viscosity(rows, path):
 def figure_sensitivity(rows, path):
     """Each variant's mu* and Phi against the default point at its (P*, I), one row per variant, grouped
     by P*; the paper's simulation value at I = 1e-3 (and the dry 0.25) marked on its group."""
-    ref = {(str(r["Pstar"]), float(r["I_target"])): r for r in rows if r["variant"] == "default"}
-    items = [(r, ref[(str(r["Pstar"]), float(r["I_target"]))]) for r in rows
-             if r["variant"] != "default" and (str(r["Pstar"]), float(r["I_target"])) in ref]
+    ref = _defaults(rows)
+    items = [(r, ref[_point(r)]) for r in rows if r["variant"] != "default" and _point(r) in ref]
     if not items:
         return None
     items.sort(key=lambda it: (flowcurve.pstar_sort_key(it[0]["Pstar"]), it[0]["variant"]))
