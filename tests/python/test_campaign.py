@@ -208,3 +208,21 @@ def test_study_variant_is_the_tag_after_its_I_and_Pstar_fields():
     assert campaign._study_variant("P3_coulomb_total") == "coulomb_total"
     assert campaign._study_variant("Pdry_kappa1e5") == "kappa1e5"
     assert campaign._study_variant("P2_I0.01_dt0.01") == "dt0.01"
+
+
+def test_weighted_line_and_the_power_law_of_the_viscous_rise():
+    import numpy as np
+    # exact points: the line back, chi2 0; the slope's error that of the covariance, sqrt(sum w / det)
+    a, ea, b, eb, chi2, dof = campaign.weighted_line([0.0, 1.0, 2.0], [1.0, 3.0, 5.0], [0.1, 0.1, 0.1])
+    assert (a, b, chi2, dof) == (pytest.approx(1.0), pytest.approx(2.0), pytest.approx(0.0, abs=1e-20), 1)
+    assert eb == pytest.approx(0.1 / np.sqrt(2.0)) and ea == pytest.approx(0.1 * np.sqrt(5.0 / 6.0))
+    # viscous points whose rise is 3 J^0.6 exactly: the table gives p = 0.60 and chi2 0 over 3 points
+    rows = []
+    for k, I in enumerate((0.003, 0.01, 0.03)):
+        d = {"variant": "default", "Pstar": 2.0, "I_target": I, "I": I, "mu": 0.4, "mu_err": 0.002}
+        m = 0.4 * (1 + 3.0 * (1.2 * I) ** 0.6)
+        rows += [d, dict(d, variant="visc", mu=m, pair_extra="viscosity 1.2")]
+    text = campaign.viscous_rise_table(rows)
+    assert "0.60 +- 0.0" in text and "0.0/1" in text
+    # below three points at a P* no power is fitted
+    assert campaign.viscous_rise_table(rows[:4]) == ""
