@@ -607,6 +607,7 @@ def figure_sensitivity(rows, path):
     axes[2].set_xlabel("Z (dots), 10 x share open (squares); lines: default")
     for ax in axes:
         ax.grid(True, axis="x", alpha=0.3)
+        ax.xaxis.set_major_locator(plt.MaxNLocator(5))
     for ax in axes[:2]:
         ax.axvline(0, color="k", lw=0.8)
     fig.suptitle("one factor at a time against the campaign's default point (band: its error bar)")
