@@ -183,6 +183,22 @@ def weighted_line(x, y, e):
     return float(a), float(np.sqrt(sxx / det)), float(b), float(np.sqrt(sw / det)), chi2, len(x) - 2
 
 
+def interp_log(x, xs, ys):
+    """y at x, linear in ln x between the neighbouring points of (xs, ys); None outside their range."""
+    pts = sorted(zip(xs, ys))
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        if x0 <= x <= x1:
+            t = math.log(x / x0) / math.log(x1 / x0) if x1 > x0 else 0.0
+            return y0 + t * (y1 - y0)
+    return None
+
+
+def contact_inertial(I, s22c, s22=1.0):
+    """The inertial number under the contacts' pressure, I (sigma22/sigma22_c)^(1/2): the state variable of
+    the effective-stress picture, in which the wet contact network is a dry one sheared at this I."""
+    return I * math.sqrt(s22 / s22c)
+
+
 def extrapolate(points, key, imax=EXTRAPOLATE_IMAX):
     """Weighted least-squares line y = y0 + b I through the points (dicts with I, key and key_err) at
     I <= imax: (y0, error of y0, b, chi^2, degrees of freedom), or None below two distinct I. The error
@@ -260,19 +276,25 @@ def tables(rows, pending):
     wet = [r for r in main if not flowcurve.is_dry(r["Pstar_target"]) and r.get("muc") is not None]
     if wet:
         out.append("\n.. rubric:: Contact part of the stress (Badetti et al. 2018): "
-                   "mu*_c = sigma12_c / sigma22_c against the dry mu*\n\n")
+                   "mu*_c = sigma12_c / sigma22_c against the dry mu* at the same I and at the contacts' "
+                   "inertial number I_c = I (sigma22/sigma22_c)^(1/2) (interpolated in ln I)\n\n")
         dry = {float(r["I_target"]): r for r in main if flowcurve.is_dry(r["Pstar_target"])}
+        dry_I = [d["I"] for d in dry.values()]
         lines = []
         for r in sorted(wet, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar_target"]), float(r["I_target"]))):
             d = dry.get(float(r["I_target"]))
+            Ic = contact_inertial(r["I"], r["s22c"]) if r.get("s22c") else None
+            at_Ic = None if Ic is None else interp_log(Ic, dry_I, [x["mu"] for x in dry.values()])
+            at_Ic_err = None if Ic is None else interp_log(Ic, dry_I, [x["mu_err"] for x in dry.values()])
             lines.append(["%g" % float(r["Pstar_target"]), "%.4g" % r["I"], _pm(r.get("mu"), r.get("mu_err")),
                           _pm(r.get("muc"), r.get("muc_err")), _pm(d.get("mu"), d.get("mu_err")) if d else "--",
+                          "%.4g" % Ic if Ic is not None else "--", _pm(at_Ic, at_Ic_err),
                           "%.3f" % r["s22c"] if r.get("s22c") is not None else "--",
                           _pm(r.get("s22cap"), None),
                           "%.2f" % r["nb"] if r.get("nb") is not None else "--",
                           "%.2f" % r["open"] if r.get("open") is not None else "--"])
-        out.append(_rst_table(["P*", "I", "mu*", "mu*_c", "dry mu*", "sigma22_c", "sigma22_cap", "bridges/grain",
-                               "share open"], lines))
+        out.append(_rst_table(["P*", "I", "mu*", "mu*_c", "dry mu*", "I_c", "dry mu* at I_c", "sigma22_c",
+                               "sigma22_cap", "bridges/grain", "share open"], lines))
     if pending:
         out.append("\n.. rubric:: Points not finished yet (they continue from their checkpoints)\n\n")
         lines = []

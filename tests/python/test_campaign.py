@@ -226,3 +226,18 @@ def test_weighted_line_and_the_power_law_of_the_viscous_rise():
     assert "0.60 +- 0.0" in text and "0.0/1" in text
     # below three points at a P* no power is fitted
     assert campaign.viscous_rise_table(rows[:4]) == ""
+
+
+def test_dry_friction_at_the_contacts_inertial_number():
+    # linear in ln I: halfway between 0.01 and 0.1 in ln I is sqrt(0.001); outside the range nothing
+    assert campaign.interp_log(0.001 ** 0.5, [0.1, 0.01], [0.33, 0.27]) == pytest.approx(0.30)
+    assert campaign.interp_log(0.01, [0.01, 0.1], [0.27, 0.33]) == pytest.approx(0.27)
+    assert campaign.interp_log(0.2, [0.01, 0.1], [0.27, 0.33]) is None
+    # contacts that carry 4 sigma22 are sheared at half the inertial number
+    assert campaign.contact_inertial(0.03, 4.0) == pytest.approx(0.015)
+    dry = [{"variant": "", "Pstar_target": "dry", "I_target": I, "I": I, "mu": m, "mu_err": 0.002, "phi": 0.61,
+            "phi_err": 0.001} for I, m in ((0.01, 0.26), (0.1, 0.32))]
+    wet = dict(dry[1], Pstar_target=1.0, mu=0.5, muc=0.29, muc_err=0.001, s22c=100.0 ** 0.5 / 1.0, s22cap=-1.1)
+    text = campaign.tables(dry + [wet], [])
+    # I_c = 0.1 / 10^(1/2): the dry friction halfway, 0.29, beside the contacts' 0.29
+    assert "0.03162" in text and "0.290 +- 0.002" in text
