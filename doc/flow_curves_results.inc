@@ -59,7 +59,7 @@ P*  I        mu*             mu*_c           dry mu*         I_c        dry mu* 
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.01_P1           default       7.60           0.487 +- 0.003  0.5919 +- 0.0004  830
+I0.01_P1           default       9.10           0.488 +- 0.003  0.5921 +- 0.0004  1008
 I0.1_Pdry_stock    stock         not started    --              --                0
 I0.03_Pdry_stock   stock         not started    --              --                0
 I0.01_Pdry_stock   stock         not started    --              --                0

@@ -158,6 +158,14 @@ def _tolerance(r, tol_mu=0.01, tol_phi=0.002):
     return "no (%s)" % ", ".join(why) if why else "no"
 
 
+def _pending_note(pending):
+    """One line naming a grid's unfinished points and the strain each has reached."""
+    if not pending:
+        return ""
+    return "\nNot finished yet: %s.\n" % ", ".join(
+        "%s (strain %.2f)" % (p["tag"], p["strain"]) if p.get("strain") is not None else p["tag"] for p in pending)
+
+
 def _rst_table(header, lines):
     widths = [max(len(str(x)) for x in col) for col in zip(header, *lines)]
     sep = "  ".join("=" * w for w in widths)
@@ -340,29 +348,37 @@ def figure_stock(rows, path):
 
 
 def figure_badetti(rows, path):
+    """The contacts' friction against the dry flow curve, at the imposed I (left) and at the contacts' own
+    inertial number I_c (right), where the effective-stress picture puts it on the dry curve."""
     main = [r for r in rows if not r["variant"]]
     wet = [r for r in main if not flowcurve.is_dry(r["Pstar_target"]) and r.get("muc") is not None]
     dry = sorted([r for r in main if flowcurve.is_dry(r["Pstar_target"])], key=lambda r: r["I"])
     if not wet:
         return None
     plt = plots._plt()
-    fig, ax = plt.subplots(figsize=(6, 4.5))
-    if dry:
-        ax.errorbar([r["I"] for r in dry], [r["mu"] for r in dry], yerr=[r["mu_err"] for r in dry], color="k",
-                    marker="o", capsize=3, label=r"dry $\mu^*$")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
     groups = {}
     for r in wet:
         groups.setdefault(float(r["Pstar_target"]), []).append(r)
-    for ps in sorted(groups):
-        rs = sorted(groups[ps], key=lambda r: r["I"])
-        ax.errorbar([r["I"] for r in rs], [r["muc"] for r in rs], yerr=[r["muc_err"] for r in rs], marker="s",
-                    capsize=3, ls="--", label=r"P* = %g: $\sigma_{12}^c/\sigma_{22}^c$" % ps)
-    ax.set_xscale("log")
-    ax.set_xlabel("I")
-    ax.set_ylabel("friction coefficient")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title("contact part of the stress against the dry flow curve")
+    for ax, at_Ic in zip(axes, (False, True)):
+        if dry:
+            ax.errorbar([r["I"] for r in dry], [r["mu"] for r in dry], yerr=[r["mu_err"] for r in dry], color="k",
+                        marker="o", capsize=3, label=r"dry $\mu^*$")
+        for ps in sorted(groups):
+            rs = sorted(groups[ps], key=lambda r: r["I"])
+            if at_Ic:
+                rs = [r for r in rs if r.get("s22c")]
+            x = [contact_inertial(r["I"], r["s22c"]) if at_Ic else r["I"] for r in rs]
+            ax.errorbar(x, [r["muc"] for r in rs], yerr=[r["muc_err"] for r in rs], marker="s", capsize=3, ls="--",
+                        label=r"P* = %g: $\sigma_{12}^c/\sigma_{22}^c$" % ps)
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$I_c = I\,(\sigma_{22}/\sigma_{22}^c)^{1/2}$ (wet), I (dry)" if at_Ic else "I")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("friction coefficient")
+    axes[0].legend(fontsize=8)
+    axes[0].set_title("at the imposed inertial number")
+    axes[1].set_title("at the contacts' inertial number")
+    fig.suptitle("contact part of the stress against the dry flow curve")
     fig.tight_layout()
     return plots._save(fig, path)
 
@@ -513,11 +529,7 @@ def study_table(rows, pending):
     out = _rst_table(["P*", "I", "variant", "mu*", "mu* - default", "mu*/default - 1", "Phi", "Phi - default", "Z",
                       "share open", "mu*_c", "s22_cap", "CPU (s)", "tol"],
                      lines) if lines else "No point of this study has finished yet.\n"
-    if pending:
-        out += "\nNot finished yet: %s.\n" % ", ".join(
-            "%s (strain %.2f)" % (p["tag"], p["strain"]) if p.get("strain") is not None else p["tag"]
-            for p in pending)
-    return out
+    return out + _pending_note(pending)
 
 
 def viscous_rise(rows):
@@ -684,8 +696,7 @@ def error_cost_rows(grid, points_dir, n_points=14):
     transform of growing prefixes of the steady series (fix flow/stats's series file), each prefix's
     cost being the point's CPU time (segments.json) prorated by the samples up to its end, transient
     and preparation included (a uniform cost per sample: the same scene throughout)."""
-    rows, _ = load(grid, points_dir)
-    points = {p["tag"]: p for p in sweep.load_grid(grid)[0]}
+    rows, pending = load(grid, points_dir)
     out = []
     for r in rows:
         d = os.path.join(points_dir, r["tag"])
@@ -703,7 +714,7 @@ def error_cost_rows(grid, points_dir, n_points=14):
             # tau_int of the whole steady series, in strain
             item[name + "_tau_strain"] = stats.tau_int(ser[key][steady]) * dstrain
         out.append(item)
-    return out
+    return out, pending
 
 
 def figure_error_cost(items, path):
@@ -729,7 +740,7 @@ def figure_error_cost(items, path):
     return plots._save(fig, path)
 
 
-def error_cost_table(items):
+def error_cost_table(items, pending=()):
     lines = []
     for it in sorted(items, key=lambda i: (flowcurve.pstar_sort_key(i["Pstar"]), float(i["I"]), i["N"], i["tag"])):
         row = [it["tag"], flowcurve.pstar_label(it["Pstar"]).replace("P* = ", ""), "%g" % float(it["I"]), "%d" % it["N"],
@@ -738,16 +749,17 @@ def error_cost_table(items):
             c, e, pl = it[name]
             row += ["%.2g%s" % (e[-1], "" if pl[-1] else " (no plateau)"), "%.3f" % it[name + "_tau_strain"]]
         lines.append(row)
-    return _rst_table(["point", "P*", "I", "N", "CPU (s)", "steady strain", "error mu*", "tau_int mu* (strain)",
+    text = _rst_table(["point", "P*", "I", "N", "CPU (s)", "steady strain", "error mu*", "tau_int mu* (strain)",
                        "error Phi", "tau_int Phi (strain)"], lines) if lines else "No finished point yet.\n"
+    return text + _pending_note(pending)
 
 
 def write_error_cost(grid, points_dir, doc, name, stream=sys.stdout):
-    items = error_cost_rows(grid, points_dir) if os.path.isdir(points_dir) else []
+    items, pending = error_cost_rows(grid, points_dir) if os.path.isdir(points_dir) else ([], [])
     os.makedirs(doc, exist_ok=True)
     inc = os.path.join(doc, name + ".inc")
     flowcurve.atomic_write_text(inc, ".. This file is generated by python3 -m granular_wet.campaign errorcost; "
-                                "do not edit.\n\n" + error_cost_table(items))
+                                "do not edit.\n\n" + error_cost_table(items, pending))
     f = figure_error_cost(items, os.path.join(doc, name + ".png"))
     stream.write("%s\n%s\n" % (inc, f or "(no finished point: no figure)"))
     return 0

@@ -142,13 +142,15 @@ def test_error_against_cpu_time(tmp_path):
         for k in range(n):
             f.write("%d %.10g %d %.17g %.17g\n" % (10 * k, 1e-3 * k, k >= cut, 0.26 + 0.01 * rng.standard_normal(),
                                                     0.59 + 0.001 * rng.standard_normal()))
-    items = campaign.error_cost_rows(str(grid), str(out))
-    assert len(items) == 1
+    items, pending = campaign.error_cost_rows(str(grid), str(out))
+    assert len(items) == 1 and pending == []
     c, e, pl = items[0]["mu"]
     assert c[-1] == pytest.approx(100.0) and c[0] == pytest.approx(100.0 * (cut + 64) / n)  # prorated CPU
     assert pl[-1] and e[-1] == pytest.approx(0.01 / np.sqrt(n - cut), rel=0.15)
     assert items[0]["mu_tau_strain"] == pytest.approx(1e-3, rel=0.3)
     assert "dry" in campaign.error_cost_table(items)
+    # an unfinished point of the grid is named under the table
+    assert "Not finished yet: I0.1_P2." in campaign.error_cost_table(items, [{"tag": "I0.1_P2", "strain": None}])
 
 
 def test_extrapolation_to_zero_I():
