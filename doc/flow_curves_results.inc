@@ -71,7 +71,7 @@ P*  I        mu*             mu*_c           dry mu*         I_c        dry mu* 
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.01_Pdry_stock   stock         1.90           0.271 +- 0.003  0.6153 +- 0.0001  418
+I0.01_Pdry_stock   stock         8.70           0.264 +- 0.002  0.6154 +- 0.0001  1622
 I0.003_P1          default       not started    --              --                0
 I0.001_P1          default       not started    --              --                0
 I0.1_P0.5          default       not started    --              --                0
