@@ -31,6 +31,7 @@ dry  0.09999  0.329 +- 0.001  0.6011 +- 0.0002  3.23  30.04   219      no (Phi: 
 =======  ===  ====  ==============  ================  =======  ==============  ================  ===============
 variant  P*   I     mu*             Phi               CPU (s)  default mu*     default Phi       default CPU (s)
 =======  ===  ====  ==============  ================  =======  ==============  ================  ===============
+stock    dry  0.01  0.266 +- 0.001  0.6155 +- 0.0001  2038     0.264 +- 0.002  0.6158 +- 0.0002  1093
 stock    dry  0.03  0.281 +- 0.001  0.6126 +- 0.0002  1173     0.281 +- 0.001  0.6122 +- 0.0002  529
 stock    dry  0.1   0.329 +- 0.001  0.6013 +- 0.0002  437      0.329 +- 0.001  0.6011 +- 0.0002  219
 =======  ===  ====  ==============  ================  =======  ==============  ================  ===============
@@ -68,20 +69,19 @@ P*  I        mu*             mu*_c           dry mu*         I_c        dry mu* 
 
 .. rubric:: Points not finished yet (they continue from their checkpoints)
 
-=================  ============  =============  ==============  ================  ==============
-point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
-=================  ============  =============  ==============  ================  ==============
-I0.01_Pdry_stock   stock         8.70           0.264 +- 0.002  0.6154 +- 0.0001  1622
-I0.003_P1          default       not started    --              --                0
-I0.001_P1          default       not started    --              --                0
-I0.1_P0.5          default       not started    --              --                0
-I0.03_P0.5         default       not started    --              --                0
-I0.01_P0.5         default       not started    --              --                0
-I0.003_P0.5        default       not started    --              --                0
-I0.001_P0.5        default       not started    --              --                0
-I0.003_P2_N4000    N 4000        not started    --              --                0
-I0.01_P2_N4000     N 4000        not started    --              --                0
-I0.01_P2_kappa1e5  kappa 100000  not started    --              --                0
-I0.003_Pdry_stock  stock         not started    --              --                0
-I0.001_Pdry_stock  stock         not started    --              --                0
-=================  ============  =============  ==============  ================  ==============
+=================  ============  =============  ==========  ==========  ==============
+point              variant       strain so far  mu* so far  Phi so far  CPU so far (s)
+=================  ============  =============  ==========  ==========  ==============
+I0.003_P1          default       not started    --          --          0
+I0.001_P1          default       not started    --          --          0
+I0.1_P0.5          default       not started    --          --          0
+I0.03_P0.5         default       not started    --          --          0
+I0.01_P0.5         default       not started    --          --          0
+I0.003_P0.5        default       not started    --          --          0
+I0.001_P0.5        default       not started    --          --          0
+I0.003_P2_N4000    N 4000        not started    --          --          0
+I0.01_P2_N4000     N 4000        not started    --          --          0
+I0.01_P2_kappa1e5  kappa 100000  not started    --          --          0
+I0.003_Pdry_stock  stock         not started    --          --          0
+I0.001_Pdry_stock  stock         not started    --          --          0
+=================  ============  =============  ==========  ==========  ==============
