@@ -69,19 +69,19 @@ P*  I        mu*             mu*_c           dry mu*         I_c        dry mu* 
 
 .. rubric:: Points not finished yet (they continue from their checkpoints)
 
-=================  ============  =============  ==========  ==========  ==============
-point              variant       strain so far  mu* so far  Phi so far  CPU so far (s)
-=================  ============  =============  ==========  ==========  ==============
-I0.003_P1          default       not started    --          --          0
-I0.001_P1          default       not started    --          --          0
-I0.1_P0.5          default       not started    --          --          0
-I0.03_P0.5         default       not started    --          --          0
-I0.01_P0.5         default       not started    --          --          0
-I0.003_P0.5        default       not started    --          --          0
-I0.001_P0.5        default       not started    --          --          0
-I0.003_P2_N4000    N 4000        not started    --          --          0
-I0.01_P2_N4000     N 4000        not started    --          --          0
-I0.01_P2_kappa1e5  kappa 100000  not started    --          --          0
-I0.003_Pdry_stock  stock         not started    --          --          0
-I0.001_Pdry_stock  stock         not started    --          --          0
-=================  ============  =============  ==========  ==========  ==============
+=================  ============  =============  ==============  ================  ==============
+point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
+=================  ============  =============  ==============  ================  ==============
+I0.003_P1          default       0.00           0.000 +- 0.000  0.0000 +- 0.0000  85
+I0.001_P1          default       not started    --              --                0
+I0.1_P0.5          default       not started    --              --                0
+I0.03_P0.5         default       not started    --              --                0
+I0.01_P0.5         default       not started    --              --                0
+I0.003_P0.5        default       not started    --              --                0
+I0.001_P0.5        default       not started    --              --                0
+I0.003_P2_N4000    N 4000        not started    --              --                0
+I0.01_P2_N4000     N 4000        not started    --              --                0
+I0.01_P2_kappa1e5  kappa 100000  not started    --              --                0
+I0.003_Pdry_stock  stock         not started    --              --                0
+I0.001_Pdry_stock  stock         not started    --              --                0
+=================  ============  =============  ==============  ================  ==============

@@ -18,4 +18,4 @@ P*   I      variant        mu*             mu* - default    mu*/default - 1  Phi
 dry  0.003  default        0.263 +- 0.002  --               --               0.6163 +- 0.0003  --                 5.24  0.00        0.263 +- 0.002  0.000    1502     no (Phi: no plateau)
 ===  =====  =============  ==============  ===============  ===============  ================  =================  ====  ==========  ==============  =======  =======  =====================================
 
-Not finished yet: P3_N4000 (strain 0.20), P2_zeta0.7 (strain 1.60), P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.
+Not finished yet: P3_N4000 (strain 0.50), P2_zeta0.7 (strain 2.90), P2_kappa1e5, Pdry_zeta0.7, Pdry_kappa1e5.
