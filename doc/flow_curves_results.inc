@@ -72,7 +72,7 @@ P*  I        mu*             mu*_c           dry mu*         I_c        dry mu* 
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.003_P1          default       1.40           0.475 +- 0.004  0.5920 +- 0.0003  512
+I0.003_P1          default       2.20           0.477 +- 0.004  0.5919 +- 0.0003  801
 I0.001_P1          default       not started    --              --                0
 I0.1_P0.5          default       not started    --              --                0
 I0.03_P0.5         default       not started    --              --                0
