@@ -287,18 +287,18 @@ def tables(rows, pending):
                    "mu*_c = sigma12_c / sigma22_c against the dry mu* at the same I and at the contacts' "
                    "inertial number I_c = I (sigma22/sigma22_c)^(1/2) (interpolated in ln I)\n\n")
         dry = {float(r["I_target"]): r for r in main if flowcurve.is_dry(r["Pstar_target"])}
-        dry_I = [d["I"] for d in dry.values()]
+        # the dry curve, once, for the interpolation at each wet row's I_c
+        dry_I, dry_mu, dry_err = ([d[k] for d in dry.values()] for k in ("I", "mu", "mu_err"))
         lines = []
         for r in sorted(wet, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar_target"]), float(r["I_target"]))):
             d = dry.get(float(r["I_target"]))
             Ic = contact_inertial(r["I"], r["s22c"]) if r.get("s22c") else None
-            at_Ic = None if Ic is None else interp_log(Ic, dry_I, [x["mu"] for x in dry.values()])
-            at_Ic_err = None if Ic is None else interp_log(Ic, dry_I, [x["mu_err"] for x in dry.values()])
+            at_Ic = None if Ic is None else interp_log(Ic, dry_I, dry_mu)
+            at_Ic_err = None if Ic is None else interp_log(Ic, dry_I, dry_err)
             lines.append(["%g" % float(r["Pstar_target"]), "%.4g" % r["I"], _pm(r.get("mu"), r.get("mu_err")),
                           _pm(r.get("muc"), r.get("muc_err")), _pm(d.get("mu"), d.get("mu_err")) if d else "--",
                           "%.4g" % Ic if Ic is not None else "--", _pm(at_Ic, at_Ic_err),
-                          "%.3f" % r["s22c"] if r.get("s22c") is not None else "--",
-                          _pm(r.get("s22cap"), None),
+                          _pm(r.get("s22c"), None), _pm(r.get("s22cap"), None),
                           "%.2f" % r["nb"] if r.get("nb") is not None else "--",
                           "%.2f" % r["open"] if r.get("open") is not None else "--"])
         out.append(_rst_table(["P*", "I", "mu*", "mu*_c", "dry mu*", "I_c", "dry mu* at I_c", "sigma22_c",
