@@ -691,6 +691,13 @@ STUDY_FIGURES = {"viscosity": figure_viscosity, "sensitivity": figure_sensitivit
 STUDY_NOTES = {"viscosity": viscous_rise_table}
 
 
+def named_study(name, grid, points_dir, base_grid, base_dir, csv_path, doc_dir):
+    """study() of one named study, writing doc/flow_curves_<name>.inc and its figure if it has one."""
+    return study(grid, points_dir, base_grid, base_dir, csv_path,
+                 os.path.join(doc_dir, "flow_curves_%s.inc" % name), os.path.join(doc_dir, "flow_curves_%s.png" % name),
+                 figure=STUDY_FIGURES.get(name), notes=STUDY_NOTES.get(name))
+
+
 def error_cost_rows(grid, points_dir, n_points=14):
     """Error bar of mu* and Phi against CPU time for each finished point of a grid: the block
     transform of growing prefixes of the steady series (fix flow/stats's series file), each prefix's
@@ -799,10 +806,7 @@ def main(argv=None):
         if a.cmd == "errorcost":
             return write_error_cost(a.grid, a.points, a.doc, a.name)
         if a.cmd in STUDIES:
-            return study(a.grid, a.points, a.base_grid, a.base_points, a.csv,
-                         os.path.join(a.doc, "flow_curves_%s.inc" % a.cmd),
-                         os.path.join(a.doc, "flow_curves_%s.png" % a.cmd), figure=STUDY_FIGURES.get(a.cmd),
-                         notes=STUDY_NOTES.get(a.cmd))
+            return named_study(a.cmd, a.grid, a.points, a.base_grid, a.base_points, a.csv, a.doc)
         rc = report(a.grid, a.points, a.csv, a.doc, show=a.print)
         if a.grid == default_grid:
             write_error_cost(a.grid, a.points, a.doc, "error_vs_cost")
@@ -814,10 +818,8 @@ def main(argv=None):
             for name in STUDIES:
                 g = os.path.join(root, "examples", "flow_curves", name + ".json")
                 if os.path.exists(g):
-                    study(g, os.path.join(results, name), a.grid, a.points, os.path.join(results, name + ".csv"),
-                          os.path.join(a.doc, "flow_curves_%s.inc" % name),
-                          os.path.join(a.doc, "flow_curves_%s.png" % name), figure=STUDY_FIGURES.get(name),
-                          notes=STUDY_NOTES.get(name))
+                    named_study(name, g, os.path.join(results, name), a.grid, a.points,
+                                os.path.join(results, name + ".csv"), a.doc)
         return rc
     except (OSError, ValueError) as e:
         sys.stderr.write("python3 -m granular_wet.campaign: error: %s\n" % e)
