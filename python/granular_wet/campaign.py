@@ -65,7 +65,7 @@ def load(grid_path, out):
                 prog["strain"] = st.header.get("strain")
                 for name in ("mu", "phi"):
                     e = st.estimates.get(opts["columns"][name])
-                    if e:
+                    if e and e.get("n"):  # none before the transient ends: no estimate, not 0 +- 0
                         prog[name], prog[name + "_err"], prog[name + "_plateau"] = e["mean"], e["error"], e["plateau"]
             except (OSError, ValueError, KeyError):
                 pass

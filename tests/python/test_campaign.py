@@ -92,6 +92,22 @@ def test_report_tables_and_csv(tmp_path):
     assert (doc / "flow_curves.png").stat().st_size > 1000
 
 
+def test_a_point_still_in_its_transient_has_no_estimate_yet(tmp_path):
+    g = tmp_path / "grid.json"
+    g.write_text(json.dumps({"mode": "checkpoint", "columns": {"mu": "v_mu", "phi": "v_Phi"},
+                             "points": [{"I": 0.001, "Pstar": 1.0}]}))
+    d = tmp_path / "points" / "I0.001_P1"
+    d.mkdir(parents=True)
+    (d / "stats.txt").write_text("# fix flow/stats st: steady-state estimates\n"
+                                 "# step 3121000 wall 480 strain 0.5 samples 501 steady 0 steady_from_step 0 nevery 10\n"
+                                 + HEAD + "v_mu 0 0 0 0 1 0 0 0 0 0\nv_Phi 0 0 0 0 1 0 0 0 0 0\n")
+    rows, pending = campaign.load(str(g), str(tmp_path / "points"))
+    assert rows == [] and len(pending) == 1
+    assert pending[0]["strain"] == 0.5 and "mu" not in pending[0] and "phi" not in pending[0]
+    text = campaign.tables([], pending)
+    assert "0.000 +- 0.000" not in text and "I0.001_P1" in text
+
+
 def test_study_beside_the_default_points(tmp_path):
     # a study (here: lubricated bridges) against the campaign's default points at the same (P*, I)
     cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig", "Z": "v_Z"}
