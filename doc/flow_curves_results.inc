@@ -74,7 +74,7 @@ P*  I        mu*             mu*_c           dry mu*         I_c        dry mu* 
 =================  ============  =============  ==============  ================  ==============
 point              variant       strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  ============  =============  ==============  ================  ==============
-I0.001_P1          default       0.60           0.465 +- 0.006  0.5916 +- 0.0002  649
+I0.001_P1          default       2.60           0.486 +- 0.006  0.5933 +- 0.0003  2586
 I0.1_P0.5          default       not started    --              --                0
 I0.03_P0.5         default       not started    --              --                0
 I0.01_P0.5         default       not started    --              --                0
