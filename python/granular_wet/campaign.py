@@ -64,8 +64,8 @@ def load(grid_path, out):
                 st = logs.read_flow_stats(os.path.join(d, opts["stats_file"]))
                 prog["strain"] = st.header.get("strain")
                 for name in ("mu", "phi"):
-                    e = st.estimates.get(opts["columns"][name])
-                    if e and e.get("n"):  # none before the transient ends: no estimate, not 0 +- 0
+                    e = st.estimate(opts["columns"][name])
+                    if e:
                         prog[name], prog[name + "_err"], prog[name + "_plateau"] = e["mean"], e["error"], e["plateau"]
             except (OSError, ValueError, KeyError):
                 pass

@@ -300,6 +300,11 @@ class FlowStatsFile:
     def names(self):
         return list(self.estimates)
 
+    def estimate(self, name):
+        """The estimate of one quantity, or None while the steady part has fewer than two samples
+        (before the transient ends the file holds zeros, not an estimate)."""
+        return self.estimates.get(name) if self.header.get("steady", 0) > 1 else None
+
 
 def _header_pairs(tokens, path):
     if len(tokens) % 2 or _floats(tokens[1::2]) is None:

@@ -472,9 +472,9 @@ class Sweep:
             msg += ", step %s" % _last_step(j.log_path)
         else:
             msg += ", strain %.3f, %d steady samples" % (st.header.get("strain", 0.0), st.header.get("steady", 0))
-            for name, key in (self.opts["columns"].items() if st.header.get("steady", 0) > 1 else ()):
-                e = st.estimates.get(key)
-                if e is not None and list(self.opts["columns"]).index(name) < 2:
+            for name, key in list(self.opts["columns"].items())[:2]:
+                e = st.estimate(key)
+                if e is not None:
                     msg += ", %s %.4f +- %.4f%s" % (name, e["mean"], e["error"], "" if e["plateau"] else " (no plateau)")
         left = self.time_left()
         if left is not None:

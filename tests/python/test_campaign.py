@@ -14,12 +14,13 @@ from granular_wet import campaign, flowcurve
 HEAD = ("# quantity n mean error rel_error tau_int tau_error plateau error_error error_tau block_size\n")
 
 
-def stats_text(strain, values, plateau=1):
-    """A fix flow/stats estimates file with the given {key: (mean, error)}."""
+def stats_text(strain, values, plateau=1, steady=50):
+    """A fix flow/stats estimates file with the given {key: (mean, error)} over `steady` samples."""
     lines = ["# fix flow/stats st: steady-state estimates\n",
-             "# step 1000 wall 5 strain %g samples 100 steady 50 steady_from_step 500 nevery 10\n" % strain, HEAD]
+             "# step 1000 wall 5 strain %g samples 100 steady %d steady_from_step 500 nevery 10\n" % (strain, steady),
+             HEAD]
     for k, (m, e) in values.items():
-        lines.append("%s 50 %r %r 0.01 2 1 %d 0.001 %r 1\n" % (k, m, e, plateau, e))
+        lines.append("%s %d %r %r 0.01 2 1 %d 0.001 %r 1\n" % (k, steady, m, e, plateau, e))
     return "".join(lines)
 
 
@@ -98,9 +99,7 @@ def test_a_point_still_in_its_transient_has_no_estimate_yet(tmp_path):
                              "points": [{"I": 0.001, "Pstar": 1.0}]}))
     d = tmp_path / "points" / "I0.001_P1"
     d.mkdir(parents=True)
-    (d / "stats.txt").write_text("# fix flow/stats st: steady-state estimates\n"
-                                 "# step 3121000 wall 480 strain 0.5 samples 501 steady 0 steady_from_step 0 nevery 10\n"
-                                 + HEAD + "v_mu 0 0 0 0 1 0 0 0 0 0\nv_Phi 0 0 0 0 1 0 0 0 0 0\n")
+    (d / "stats.txt").write_text(stats_text(0.5, {"v_mu": (0.0, 0.0), "v_Phi": (0.0, 0.0)}, plateau=0, steady=0))
     rows, pending = campaign.load(str(g), str(tmp_path / "points"))
     assert rows == [] and len(pending) == 1
     assert pending[0]["strain"] == 0.5 and "mu" not in pending[0] and "phi" not in pending[0]
