@@ -3,7 +3,8 @@
 #   bash examples/flow_curves/run_campaign.sh [budget] [jobs]      e.g. 1:30:00 2
 # Points run one rank each (--np 0), two at a time by default, niced, from a frozen copy of the plugin;
 # each checkpoints itself into examples/flow_curves/results/campaign/<tag>/ and resumes there on the next
-# invocation, on this machine or another. Progress every minute: points done, strain and error bars of the
+# invocation, on this machine or another. ONLY='I0.01_P2_N4000,I0.001_*' runs just the points whose tags
+# match (shell patterns), the rest later. Progress every minute: points done, strain and error bars of the
 # running points, budget left. Then: python3 -m granular_wet.campaign report (tables and figures).
 set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -12,4 +13,5 @@ ROOT=$(cd "$HERE/../.." && pwd)
 . "$ROOT/build/env.sh"
 exec /usr/bin/python3 -m granular_wet.sweep --grid "${GRID:-$HERE/campaign.json}" --input "$HERE/in.flow_point" \
   --out "${OUT:-$HERE/results/campaign}" --np 0 --jobs "${2:-2}" --nice "${NICE:-19}" \
-  --plugin "$ROOT/build/granularwetplugin.so" --budget "${1:-2h}" --progress-interval "${PROGRESS:-60}"
+  --plugin "$ROOT/build/granularwetplugin.so" --budget "${1:-2h}" --progress-interval "${PROGRESS:-60}" \
+  ${ONLY:+--only "$ONLY"}

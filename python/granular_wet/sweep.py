@@ -3,13 +3,16 @@
 
     python3 -m granular_wet.sweep --grid grid.json --input template.in --np 2 --out DIR \
         [--lmp lmp] [--mpirun mpirun] [--jobs K] [--budget 2:30:00] [--plugin file.so] [--nice 19]
+        [--only 'I0.01_*,I0.001_P1']
 
 Each point runs in DIR/<tag>/ as  mpirun -np N lmp -in template.in -log log.lammps
 -var I <I> -var Pstar <P*> -var tag <tag> [-var name value for the grid's "vars"]  (--np 0: no mpirun).
 A point counts as done only when DIR/<tag>/result.json exists; it is written atomically after the
 job ended with status 0 and its output was reduced. Failed points are recorded (DIR/<tag>/failed.json,
 DIR/failures.json), never given a result, retried on the next invocation; the exit status is then
-nonzero. --jobs runs that many points at once. At the end DIR/flowcurve.csv and DIR/flowcurve.png.
+nonzero. --jobs runs that many points at once; --only runs the points whose tags match one of its
+comma-separated shell patterns (in the grid's order), the others wait for a later invocation. At the
+end DIR/flowcurve.csv and DIR/flowcurve.png, over every finished point of the grid.
 
 Two kinds of grid (doc/granular_wet_python.rst):
 - "mode": "log" (default): a point is one uninterrupted LAMMPS run, reduced from its log; a killed
@@ -26,6 +29,7 @@ Two kinds of grid (doc/granular_wet_python.rst):
 import argparse
 import datetime
 import fcntl
+import fnmatch
 import hashlib
 import itertools
 import json
@@ -247,8 +251,10 @@ class Job:
 
 class Sweep:
     def __init__(self, points, opts, input_path, out, lmp="lmp", mpirun="mpirun", np_=1,
-                 progress_interval=30.0, stream=sys.stdout, jobs=1, budget=None, nice=0, plugin=None):
+                 progress_interval=30.0, stream=sys.stdout, jobs=1, budget=None, nice=0, plugin=None,
+                 only=None):
         self.points = points
+        self.only = only
         self.opts = opts
         self.input = os.path.abspath(input_path)
         self.input_sha = None
@@ -503,11 +509,17 @@ class Sweep:
         # a fresh checkpointed point needs time for its preparation, or that work is lost
         return left is None or left > (300 if self.checkpoint else 0)
 
+    def selected(self, p):
+        return self.only is None or any(fnmatch.fnmatchcase(p["tag"], pat) for pat in self.only)
+
     def run(self):
         todo = [p for p in self.points if not self.is_done(p)]
         self.done = len(self.points) - len(todo)
-        self.say("%d points, %d already done, %d to run (out: %s%s)" % (
-            len(self.points), self.done, len(todo), self.out,
+        left = [p for p in todo if not self.selected(p)]
+        todo = [p for p in todo if self.selected(p)]
+        self.say("%d points, %d already done, %d to run%s (out: %s%s)" % (
+            len(self.points), self.done, len(todo),
+            ", %d left for later (--only)" % len(left) if self.only is not None else "", self.out,
             ", budget %s" % _hms(self.time_left()) if self.deadline is not None else ""))
         queue = list(todo)
         last = time.time()
@@ -527,7 +539,8 @@ class Sweep:
                     self.progress(j)
         self.write_table(plot=True)
         self.say("%s | table %s" % (self.status(), os.path.join(self.out, "flowcurve.csv")))
-        return 0 if not self.failed and self.done == len(self.points) else 1
+        complete = all(self.is_done(p) for p in self.points if self.selected(p))
+        return 0 if not self.failed and complete else 1
 
     def write_table(self, plot=False):
         rows = self.collect()
@@ -604,6 +617,8 @@ def main(argv=None):
     ap.add_argument("--plugin", help="plugin file, copied and passed as -var plugin (checkpoint mode)")
     ap.add_argument("--nice", type=int, default=0, help="niceness added to the LAMMPS jobs")
     ap.add_argument("--progress-interval", type=float, default=30.0, help="seconds between progress lines")
+    ap.add_argument("--only", help="run only the points whose tags match one of these comma-separated "
+                    "shell patterns (e.g. 'I0.01_*,I0.001_P1')")
     ap.add_argument("--dry-run", action="store_true", help="print the commands of the points to run")
     a = ap.parse_args(argv)
 
@@ -616,6 +631,15 @@ def main(argv=None):
     if a.jobs < 1:
         sys.stderr.write("sweep: --jobs must be at least 1, got %d\n" % a.jobs)
         return 2
+    only = None
+    if a.only is not None:
+        only = [t.strip() for t in a.only.split(",") if t.strip()]
+        unmatched = [t for t in only if not any(fnmatch.fnmatchcase(p["tag"], t) for p in points)]
+        if not only or unmatched:
+            sys.stderr.write("sweep: --only %r: %s; the grid's tags are %s\n" % (
+                a.only, "no pattern given" if not only else "matches no point: " + ", ".join(unmatched),
+                ", ".join(p["tag"] for p in points)))
+            return 2
     plugin = None
     if a.plugin:
         if not os.path.isfile(a.plugin):
@@ -624,10 +648,10 @@ def main(argv=None):
         plugin = freeze_plugin(a.plugin)
     os.makedirs(a.out, exist_ok=True)
     sw = Sweep(points, opts, a.input, a.out, a.lmp, a.mpirun, a.np, a.progress_interval,
-               jobs=a.jobs, budget=budget, nice=a.nice, plugin=plugin)
+               jobs=a.jobs, budget=budget, nice=a.nice, plugin=plugin, only=only)
     if a.dry_run:
         for p in points:
-            if not sw.is_done(p):
+            if not sw.is_done(p) and sw.selected(p):
                 print(" ".join(shlex.quote(c) for c in build_command(p, opts, sw.input, a.lmp, a.mpirun, a.np)))
         return 0
     lock = open(os.path.join(a.out, ".sweep.lock"), "w")

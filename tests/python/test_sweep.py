@@ -154,3 +154,22 @@ def test_command_line_and_grid(tmp_path):
     g.write_text(json.dumps({"points": [{"I": 1e-3, "Pstar": 2}, {"I": 0.001, "Pstar": 2.0}]}))
     with pytest.raises(ValueError, match="duplicate"):
         sweep.load_grid(str(g))
+
+
+def test_only_runs_the_matching_points_and_tables_all_finished(tmp_path):
+    env = prepare(tmp_path, sleep=0.0)
+    cmd = command(tmp_path, np_=0)
+    r = subprocess.run(cmd + ["--only", "I0.01_*"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=120)
+    text = r.stdout.decode()
+    assert r.returncode == 0, text
+    assert "4 points, 0 already done, 2 to run, 2 left for later (--only)" in text
+    assert sorted(counter(tmp_path)) == ["I0.01_P2", "I0.01_P3"]
+    r = subprocess.run(cmd + ["--only", "I0.001_P3, I0.001_P2"], env=env, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, timeout=120)
+    assert r.returncode == 0, r.stdout.decode()
+    check_complete(tmp_path)  # the table holds the points of both invocations
+    r = subprocess.run(cmd + ["--only", "I0.3_*"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=120)
+    text = r.stdout.decode()
+    assert r.returncode == 2 and "matches no point: I0.3_*" in text and "I0.001_P2, I0.01_P2" in text, text
