@@ -168,6 +168,50 @@ def test_error_against_cpu_time(tmp_path):
     assert "Not finished yet: I0.1_P2." in campaign.error_cost_table(items, [{"tag": "I0.1_P2", "strain": None}])
 
 
+def write_series(d, n, tau_samples, seed):
+    """A white-noise series smoothed over about tau_samples samples, all steady."""
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    x = np.convolve(rng.standard_normal(n + tau_samples), np.ones(tau_samples) / tau_samples, mode="valid")[:n]
+    with open(os.path.join(d, "series.txt"), "w") as f:
+        f.write("# fix flow/stats st: raw series (steady = 0: discarded transient)\n# step strain steady v_mu v_Phi\n")
+        for k in range(n):
+            f.write("%d %.10g 1 %.17g %.17g\n" % (10 * k, 1e-3 * k, 0.26 + 0.01 * x[k], 0.59 + 0.001 * x[k]))
+
+
+def test_study_of_n_beside_the_campaign_points(tmp_path):
+    # a study grid names base points 'beside' its own: the table holds both, an unfinished base point
+    # named is listed, a base point not named is left out; the N figure compares the correlation times
+    cols = {"mu": "v_mu", "phi": "v_Phi", "sig": "v_sig"}
+    base, study = tmp_path / "campaign.json", tmp_path / "study.json"
+    base.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "points": [
+        {"I": 0.01, "Pstar": "dry"}, {"I": 0.1, "Pstar": "dry"}, {"I": 0.01, "Pstar": "dry", "N": 4000, "tag": "I0.01_Pdry_N4000"}]}))
+    study.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "beside": ["I0.01_Pdry", "I0.01_Pdry_N4000"],
+                                 "points": [{"I": 0.01, "Pstar": "dry", "N": 500, "tag": "I0.01_Pdry_N500"}]}))
+    bdir, sdir = tmp_path / "base", tmp_path / "study"
+    for out, tag, tau in ((bdir, "I0.01_Pdry", 8), (bdir, "I0.1_Pdry", 8), (sdir, "I0.01_Pdry_N500", 32)):
+        write_point(str(out), tag, vals(0.26, 0.59))
+        write_series(str(out / tag), 4096, tau, seed=len(tag) + tau)
+    write_point(str(bdir), "I0.01_Pdry_N4000", stats=1.5)
+    doc = tmp_path / "doc"
+    assert campaign.write_error_cost(str(study), str(sdir), str(doc), "n", base=(str(base), str(bdir)),
+                                     stream=open(os.devnull, "w")) == 0
+    inc = (doc / "n.inc").read_text()
+    assert "I0.01_Pdry_N500" in inc and "I0.01_Pdry " in inc and "I0.1_Pdry" not in inc
+    assert "Not finished yet: I0.01_Pdry_N4000" in inc
+    items, _ = campaign.error_cost_rows(str(study), str(sdir))
+    b_items, _ = campaign.error_cost_rows(str(base), str(bdir))
+    tau = {it["tag"]: it["mu_tau_strain"] for it in items + b_items}
+    assert tau["I0.01_Pdry_N500"] > 2.5 * tau["I0.01_Pdry"]  # the smoothing length shows as tau_int
+    assert (doc / "n_tau.png").stat().st_size > 1000
+    # without a base folder only the study's own point; a malformed 'beside' is an error
+    campaign.write_error_cost(str(study), str(sdir), str(doc), "m", stream=open(os.devnull, "w"))
+    assert "I0.01_Pdry " not in (doc / "m.inc").read_text() and not (doc / "m_tau.png").exists()
+    study.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "beside": "I0.01_Pdry", "points": []}))
+    with pytest.raises(ValueError, match="beside"):
+        campaign.beside_tags(str(study))
+
+
 def test_extrapolation_to_zero_I():
     # points on an exact line mu = 0.33 + 0.6 I: the intercept, the slope and chi^2 = 0; the point at I = 0.1
     # lies beyond EXTRAPOLATE_IMAX and is left out even though it is off the line
