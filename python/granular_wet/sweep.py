@@ -475,7 +475,8 @@ class Sweep:
             except (OSError, ValueError, KeyError, IndexError):
                 st = None
         if st is None:
-            msg += ", step %s" % _last_step(j.log_path)
+            step = _last_step(j.log_path)
+            msg += ", step %d" % step if step is not None else ", no thermo line yet (setting up)"
         else:
             msg += ", strain %.3f, %d steady samples" % (st.header.get("strain", 0.0), st.header.get("steady", 0))
             for name, key in list(self.opts["columns"].items())[:2]:

@@ -173,3 +173,19 @@ def test_only_runs_the_matching_points_and_tables_all_finished(tmp_path):
                        timeout=120)
     text = r.stdout.decode()
     assert r.returncode == 2 and "matches no point: I0.3_*" in text and "I0.001_P2, I0.01_P2" in text, text
+
+
+def test_progress_line_of_a_job_still_setting_up(tmp_path):
+    import io
+    (tmp_path / "template.in").write_text("# unused\n")
+    points, opts = [{"I": 0.01, "Pstar": 2, "tag": "I0.01_P2"}], {"mode": "log", "columns": {"mu": "v_mu"}}
+    out = io.StringIO()
+    sw = sweep.Sweep(points, opts, str(tmp_path / "template.in"), str(tmp_path / "out"), stream=out)
+    log = tmp_path / "log.lammps"
+    log.write_text("LAMMPS (4 Feb 2025)\n1000 settings made for cutoff\n")
+    job = sweep.Job(points[0], None, str(log), time.time(), None)
+    sw.progress(job)
+    assert "running I0.01_P2 for 0:00:00, no thermo line yet (setting up)" in out.getvalue()
+    log.write_text(log.read_text() + "   Step  Temp\n  1200  0.5\n")
+    sw.progress(job)
+    assert out.getvalue().splitlines()[-1].endswith(", step 1200")
