@@ -718,8 +718,9 @@ def error_cost_rows(grid, points_dir, n_points=14):
         for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
             c, e, pl = flowcurve.error_vs_cost(ser[key][steady], cost[steady], n_points=n_points, progress=False)
             item[name] = (c, e, pl)
-            # tau_int of the whole steady series, in strain
+            # tau_int of the whole steady series, in strain, and its scatter (sample standard deviation)
             item[name + "_tau_strain"] = stats.tau_int(ser[key][steady]) * dstrain
+            item[name + "_std"] = float(np.std(ser[key][steady], ddof=1)) if steady.sum() > 1 else float("nan")
         out.append(item)
     return out, pending
 
@@ -755,9 +756,10 @@ def error_cost_table(items, pending=()):
         for name in ("mu", "phi"):
             c, e, pl = it[name]
             row += ["%.2g%s" % (e[-1], "" if pl[-1] else " (no plateau)"), "%.3f" % it[name + "_tau_strain"]]
+        row.append("%.3f" % it["mu_std"])
         lines.append(row)
     text = _rst_table(["point", "P*", "I", "N", "CPU (s)", "steady strain", "error mu*", "tau_int mu* (strain)",
-                       "error Phi", "tau_int Phi (strain)"], lines) if lines else "No finished point yet.\n"
+                       "error Phi", "tau_int Phi (strain)", "scatter mu*"], lines) if lines else "No finished point yet.\n"
     return text + _pending_note(pending)
 
 

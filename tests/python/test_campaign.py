@@ -163,6 +163,7 @@ def test_error_against_cpu_time(tmp_path):
     assert c[-1] == pytest.approx(100.0) and c[0] == pytest.approx(100.0 * (cut + 64) / n)  # prorated CPU
     assert pl[-1] and e[-1] == pytest.approx(0.01 / np.sqrt(n - cut), rel=0.15)
     assert items[0]["mu_tau_strain"] == pytest.approx(1e-3, rel=0.3)
+    assert items[0]["mu_std"] == pytest.approx(0.01, rel=0.05)  # the scatter of the steady samples
     assert "dry" in campaign.error_cost_table(items)
     # an unfinished point of the grid is named under the table
     assert "Not finished yet: I0.1_P2." in campaign.error_cost_table(items, [{"tag": "I0.1_P2", "strain": None}])
