@@ -808,9 +808,9 @@ def figure_n_dependence(items, path):
     return plots._save(fig, path)
 
 
-def write_error_cost(grid, points_dir, doc, name, base=None, stream=sys.stdout):
+def write_error_cost(grid, points_dir, doc, name, base=None, n_figure=False, stream=sys.stdout):
     """Table and figure of error against CPU for a grid's finished points, with the base (grid,
-    folder)'s points that the grid names "beside"; and the N figure where the points span several N."""
+    folder)'s points that the grid names "beside"; with n_figure, the N figure (<name>_tau.png)."""
     items, pending = error_cost_rows(grid, points_dir) if os.path.isdir(points_dir) else ([], [])
     tags = beside_tags(grid)
     if tags and base is not None and os.path.isdir(base[1]):
@@ -823,7 +823,7 @@ def write_error_cost(grid, points_dir, doc, name, base=None, stream=sys.stdout):
                                 "do not edit.\n\n" + error_cost_table(items, pending))
     f = figure_error_cost(items, os.path.join(doc, name + ".png"))
     stream.write("%s\n%s\n" % (inc, f or "(no finished point: no figure)"))
-    f = figure_n_dependence(items, os.path.join(doc, name + "_tau.png"))
+    f = figure_n_dependence(items, os.path.join(doc, name + "_tau.png")) if n_figure else None
     if f:
         stream.write("%s\n" % f)
     return 0
@@ -861,10 +861,13 @@ def main(argv=None):
     p.add_argument("--base-grid", default=os.path.join(root, "examples", "flow_curves", "campaign.json"),
                    help="grid of the points that --grid names 'beside' its own")
     p.add_argument("--base-points", default=os.path.join(results, "campaign"))
+    p.add_argument("--n-figure", action="store_true",
+                   help="also <name>_tau.png: tau_int and error x sqrt(CPU) against N")
     a = ap.parse_args(argv)
     try:
         if a.cmd == "errorcost":
-            return write_error_cost(a.grid, a.points, a.doc, a.name, base=(a.base_grid, a.base_points))
+            return write_error_cost(a.grid, a.points, a.doc, a.name, base=(a.base_grid, a.base_points),
+                                    n_figure=a.n_figure)
         if a.cmd in STUDIES:
             return named_study(a.cmd, a.grid, a.points, a.base_grid, a.base_points, a.csv, a.doc)
         rc = report(a.grid, a.points, a.csv, a.doc, show=a.print)
@@ -873,7 +876,8 @@ def main(argv=None):
             for name, stem in (("errorcost", "error_vs_cost_N"), ("controller", "error_vs_cost_controller")):
                 g = os.path.join(root, "examples", "flow_curves", name + ".json")
                 if os.path.exists(g):
-                    write_error_cost(g, os.path.join(results, name), a.doc, stem, base=(a.grid, a.points))
+                    write_error_cost(g, os.path.join(results, name), a.doc, stem, base=(a.grid, a.points),
+                                     n_figure=(name == "errorcost"))
             # the campaign's report also regenerates the studies beside it
             for name in STUDIES:
                 g = os.path.join(root, "examples", "flow_curves", name + ".json")

@@ -196,7 +196,7 @@ def test_study_of_n_beside_the_campaign_points(tmp_path):
     write_point(str(bdir), "I0.01_Pdry_N4000", stats=1.5)
     doc = tmp_path / "doc"
     assert campaign.write_error_cost(str(study), str(sdir), str(doc), "n", base=(str(base), str(bdir)),
-                                     stream=open(os.devnull, "w")) == 0
+                                     n_figure=True, stream=open(os.devnull, "w")) == 0
     inc = (doc / "n.inc").read_text()
     assert "I0.01_Pdry_N500" in inc and "I0.01_Pdry " in inc and "I0.1_Pdry" not in inc
     assert "Not finished yet: I0.01_Pdry_N4000" in inc
@@ -206,7 +206,7 @@ def test_study_of_n_beside_the_campaign_points(tmp_path):
     assert tau["I0.01_Pdry_N500"] > 2.5 * tau["I0.01_Pdry"]  # the smoothing length shows as tau_int
     assert (doc / "n_tau.png").stat().st_size > 1000
     # without a base folder only the study's own point; a malformed 'beside' is an error
-    campaign.write_error_cost(str(study), str(sdir), str(doc), "m", stream=open(os.devnull, "w"))
+    campaign.write_error_cost(str(study), str(sdir), str(doc), "m", n_figure=True, stream=open(os.devnull, "w"))
     assert "I0.01_Pdry " not in (doc / "m.inc").read_text() and not (doc / "m_tau.png").exists()
     study.write_text(json.dumps({"mode": "checkpoint", "columns": cols, "beside": "I0.01_Pdry", "points": []}))
     with pytest.raises(ValueError, match="beside"):
