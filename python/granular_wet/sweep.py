@@ -511,7 +511,7 @@ class Sweep:
         return left is None or left > (300 if self.checkpoint else 0)
 
     def selected(self, p):
-        return self.only is None or any(fnmatch.fnmatchcase(p["tag"], pat) for pat in self.only)
+        return self.only is None or tag_matches(p["tag"], self.only)
 
     def run(self):
         todo = [p for p in self.points if not self.is_done(p)]
@@ -575,6 +575,11 @@ class Sweep:
         return rows
 
 
+def tag_matches(tag, patterns):
+    """--only's rule: the tag matches one of the shell patterns (case-sensitive)."""
+    return any(fnmatch.fnmatchcase(tag, pat) for pat in patterns)
+
+
 def frozen_copy(path, kind, name):
     """A content-addressed copy of path in the cache (kind: plugins or inputs): (copy, sha256)."""
     with open(path, "rb") as f:
@@ -635,7 +640,7 @@ def main(argv=None):
     only = None
     if a.only is not None:
         only = [t.strip() for t in a.only.split(",") if t.strip()]
-        unmatched = [t for t in only if not any(fnmatch.fnmatchcase(p["tag"], t) for p in points)]
+        unmatched = [t for t in only if not any(tag_matches(p["tag"], [t]) for p in points)]
         if not only or unmatched:
             sys.stderr.write("sweep: --only %r: %s; the grid's tags are %s\n" % (
                 a.only, "no pattern given" if not only else "matches no point: " + ", ".join(unmatched),
