@@ -42,7 +42,7 @@ FixFlowStats::FixFlowStats(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nvalues(0), nsample(0), nfreq(0), discard_mode(DISCARD_STEPS),
     discard_steps(0), discard_strain(0.0), min_blocks(16), sokal_c(5.0), start_step(0),
     next_sample(0), last_sample(-1), strain(0.0), xy_prev(0.0), wall_accum(0.0), wall_start(0.0),
-    running(false)
+    running(false), restored(false)
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "fix flow/stats", error);
 
@@ -352,8 +352,10 @@ void FixFlowStats::setup(int /*vflag*/)
   wall_start = platform::walltime();
   running = true;
   if (update->ntimestep == next_sample) sample();
-  // also right after a restart, whose estimates were not stored
-  if (update->ntimestep % nfreq == 0) update_estimates();
+  // also right after a restart, whose estimates were not stored: at any step, since a run shorter
+  // than Nfreq would otherwise end with the estimates of no sample at all
+  if (restored || update->ntimestep % nfreq == 0) update_estimates();
+  restored = false;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -709,6 +711,7 @@ void FixFlowStats::restart(char *buf)
   }
   next_sample = next_sample_step();
   modify->addstep_compute_all(next_sample);
+  restored = true;
 }
 
 /* ---------------------------------------------------------------------- */

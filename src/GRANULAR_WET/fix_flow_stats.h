@@ -90,6 +90,7 @@ class FixFlowStats : public Fix {
   double wall_accum;    // wall time of completed runs, seconds
   double wall_start;    // wall clock at the start of the current run
   bool running;
+  bool restored;    // series read from a restart file: its estimates are still to be made
 
   bigint next_sample_step() const;
   void track_strain();

@@ -251,6 +251,38 @@ TEST(FixFlowStats, RestartContinuesStatistics)
   std::remove(rfile.c_str());
 }
 
+TEST(FixFlowStats, EstimatesRightAfterARestartOffNfreq)
+{
+  // a checkpoint between two Nfreq steps, and a run after it too short to reach the next one: the
+  // estimates must be those of the restored samples, not empty
+  const std::string rfile = tmpname("restart_off.bin");
+  Session b;
+  b.cmds(scene() + VARS + "fix st all flow/stats 2 100 v_x v_y discard steps 100\nrun 650\n");
+  b.cmd("write_restart " + rfile);
+  b.cmd("clear");
+  b.cmd("plugin load " + plugin_path());
+  b.cmd("read_restart " + rfile);
+  b.cmds(std::string(VARS) + "fix st all flow/stats 2 100 v_x v_y discard steps 100\n");
+  b.cmd("run 30");
+
+  // the samples it restored (steps 0, 2, ..., 650), as a fix whose Nfreq divides 650 estimates them
+  Session d;
+  d.cmds(scene() + VARS + "fix st all flow/stats 2 50 v_x v_y discard steps 100\nrun 650\n");
+  EXPECT_EQ(vec(b, 7), 326.0);
+  ASSERT_GT(arr(b, 1, 1), 0.0);
+  for (int i = 1; i <= 2; i++)
+    for (int j = 1; j <= 8; j++) EXPECT_DOUBLE_EQ(arr(b, i, j), arr(d, i, j)) << i << "," << j;
+
+  // and at the next Nfreq step, those of an uninterrupted run
+  b.cmd("run 20");
+  Session c;
+  c.cmds(scene() + VARS + "fix st all flow/stats 2 100 v_x v_y discard steps 100\nrun 700\n");
+  EXPECT_EQ(vec(b, 7), vec(c, 7));
+  for (int i = 1; i <= 2; i++)
+    for (int j = 1; j <= 8; j++) EXPECT_DOUBLE_EQ(arr(b, i, j), arr(c, i, j)) << i << "," << j;
+  std::remove(rfile.c_str());
+}
+
 TEST(FixFlowStats, StrainAcrossBoxFlipsAndStrainDiscard)
 {
   Session s;

@@ -1,6 +1,7 @@
 # GRANULAR_WET (GPL-2.0): the campaign's point script (examples/flow_curves/in.flow_point) with the real
 # LAMMPS and plugin: a point killed with SIGKILL after a checkpoint continues from it and ends where the
-# uninterrupted point ends; through the sweep runner in checkpoint mode, a budget pauses a point and the
+# uninterrupted point ends, and one killed between its last checkpoint and its done file finishes without
+# running on; through the sweep runner in checkpoint mode, a budget pauses a point and the
 # next invocation finishes it, with the CPU time of both segments recorded.
 import json
 import os
@@ -68,6 +69,7 @@ def test_killed_point_continues_from_its_checkpoint(tmp_path, model):
                        stderr=subprocess.STDOUT, timeout=600)
     assert r.returncode == 0, r.stdout.decode()[-3000:]
     a, b = done(ref), done(cut)
+    assert a["lin_rms"][0] > 0 and b["lin_rms"][0] > 0
     # the stop rule is deterministic in strain: same steady window, same number of samples
     assert a["steady_strain"] == pytest.approx(0.6, abs=0.11)
     assert b["steady_strain"] == pytest.approx(a["steady_strain"], abs=1e-6)
@@ -91,6 +93,16 @@ def test_killed_point_continues_from_its_checkpoint(tmp_path, model):
         assert sb["v_nb"]["mean"] > sb["v_Z"]["mean"]
         assert sb["v_s22c"]["mean"] > 1.0 > 0.0 > sb["v_s22cap"]["mean"]
     assert "PAUSED" not in r.stdout.decode() and "DONE" in r.stdout.decode()
+
+    # killed after its last checkpoint, before it wrote done.txt: the next invocation finishes at once on
+    # the restored statistics, the velocity profile's included, without running on
+    first = (ref / "done.txt").read_text()
+    (ref / "done.txt").unlink()
+    r = subprocess.run(lmp(ref, *extra, log="log.2.lammps"), cwd=ref, env=env(), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, timeout=600)
+    assert r.returncode == 0 and "DONE" in r.stdout.decode(), r.stdout.decode()[-3000:]
+    assert (ref / "done.txt").read_text() == first
+    assert logs.read_flow_stats(str(ref / "stats.txt")).header["step"] == sa.header["step"]
 
 
 @needs_lammps
