@@ -82,10 +82,10 @@ P*   I        mu*             mu*_c           dry mu*         I_c        dry mu*
 =================  =======  =============  ==============  ================  ==============
 point              variant  strain so far  mu* so far      Phi so far        CPU so far (s)
 =================  =======  =============  ==============  ================  ==============
-I0.001_P1          default  2.60           0.486 +- 0.006  0.5933 +- 0.0003  2586
-I0.003_P0.5        default  not started    --              --                0
+I0.001_P1          default  3.20           0.484 +- 0.005  0.5930 +- 0.0003  3304
+I0.003_P0.5        default  1.50           0.654 +- 0.004  0.5778 +- 0.0002  720
+I0.001_Pdry_stock  stock    not started    --              --                0
 I0.001_P0.5        default  not started    --              --                0
 I0.003_P2_N4000    N 4000   not started    --              --                0
 I0.003_Pdry_stock  stock    not started    --              --                0
-I0.001_Pdry_stock  stock    not started    --              --                0
 =================  =======  =============  ==============  ================  ==============
