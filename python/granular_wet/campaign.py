@@ -28,7 +28,7 @@ from . import flowcurve, logs, paperdata, plots, stats, sweep
 CSV_COLUMNS = ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain", "cpu_s", "met_tolerance"]
 EXTRA_COLUMNS = ["model", "kappa", "Pstar_target", "I_target", "Z_err", "sig", "sig_err", "muc", "muc_err",
                  "nb", "nb_err", "open", "open_err", "s22c", "s12c", "s22cap", "s12cap", "lin_rms",
-                 "lin_flag", "mu_plateau", "phi_plateau", "wall_s", "segments", "tag"]
+                 "lin_flag", "mu_plateau", "phi_plateau", "wall_s", "segments", "strain_from", "tag"]
 #: The point script's defaults (examples/flow_curves/in.flow_point) that the tables compare against.
 DEFAULTS = {"N": 1000, "kappa": 1.0e4, "model": "ours", "zeta": 0.2, "dtfrac": 0.0267}
 
@@ -87,6 +87,10 @@ def load(grid_path, out):
         row["kappa"] = float(p.get("kappa", DEFAULTS["kappa"]))
         row["model"] = p.get("model", DEFAULTS["model"])
         row["strain"] = red.get("steady_strain")
+        # the steady window ends at the production strain of the last estimate
+        end = red.get("strain")
+        if end is not None and row["strain"] is not None:
+            row["strain_from"] = float(end) - float(row["strain"])
         row["variant"] = _variant_of(p)
         row["tag"] = p["tag"]
         rows.append(row)
@@ -248,22 +252,33 @@ def extrapolation_table(main):
                          lines))
 
 
+def _window(r):
+    """The steady strain window of a point, production strain from-to (its transient before it)."""
+    if r.get("strain") is None:
+        return "--"
+    if r.get("strain_from") is None:
+        return "%.2f" % r["strain"]
+    return "%.2f-%.2f" % (r["strain_from"], r["strain_from"] + r["strain"])
+
+
 def tables(rows, pending):
     """rst text: the finished points against the paper, the variants, the stock comparison, and
     the points still running."""
     out = []
     main = [r for r in rows if not r["variant"]]
-    head = ["P*", "I", "mu*", "Phi", "Z", "strain", "CPU (s)", "tol", "paper sim mu*/Phi", "paper exp mu*/Phi"]
+    head = ["P*", "I", "N", "mu*", "Phi", "Z", "strain window", "CPU (s)", "tol", "paper sim mu*/Phi",
+            "paper exp mu*/Phi"]
     lines = []
     for r in sorted(main, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar_target"]), float(r["I_target"]))):
         ps, I = r["Pstar_target"], float(r["I_target"])
         sim, exp = _paper(ps, I, "simulation"), _paper(ps, I, "experiment")
         lines.append([flowcurve.pstar_label(ps).replace("P* = ", ""), "%.4g" % r["I"],
-                      _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
-                      _pm(r.get("Z"), None, 2), "%.2f" % (r.get("strain") or 0), "%.0f" % (r.get("cpu_s") or 0),
+                      "%d" % r.get("N", DEFAULTS["N"]), _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
+                      _pm(r.get("Z"), None, 2), _window(r), "%.0f" % (r.get("cpu_s") or 0),
                       _tolerance(r),
                       " / ".join(x for x in sim if x) if sim else "", " / ".join(exp) if exp else ""])
-    out.append(".. rubric:: Finished points (N = 1000, kappa = 1e4)\n\n")
+    out.append(".. rubric:: Finished points (kappa = 1e4; strain window: the steady production strain "
+               "sampled, after the transient)\n\n")
     out.append(_rst_table(head, lines) if lines else "No point has finished yet.\n")
     var = [r for r in rows if r["variant"]]
     if var:

@@ -82,9 +82,12 @@ def test_report_tables_and_csv(tmp_path):
     assert float(by["I0.001_P2"]["Pstar"]) == pytest.approx(2.02) and float(by["I0.001_P2"]["Pstar_target"]) == 2.0
     assert by["I0.01_P2_N4000"]["N"] == "4000" and by["I0.01_P2_N4000"]["variant"] == "N 4000"
     assert by["I0.01_P2"]["variant"] == "" and by["I0.01_P2"]["strain"] == "2"
+    # the steady window: 2 strains of steady samples ending at the production strain 3 of the estimates
+    assert float(by["I0.01_P2"]["strain_from"]) == 1.0
     text = (doc / "flow_curves_results.inc").read_text()
     # the paper's quasistatic values beside ours, the dry one included
     assert "0.380 +- 0.004" in text and "0.364 / 0.597" in text and "0.340 / 0.595" in text
+    assert "1.00-3.00" in text and "strain window" in text
     assert "0.260 +- 0.004" in text and "0.25" in text
     # the variant beside its default point, the contact friction beside the dry one, progress of P* = 3
     assert "N 4000" in text and "0.395 +- 0.004" in text
