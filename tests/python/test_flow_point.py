@@ -145,3 +145,40 @@ def test_sweep_budget_pauses_and_next_invocation_finishes(tmp_path):
     assert res["I"] == pytest.approx(0.1 / res["sig"] ** 0.5)
     csv = (tmp_path / "out" / "flowcurve.csv").read_text()
     assert "I0.1_Pdry" in csv and "I0.1_P2" in csv
+
+
+@needs_lammps
+def test_a_prepared_packing_starts_points_without_preparing_again(tmp_path):
+    prep, pt = tmp_path / "prep", tmp_path / "point"
+    prep.mkdir()
+    pt.mkdir()
+    packing = str(prep / "P2.restart")
+    base = [LMP, "-var", "plugin", PLUGIN, "-var", "N", "200", "-var", "Pstar", "2.0"]
+    r = subprocess.run(base + ["-in", os.path.join(os.path.dirname(POINT), "in.flow_prep"), "-log", "log.lammps",
+                               "-var", "scriptdir", os.path.dirname(POINT), "-var", "I", "0.1", "-var", "prepared", packing],
+                       cwd=prep, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
+    out = r.stdout.decode()
+    assert r.returncode == 0 and "PREPARED 200 grains" in out, out[-3000:]
+    assert sorted(os.listdir(prep)) == ["P2.restart", "log.lammps"]    # a packing, not a point
+    r = subprocess.run(lmp(pt, "-var", "Pstar", "2.0", "-var", "from", packing), cwd=pt, env=env(), stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, timeout=600)
+    out = r.stdout.decode()
+    assert r.returncode == 0 and "DONE" in out, out[-3000:]
+    assert "Created 200 atoms" not in out and "read_restart" in out    # no second preparation
+    d = done(pt)
+    assert d["steady_strain"] == pytest.approx(0.6, abs=0.11)
+    st = logs.read_flow_stats(str(pt / "stats.txt"))
+    assert 0.55 < st["v_Phi"]["mean"] < 0.65 and 3.0 < st["v_Z"]["mean"] < 7.0 and st["v_nb"]["mean"] > st["v_Z"]["mean"]
+    assert st["v_sig"]["mean"] == pytest.approx(1.0, abs=0.05)
+
+    # the packing's N must be the point's; stage prep makes a packing, it does not start from one
+    def fails(args, message):
+        bad = tmp_path / ("bad%d" % len(os.listdir(tmp_path)))
+        bad.mkdir()
+        r = subprocess.run([LMP, "-in", POINT, "-log", "none", "-var", "plugin", PLUGIN, "-var", "I", "0.1"] + args,
+                           cwd=bad, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
+        assert r.returncode != 0 and message in r.stdout.decode(), r.stdout.decode()[-2000:]
+    fails(["-var", "N", "300", "-var", "Pstar", "2.0", "-var", "from", packing],
+          "ERROR: the packing %s has 200 grains, not N = 300" % packing)
+    fails(["-var", "stage", "prep", "-var", "from", packing], "ERROR: stage prep makes a packing: from must be none")
+    fails(["-var", "stage", "both"], "ERROR: stage must be point or prep, not both")
