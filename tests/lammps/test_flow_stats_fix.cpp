@@ -126,6 +126,16 @@ std::string tmpname(const std::string &stem)
   return std::string("/tmp/gw_flowstats_") + std::to_string(getpid()) + "_" + stem;
 }
 
+// write a restart file, start LAMMPS afresh from it (plugin loaded again) and define the fix again
+void through_restart(Session &s, const std::string &rfile, const std::string &fix)
+{
+  s.cmd("write_restart " + rfile);
+  s.cmd("clear");
+  s.cmd("plugin load " + plugin_path());
+  s.cmd("read_restart " + rfile);
+  s.cmds(std::string(VARS) + fix + "\n");
+}
+
 std::vector<std::vector<double>> read_table(const std::string &path)
 {
   std::vector<std::vector<double>> rows;
@@ -229,11 +239,7 @@ TEST(FixFlowStats, RestartContinuesStatistics)
 
   Session b;
   b.cmds(scene() + VARS + "fix st all flow/stats 2 100 v_x v_y discard steps 100\nrun 600\n");
-  b.cmd("write_restart " + rfile);
-  b.cmd("clear");
-  b.cmd("plugin load " + plugin_path());
-  b.cmd("read_restart " + rfile);
-  b.cmds(std::string(VARS) + "fix st all flow/stats 2 100 v_x v_y discard steps 100\n");
+  through_restart(b, rfile, "fix st all flow/stats 2 100 v_x v_y discard steps 100");
   EXPECT_EQ(b.lmp->update->ntimestep, 600);
   b.cmd("run 400");
   EXPECT_EQ(vec(b, 7), vec(a, 7));
@@ -258,11 +264,7 @@ TEST(FixFlowStats, EstimatesRightAfterARestartOffNfreq)
   const std::string rfile = tmpname("restart_off.bin");
   Session b;
   b.cmds(scene() + VARS + "fix st all flow/stats 2 100 v_x v_y discard steps 100\nrun 650\n");
-  b.cmd("write_restart " + rfile);
-  b.cmd("clear");
-  b.cmd("plugin load " + plugin_path());
-  b.cmd("read_restart " + rfile);
-  b.cmds(std::string(VARS) + "fix st all flow/stats 2 100 v_x v_y discard steps 100\n");
+  through_restart(b, rfile, "fix st all flow/stats 2 100 v_x v_y discard steps 100");
   b.cmd("run 30");
 
   // the samples it restored (steps 0, 2, ..., 650), as a fix whose Nfreq divides 650 estimates them
