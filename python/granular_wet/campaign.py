@@ -87,10 +87,11 @@ def load(grid_path, out):
         row["kappa"] = float(p.get("kappa", DEFAULTS["kappa"]))
         row["model"] = p.get("model", DEFAULTS["model"])
         row["strain"] = red.get("steady_strain")
-        # the steady window ends at the production strain of the last estimate
+        # where the steady window starts, from the point's own record (its discard, as the fix counted
+        # the strain), so that a table need not know the grid's or the script's defaults
         end = red.get("strain")
         if end is not None and row["strain"] is not None:
-            row["strain_from"] = float(end) - float(row["strain"])
+            row["strain_from"] = round(float(end) - float(row["strain"]), 4)
         row["variant"] = _variant_of(p)
         row["tag"] = p["tag"]
         rows.append(row)
@@ -266,19 +267,19 @@ def tables(rows, pending):
     the points still running."""
     out = []
     main = [r for r in rows if not r["variant"]]
-    head = ["P*", "I", "N", "mu*", "Phi", "Z", "strain window", "CPU (s)", "tol", "paper sim mu*/Phi",
+    head = ["P*", "I", "mu*", "Phi", "Z", "strain window", "CPU (s)", "tol", "paper sim mu*/Phi",
             "paper exp mu*/Phi"]
     lines = []
     for r in sorted(main, key=lambda r: (flowcurve.pstar_sort_key(r["Pstar_target"]), float(r["I_target"]))):
         ps, I = r["Pstar_target"], float(r["I_target"])
         sim, exp = _paper(ps, I, "simulation"), _paper(ps, I, "experiment")
         lines.append([flowcurve.pstar_label(ps).replace("P* = ", ""), "%.4g" % r["I"],
-                      "%d" % r.get("N", DEFAULTS["N"]), _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
+                      _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
                       _pm(r.get("Z"), None, 2), _window(r), "%.0f" % (r.get("cpu_s") or 0),
                       _tolerance(r),
                       " / ".join(x for x in sim if x) if sim else "", " / ".join(exp) if exp else ""])
-    out.append(".. rubric:: Finished points (kappa = 1e4; strain window: the steady production strain "
-               "sampled, after the transient)\n\n")
+    out.append(".. rubric:: Finished points (N = 1000, kappa = 1e4; strain window: the production strain "
+               "sampled as steady, after the transient)\n\n")
     out.append(_rst_table(head, lines) if lines else "No point has finished yet.\n")
     var = [r for r in rows if r["variant"]]
     if var:
@@ -292,9 +293,9 @@ def tables(rows, pending):
             refcpu = "%.0f" % ref[0]["cpu_s"] if ref and ref[0].get("cpu_s") else "--"
             lines.append([r["variant"], flowcurve.pstar_label(r["Pstar_target"]).replace("P* = ", ""),
                           "%.4g" % r["I"], _pm(r.get("mu"), r.get("mu_err")), _pm(r.get("phi"), r.get("phi_err"), 4),
-                          "%.0f" % (r.get("cpu_s") or 0), refmu, refphi, refcpu])
-        out.append(_rst_table(["variant", "P*", "I", "mu*", "Phi", "CPU (s)", "default mu*", "default Phi",
-                               "default CPU (s)"], lines))
+                          _window(r), "%.0f" % (r.get("cpu_s") or 0), refmu, refphi, refcpu])
+        out.append(_rst_table(["variant", "P*", "I", "mu*", "Phi", "strain window", "CPU (s)", "default mu*",
+                               "default Phi", "default CPU (s)"], lines))
     out.append(extrapolation_table(main))
     wet = [r for r in main if not flowcurve.is_dry(r["Pstar_target"]) and r.get("muc") is not None]
     if wet:

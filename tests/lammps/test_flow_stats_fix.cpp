@@ -274,6 +274,14 @@ TEST(FixFlowStats, EstimatesRightAfterARestartOffNfreq)
   ASSERT_GT(arr(b, 1, 1), 0.0);
   for (int i = 1; i <= 2; i++)
     for (int j = 1; j <= 8; j++) EXPECT_DOUBLE_EQ(arr(b, i, j), arr(d, i, j)) << i << "," << j;
+  // once: a later run's set-up off the Nfreq grid makes none (the samples of steps 652..680 wait)
+  b.cmd("run 0");
+  EXPECT_EQ(vec(b, 7), 326.0);
+  // a fix of another ID has no record in the restart: nothing restored, nothing estimated
+  b.cmd("fix other all flow/stats 2 100 v_x");
+  b.cmd("run 10");
+  EXPECT_EQ(b.eval("f_other[7]"), 0.0);
+  b.cmd("unfix other");
 
   // and at the next Nfreq step, those of an uninterrupted run
   b.cmd("run 20");

@@ -26,7 +26,10 @@ needs_lammps = pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs l
 
 
 def lmp(folder, *extra, log="log.1.lammps"):
-    return [LMP, "-in", POINT, "-log", log, "-var", "plugin", PLUGIN] + SMALL + list(extra)
+    """The point's command: SMALL, with extra -var pairs replacing its own (LAMMPS keeps the first of two)."""
+    mine = {extra[i + 1] for i in range(len(extra) - 1) if extra[i] == "-var"}
+    small = [x for i in range(0, len(SMALL), 3) if SMALL[i + 1] not in mine for x in SMALL[i:i + 3]]
+    return [LMP, "-in", POINT, "-log", log, "-var", "plugin", PLUGIN] + small + list(extra)
 
 
 def env():
@@ -36,6 +39,12 @@ def env():
         e["LD_LIBRARY_PATH"] = lib + os.pathsep + e.get("LD_LIBRARY_PATH", "")
     e["PYTHONPATH"] = os.path.join(ROOT, "python")
     return e
+
+
+def run(cmd, cwd=None, timeout=600):
+    """cmd to its end: (return code, stdout and stderr as text)."""
+    r = subprocess.run(cmd, cwd=cwd, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=timeout)
+    return r.returncode, r.stdout.decode()
 
 
 def done(folder):
@@ -51,8 +60,8 @@ def test_killed_point_continues_from_its_checkpoint(tmp_path, model):
     ref, cut = tmp_path / "ref", tmp_path / "cut"
     ref.mkdir()
     cut.mkdir()
-    r = subprocess.run(lmp(ref, *extra), cwd=ref, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
-    assert r.returncode == 0, r.stdout.decode()[-3000:]
+    rc, out = run(lmp(ref, *extra), ref)
+    assert rc == 0, out[-3000:]
     # the same point, killed (no chance to clean up) once its second checkpoint is on disk
     p = subprocess.Popen(lmp(cut, *extra), cwd=cut, env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
     t0 = time.time()
@@ -65,9 +74,8 @@ def test_killed_point_continues_from_its_checkpoint(tmp_path, model):
     p.send_signal(signal.SIGKILL)
     p.wait()
     assert not (cut / "done.txt").exists()
-    r = subprocess.run(lmp(cut, *extra, log="log.2.lammps"), cwd=cut, env=env(), stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, timeout=600)
-    assert r.returncode == 0, r.stdout.decode()[-3000:]
+    rc, cont = run(lmp(cut, *extra, log="log.2.lammps"), cut)
+    assert rc == 0, cont[-3000:]
     a, b = done(ref), done(cut)
     assert a["lin_rms"][0] > 0 and b["lin_rms"][0] > 0
     # the stop rule is deterministic in strain: same steady window, same number of samples
@@ -92,15 +100,14 @@ def test_killed_point_continues_from_its_checkpoint(tmp_path, model):
     if model == "ours":
         assert sb["v_nb"]["mean"] > sb["v_Z"]["mean"]
         assert sb["v_s22c"]["mean"] > 1.0 > 0.0 > sb["v_s22cap"]["mean"]
-    assert "PAUSED" not in r.stdout.decode() and "DONE" in r.stdout.decode()
+    assert "PAUSED" not in cont and "DONE" in cont
 
     # killed after its last checkpoint, before it wrote done.txt: the next invocation finishes at once on
     # the restored statistics, the velocity profile's included, without running on
     first = (ref / "done.txt").read_text()
     (ref / "done.txt").unlink()
-    r = subprocess.run(lmp(ref, *extra, log="log.2.lammps"), cwd=ref, env=env(), stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, timeout=600)
-    assert r.returncode == 0 and "DONE" in r.stdout.decode(), r.stdout.decode()[-3000:]
+    rc, out = run(lmp(ref, *extra, log="log.2.lammps"), ref)
+    assert rc == 0 and "DONE" in out, out[-3000:]
     assert (ref / "done.txt").read_text() == first
     assert logs.read_flow_stats(str(ref / "stats.txt")).header["step"] == sa.header["step"]
 
@@ -115,9 +122,8 @@ def test_sweep_budget_pauses_and_next_invocation_finishes(tmp_path):
             "--out", str(tmp_path / "out"), "--np", "0", "--lmp", LMP, "--plugin", PLUGIN, "--jobs", "2",
             "--progress-interval", "2"]
     # a budget far too short for a point: the runner starts nothing (a fresh point needs 300 s)
-    r = subprocess.run(base + ["--budget", "100"], env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       timeout=600)
-    assert r.returncode == 1 and "budget spent: 2 points not started" in r.stdout.decode(), r.stdout.decode()
+    rc, out = run(base + ["--budget", "100"])
+    assert rc == 1 and "budget spent: 2 points not started" in out, out
     # first invocation: both points at once; the dry one is stopped by SIGTERM to the runner after its
     # first checkpoint and shows as paused work on the next invocation
     p = subprocess.Popen(base, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
@@ -130,9 +136,8 @@ def test_sweep_budget_pauses_and_next_invocation_finishes(tmp_path):
     text = p.communicate(timeout=120)[0].decode()
     assert p.returncode == 128 + signal.SIGTERM, text
     assert "interrupted by signal 15" in text
-    r = subprocess.run(base, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=900)
-    text = r.stdout.decode()
-    assert r.returncode == 0, text
+    rc, text = run(base, timeout=900)
+    assert rc == 0, text
     assert "2 points, 0 already done, 2 to run" in text
     res = json.loads((dry / "result.json").read_text())["result"]
     segs = json.loads((dry / "segments.json").read_text())
@@ -147,38 +152,74 @@ def test_sweep_budget_pauses_and_next_invocation_finishes(tmp_path):
     assert "I0.1_Pdry" in csv and "I0.1_P2" in csv
 
 
+PREP = os.path.join(os.path.dirname(POINT), "in.flow_prep")
+
+
+def prepare(folder, *extra):
+    """A packing of 200 grains prepared by in.flow_prep in folder: its path."""
+    folder.mkdir()
+    packing = str(folder / "packing.restart")
+    rc, out = run([LMP, "-in", PREP, "-log", "log.lammps", "-var", "plugin", PLUGIN, "-var", "N", "200",
+                   "-var", "scriptdir", os.path.dirname(POINT), "-var", "I", "0.1", "-var", "prepared", packing]
+                  + list(extra), folder)
+    assert rc == 0 and "PREPARED 200 grains" in out, out[-3000:]
+    assert sorted(os.listdir(folder)) == ["log.lammps", "packing.restart"]    # a packing, not a point
+    return packing
+
+
 @needs_lammps
 def test_a_prepared_packing_starts_points_without_preparing_again(tmp_path):
-    prep, pt = tmp_path / "prep", tmp_path / "point"
-    prep.mkdir()
+    packing = prepare(tmp_path / "prep", "-var", "Pstar", "2.0")
+    pt = tmp_path / "point"
     pt.mkdir()
-    packing = str(prep / "P2.restart")
-    base = [LMP, "-var", "plugin", PLUGIN, "-var", "N", "200", "-var", "Pstar", "2.0"]
-    r = subprocess.run(base + ["-in", os.path.join(os.path.dirname(POINT), "in.flow_prep"), "-log", "log.lammps",
-                               "-var", "scriptdir", os.path.dirname(POINT), "-var", "I", "0.1", "-var", "prepared", packing],
-                       cwd=prep, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=600)
-    out = r.stdout.decode()
-    assert r.returncode == 0 and "PREPARED 200 grains" in out, out[-3000:]
-    assert sorted(os.listdir(prep)) == ["P2.restart", "log.lammps"]    # a packing, not a point
-    r = subprocess.run(lmp(pt, "-var", "Pstar", "2.0", "-var", "from", packing), cwd=pt, env=env(), stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, timeout=600)
-    out = r.stdout.decode()
-    assert r.returncode == 0 and "DONE" in out, out[-3000:]
-    assert "Created 200 atoms" not in out and "read_restart" in out    # no second preparation
-    d = done(pt)
-    assert d["steady_strain"] == pytest.approx(0.6, abs=0.11)
+    rc, out = run(lmp(pt, "-var", "Pstar", "2.0", "-var", "from", packing), pt)
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    log = (pt / "log.1.lammps").read_text()
+    assert "Created 200 atoms" not in log and "\nread_restart " in log    # no second preparation
+    assert done(pt)["steady_strain"] == pytest.approx(0.6, abs=0.11)
     st = logs.read_flow_stats(str(pt / "stats.txt"))
     assert 0.55 < st["v_Phi"]["mean"] < 0.65 and 3.0 < st["v_Z"]["mean"] < 7.0 and st["v_nb"]["mean"] > st["v_Z"]["mean"]
     assert st["v_sig"]["mean"] == pytest.approx(1.0, abs=0.05)
+
+    # paused by its walltime (1 s of about 5), off the grid where fix halt looks, a point ends where the
+    # uninterrupted one ends: same steady strain, same samples
+    longer = ["-var", "Pstar", "2.0", "-var", "from", packing, "-var", "min_strain", "1.5", "-var", "max_strain", "1.5"]
+    ref, cut = tmp_path / "ref", tmp_path / "paused"
+    ref.mkdir()
+    cut.mkdir()
+    rc, out = run(lmp(ref, *longer), ref)
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    rc, out = run(lmp(cut, *longer, "-var", "walltime", "1"), cut)
+    assert rc == 0 and "PAUSED at steady strain" in out, out[-3000:]
+    rc, out = run(lmp(cut, *longer, log="log.2.lammps"), cut)
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    assert done(cut)["steady_strain"] == pytest.approx(done(ref)["steady_strain"], abs=1e-6)
+    sr = logs.read_flow_stats(str(ref / "stats.txt"))
+    sc = logs.read_flow_stats(str(cut / "stats.txt"))
+    assert sc.header["samples"] == sr.header["samples"] and sc.header["step"] == sr.header["step"]
 
     # the packing's N must be the point's; stage prep makes a packing, it does not start from one
     def fails(args, message):
         bad = tmp_path / ("bad%d" % len(os.listdir(tmp_path)))
         bad.mkdir()
-        r = subprocess.run([LMP, "-in", POINT, "-log", "none", "-var", "plugin", PLUGIN, "-var", "I", "0.1"] + args,
-                           cwd=bad, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=300)
-        assert r.returncode != 0 and message in r.stdout.decode(), r.stdout.decode()[-2000:]
+        rc, out = run([LMP, "-in", POINT, "-log", "none", "-var", "plugin", PLUGIN, "-var", "I", "0.1"] + args, bad, 300)
+        assert rc != 0 and message in out, out[-2000:]
     fails(["-var", "N", "300", "-var", "Pstar", "2.0", "-var", "from", packing],
           "ERROR: the packing %s has 200 grains, not N = 300" % packing)
     fails(["-var", "stage", "prep", "-var", "from", packing], "ERROR: stage prep makes a packing: from must be none")
     fails(["-var", "stage", "both"], "ERROR: stage must be point or prep, not both")
+
+
+@needs_lammps
+def test_a_stock_point_from_a_prepared_dry_packing(tmp_path):
+    # the stock styles take over the packing that our styles prepared, as in a fresh stock point
+    packing = prepare(tmp_path / "prep", "-var", "Pstar", "dry")
+    pt = tmp_path / "point"
+    pt.mkdir()
+    rc, out = run(lmp(pt, "-var", "Pstar", "dry", "-var", "model", "stock", "-var", "from", packing), pt)
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    log = (pt / "log.1.lammps").read_text()
+    assert "\npair_style granular" in log and "\nfix dp all deform/pressure" in log
+    st = logs.read_flow_stats(str(pt / "stats.txt"))
+    assert 0.55 < st["v_Phi"]["mean"] < 0.65 and 2.5 < st["v_Z"]["mean"] < 7.0
+    assert st["v_sig"]["mean"] == pytest.approx(1.0, abs=0.05)
