@@ -27,8 +27,8 @@ from . import flowcurve, logs, paperdata, plots, stats, sweep
 #: Leading columns of flow_curves.csv (the campaign's summary); the others follow.
 CSV_COLUMNS = ["Pstar", "I", "mu", "mu_err", "phi", "phi_err", "Z", "N", "strain", "cpu_s", "met_tolerance"]
 EXTRA_COLUMNS = ["model", "kappa", "Pstar_target", "I_target", "Z_err", "sig", "sig_err", "muc", "muc_err",
-                 "nb", "nb_err", "open", "open_err", "s22c", "s12c", "s22cap", "s12cap", "lin_rms",
-                 "lin_flag", "mu_plateau", "phi_plateau", "wall_s", "segments", "strain_from", "tag"]
+                 "nb", "nb_err", "open", "open_err", "s22c", "s22c_err", "s12c", "s12c_err", "s22cap", "s22cap_err",
+                 "s12cap", "s12cap_err", "lin_rms", "lin_rms_err", "lin_flag", "mu_plateau", "phi_plateau", "wall_s", "segments", "strain_from", "tag"]
 #: The point script's defaults (examples/flow_curves/in.flow_point) that the tables compare against.
 DEFAULTS = {"N": 1000, "kappa": 1.0e4, "model": "ours", "zeta": 0.2, "dtfrac": 0.0267}
 
@@ -80,6 +80,8 @@ def load(grid_path, out):
         if opts["mode"] == "checkpoint":
             red.update(sweep.reduce_checkpoint_point(d, p, opts))
         row = {k: red.get(k) for k in red}
+        if isinstance(row.get("lin_rms"), list):    # the done file's "lin_rms mean error"
+            row["lin_rms"], row["lin_rms_err"] = row["lin_rms"][:2]
         row["Pstar_target"] = p["Pstar"]
         row["I_target"] = p["I"]
         row.setdefault("Pstar", p["Pstar"])

@@ -84,6 +84,8 @@ def test_report_tables_and_csv(tmp_path):
     assert by["I0.01_P2"]["variant"] == "" and by["I0.01_P2"]["strain"] == "2"
     # the steady window: 2 strains of steady samples ending at the production strain 3 of the estimates
     assert float(by["I0.01_P2"]["strain_from"]) == 1.0
+    # the velocity profile's deviation from the affine one, as two numbers
+    assert float(by["I0.01_P2"]["lin_rms"]) == 0.03 and float(by["I0.01_P2"]["lin_rms_err"]) == 0.001
     text = (doc / "flow_curves_results.inc").read_text()
     # the paper's quasistatic values beside ours, the dry one included
     assert "0.380 +- 0.004" in text and "0.364 / 0.597" in text and "0.340 / 0.595" in text
