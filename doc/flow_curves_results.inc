@@ -86,8 +86,8 @@ P*   I        mu*             mu*_c           dry mu*         I_c        dry mu*
 =================  =======  =============  ==========  ==========  ==============
 point              variant  strain so far  mu* so far  Phi so far  CPU so far (s)
 =================  =======  =============  ==========  ==========  ==============
-I0.001_Pdry_stock  stock    0.00           --          --          291
-I0.001_P0.5        default  0.00           --          --          229
+I0.001_Pdry_stock  stock    0.10           --          --          291
+I0.001_P0.5        default  0.10           --          --          229
 I0.003_P2_N4000    N 4000   not started    --          --          0
 I0.003_Pdry_stock  stock    not started    --          --          0
 =================  =======  =============  ==========  ==========  ==============

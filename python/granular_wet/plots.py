@@ -95,10 +95,14 @@ def plot_flow_curves(rows, path, paper=True, title=None):
             ax1.plot(pt["I"], pt["mu"], m, mfc="none", color=c, ms=9, label=lab)
             ax2.plot(pt["I"], pt["phi"], m, mfc="none", color=c, ms=9, label=lab)
     flow_axes(ax1, ax2)
-    ax1.legend(fontsize=7)
+    # below both panels: inside, it hides the curves of the stronger cohesion
+    handles, labels = ax1.get_legend_handles_labels()
+    ncol = min(len(labels), 5)
+    fig.legend(handles, labels, loc="lower center", ncol=ncol, fontsize=7, frameon=False)
     if title:
         fig.suptitle(title)
-    fig.tight_layout()
+    nrows = -(-len(labels) // ncol)
+    fig.tight_layout(rect=(0, 0.035 * nrows + 0.02, 1, 1))
     return _save(fig, path)
 
 

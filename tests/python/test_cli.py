@@ -185,7 +185,7 @@ def legend_of(monkeypatch, rows, tmp_path):
     seen = {}
 
     def save(fig, path):
-        seen["labels"] = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+        seen["labels"] = [t.get_text() for t in fig.legends[0].get_texts()]    # below both panels
         return path
     monkeypatch.setattr(plots, "_save", save)
     plots.plot_flow_curves(rows, str(tmp_path / "x.png"), paper=False)
