@@ -80,8 +80,6 @@ def load(grid_path, out):
         if opts["mode"] == "checkpoint":
             red.update(sweep.reduce_checkpoint_point(d, p, opts))
         row = {k: red.get(k) for k in red}
-        if isinstance(row.get("lin_rms"), list):    # the done file's "lin_rms mean error"
-            row["lin_rms"], row["lin_rms_err"] = row["lin_rms"][:2]
         row["Pstar_target"] = p["Pstar"]
         row["I_target"] = p["I"]
         row.setdefault("Pstar", p["Pstar"])

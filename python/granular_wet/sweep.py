@@ -224,7 +224,15 @@ def reduce_checkpoint_point(d, point, opts):
         red[k + "_tau"] = e["tau_int"]
         red[k + "_plateau"] = e["plateau"]
     for k, v in done.items():
-        red.setdefault(k, v)  # the estimates file has the full digits of what the done file repeats
+        if k == "tag":  # the script's own P* and I: the grid's point has them
+            continue
+        if isinstance(v, list) and len(v) == 2 and all(isinstance(x, float) for x in v):
+            # "name mean error", as the script prints estimates not in the statistics file (lin_rms)
+            red.setdefault(k, v[0])
+            red.setdefault(k + "_err", v[1])
+        else:
+            red.setdefault(k, v)
+        # (the estimates file has the full digits of what the done file repeats: setdefault)
     if "met_tolerance" in red:
         red["met_tolerance"] = bool(red["met_tolerance"])
     sig = red.get(names.get("v_sig", "sig"))

@@ -8,7 +8,7 @@ import os
 
 import pytest
 
-from granular_wet import campaign, flowcurve
+from granular_wet import campaign, flowcurve, sweep
 
 
 HEAD = ("# quantity n mean error rel_error tau_int tau_error plateau error_error error_tau block_size\n")
@@ -110,6 +110,18 @@ def test_a_point_still_in_its_transient_has_no_estimate_yet(tmp_path):
     assert pending[0]["strain"] == 0.5 and "mu" not in pending[0] and "phi" not in pending[0]
     text = campaign.tables([], pending)
     assert "0.000 +- 0.000" not in text and "I0.001_P1" in text
+
+
+def test_the_runners_own_reduction_splits_the_done_files_pairs(tmp_path):
+    # the sweep's record (its flowcurve.csv) and the report read a point the same way: a done-file line
+    # "name mean error" gives two numbers, the estimates file's digits win, the done file's tag is no column
+    out = str(tmp_path)
+    write_point(out, "I0.01_P2", vals(0.4012345678, 0.600))
+    opts = {"stats_file": "stats.txt", "done_file": "done.txt", "columns": {"mu": "v_mu", "sig": "v_sig"}}
+    red = sweep.reduce_checkpoint_point(os.path.join(out, "I0.01_P2"), {"I": 0.01, "Pstar": 2.0}, opts)
+    assert red["lin_rms"] == 0.03 and red["lin_rms_err"] == 0.001
+    assert red["mu"] == 0.4012345678 and red["mu_err"] == 0.004
+    assert red["met_tolerance"] is True and "tag" not in red
 
 
 def test_study_beside_the_default_points(tmp_path):
