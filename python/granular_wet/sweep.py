@@ -209,6 +209,17 @@ def read_done_file(path):
     return out
 
 
+def split_pairs(entries):
+    """A done file's "name mean error" entries ([mean, error]) as name and name_err, the rest as they are."""
+    out = {}
+    for k, v in entries.items():
+        if isinstance(v, list) and len(v) == 2 and all(isinstance(x, float) for x in v):
+            out[k], out[k + "_err"] = v
+        else:
+            out[k] = v
+    return out
+
+
 def reduce_checkpoint_point(d, point, opts):
     """Result of a finished checkpointed point: fix flow/stats estimates, named as the grid's
     columns ({name: value key}), the done file's entries, and the measured I and P*."""
@@ -223,16 +234,9 @@ def reduce_checkpoint_point(d, point, opts):
         red[k + "_err"] = e["error"]
         red[k + "_tau"] = e["tau_int"]
         red[k + "_plateau"] = e["plateau"]
-    for k, v in done.items():
-        if k == "tag":  # the script's own P* and I: the grid's point has them
-            continue
-        if isinstance(v, list) and len(v) == 2 and all(isinstance(x, float) for x in v):
-            # "name mean error", as the script prints estimates not in the statistics file (lin_rms)
-            red.setdefault(k, v[0])
-            red.setdefault(k + "_err", v[1])
-        else:
-            red.setdefault(k, v)
-        # (the estimates file has the full digits of what the done file repeats: setdefault)
+    done.pop("tag", None)  # the script's own P* and I: the grid's point has them
+    for k, v in split_pairs(done).items():
+        red.setdefault(k, v)  # the estimates file has the full digits of what the done file repeats
     if "met_tolerance" in red:
         red["met_tolerance"] = bool(red["met_tolerance"])
     sig = red.get(names.get("v_sig", "sig"))
@@ -571,7 +575,8 @@ class Sweep:
             except (OSError, ValueError):
                 continue
             row = {"I": p["I"], "Pstar": p["Pstar"]}
-            red = r["result"]
+            # a record of an older runner may hold the done file's pairs and tag line
+            red = split_pairs({k: v for k, v in r["result"].items() if k != "tag"})
             # Measured I and P* (stress-controlled runs) replace the targets when reduced.
             for key in ("I", "Pstar"):
                 if key in red:

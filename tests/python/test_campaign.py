@@ -122,6 +122,13 @@ def test_the_runners_own_reduction_splits_the_done_files_pairs(tmp_path):
     assert red["lin_rms"] == 0.03 and red["lin_rms_err"] == 0.001
     assert red["mu"] == 0.4012345678 and red["mu_err"] == 0.004
     assert red["met_tolerance"] is True and "tag" not in red
+    # a record written by an older runner, which kept the pairs, is tabled the same way
+    flowcurve.atomic_write_json(os.path.join(out, "I0.01_P2", "result.json"),
+                                {"result": {"lin_rms": [0.03, 0.001], "tag": [2.0, 0.01], "mu": 0.4}})
+    sw = sweep.Sweep([{"I": 0.01, "Pstar": 2.0, "tag": "I0.01_P2"}], {"mode": "sweep"}, "none", out)
+    (row,) = sw.collect()
+    assert row["lin_rms"] == 0.03 and row["lin_rms_err"] == 0.001 and row["tag"] == "I0.01_P2"
+    assert "tag_err" not in row
 
 
 def test_study_beside_the_default_points(tmp_path):
