@@ -209,10 +209,13 @@ def read_done_file(path):
     return out
 
 
-def split_pairs(entries):
-    """A done file's "name mean error" entries ([mean, error]) as name and name_err, the rest as they are."""
+def done_columns(entries):
+    """A done file's entries as result columns: "name mean error" ([mean, error]) as name and
+    name_err; its tag line (the script's own P* and I, which the grid's point has) left out."""
     out = {}
     for k, v in entries.items():
+        if k == "tag":
+            continue
         if isinstance(v, list) and len(v) == 2 and all(isinstance(x, float) for x in v):
             out[k], out[k + "_err"] = v
         else:
@@ -234,8 +237,7 @@ def reduce_checkpoint_point(d, point, opts):
         red[k + "_err"] = e["error"]
         red[k + "_tau"] = e["tau_int"]
         red[k + "_plateau"] = e["plateau"]
-    done.pop("tag", None)  # the script's own P* and I: the grid's point has them
-    for k, v in split_pairs(done).items():
+    for k, v in done_columns(done).items():
         red.setdefault(k, v)  # the estimates file has the full digits of what the done file repeats
     if "met_tolerance" in red:
         red["met_tolerance"] = bool(red["met_tolerance"])
@@ -575,8 +577,8 @@ class Sweep:
             except (OSError, ValueError):
                 continue
             row = {"I": p["I"], "Pstar": p["Pstar"]}
-            # a record of an older runner may hold the done file's pairs and tag line
-            red = split_pairs({k: v for k, v in r["result"].items() if k != "tag"})
+            # a record of an older runner holds the done file's entries as read
+            red = done_columns(r["result"])
             # Measured I and P* (stress-controlled runs) replace the targets when reduced.
             for key in ("I", "Pstar"):
                 if key in red:
