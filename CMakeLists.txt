@@ -74,6 +74,7 @@ set(GW_SOURCES
   compute_flow_linearity.cpp
   compute_flow_stress.cpp
   fix_flow_stats.cpp
+  fix_neigh_history_wet.cpp
   fix_sigma22_ly.cpp
   granularwetplugin.cpp
   pair_wet_hertz_mindlin.cpp)

@@ -50,7 +50,8 @@ set(LMP_SOURCES
   lammps/test_pair_errors.cpp
   lammps/test_pair_restart.cpp
   lammps/test_pair_two_grains.cpp
-  lammps/test_stability.cpp)
+  lammps/test_stability.cpp
+  lammps/test_write_restart_history.cpp)
 list(TRANSFORM LMP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${LMP_SOURCES})
   gw_lammps_test(${src})
@@ -62,7 +63,8 @@ endforeach()
 # ---------------- MPI tests: whole executables on 4 ranks (they compare 1, 2, 4 ranks inside)
 set(MPI_SOURCES
   mpi/test_fix_sigma22_ly_mpi.cpp
-  mpi/test_pair_mpi.cpp)
+  mpi/test_pair_mpi.cpp
+  mpi/test_write_restart_mpi.cpp)
 list(TRANSFORM MPI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${MPI_SOURCES})
   gw_lammps_test(${src})

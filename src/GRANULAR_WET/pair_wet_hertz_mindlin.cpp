@@ -20,7 +20,7 @@
 #include "fix.h"
 #include "fix_deform.h"
 #include "fix_dummy.h"
-#include "fix_neigh_history.h"
+#include "fix_neigh_history_wet.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -439,12 +439,14 @@ void PairWetHertzMindlin::init_style()
   dt_next_check = 0;
   check_physics();
 
+  // the package's history fix: write_restart between runs keeps the history post_run packed
+  // (fix_neigh_history_wet.h); restart files name it NEIGH_HISTORY, as before
   if (!fix_history) {
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY {}", history_id, NHIST), 1));
+    fix_history = dynamic_cast<FixNeighHistoryWet *>(modify->replace_fix(
+        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY/WET {}", history_id, NHIST), 0));
     fix_history->pair = this;
   } else {
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->get_fix_by_id(history_id));
+    fix_history = dynamic_cast<FixNeighHistoryWet *>(modify->get_fix_by_id(history_id));
     if (!fix_history)
       error->all(FLERR, "Pair {} could not find its history fix {}", STYLE, history_id);
   }

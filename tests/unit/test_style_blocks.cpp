@@ -24,6 +24,7 @@ static void collect()
 #undef PAIR_CLASS
 #define FIX_CLASS
 #include "fix_flow_stats.h"
+#include "fix_neigh_history_wet.h"
 #include "fix_sigma22_ly.h"
 #undef FIX_CLASS
 #define COMPUTE_CLASS
@@ -37,7 +38,7 @@ TEST(StyleBlocks, NameEveryStyleOnce)
   collect();
   const std::vector<std::pair<std::string, std::string>> expect = {
       {"pair wet/hertz/mindlin", "PairWetHertzMindlin"}, {"fix flow/stats", "FixFlowStats"},
-      {"fix sigma22/ly", "FixSigma22Ly"},                 {"compute flow/linearity", "ComputeFlowLinearity"},
+      {"fix NEIGH_HISTORY/WET", "FixNeighHistoryWet"}, {"fix sigma22/ly", "FixSigma22Ly"},                 {"compute flow/linearity", "ComputeFlowLinearity"},
       {"compute flow/stress", "ComputeFlowStress"}};
   EXPECT_EQ(found, expect);
 #ifdef GRANULAR_WET_SOURCE_DIR
