@@ -163,6 +163,15 @@ inline int missing_from(const std::vector<PairHistory> &a, const std::vector<Pai
   return missing;
 }
 
+// pairs of distinct IDs
+inline size_t distinct_pairs(const std::vector<PairHistory> &h)
+{
+  size_t n = 0;
+  for (size_t k = 0; k < h.size(); k++)
+    if (k == 0 || h[k].a != h[k - 1].a || h[k].b != h[k - 1].b) n++;
+  return n;
+}
+
 inline const char *SHEAR = "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\nthermo 1000000\n";
 // compression along y (by 12 % in 4000 steps) and shear, by fix deform (not fix sigma22/ly: the
 // write_restart command wraps atoms with fix deform's rates of a 0-step run, which leaves out the rate
@@ -248,8 +257,10 @@ inline void expect_write_changes_nothing(const Case &k, const std::string &what,
   EXPECT_EQ(na.open, nb.open) << what;
   EXPECT_EQ(nc.bridges, nb.bridges) << what << ": the bridges in the file";
   EXPECT_EQ(nc.open, nb.open) << what;
+  // (newton off: a pair of atoms on two ranks is listed on both, and the reader's ranks may split the
+  // box another way, so the reader's pairs are counted once each)
   EXPECT_EQ(ha.size(), hb.size()) << what << ": the writer's flagged pairs";
-  EXPECT_EQ(hc.size(), hb.size()) << what << ": the flagged pairs in the file";
+  EXPECT_EQ(distinct_pairs(hc), distinct_pairs(hb)) << what << ": the flagged pairs in the file";
   EXPECT_EQ(missing_from(hb, ha), 0) << what << ": pairs of " << hb.size() << " lost or changed by the writer";
   EXPECT_EQ(missing_from(ha, hb), 0) << what << ": pairs the writer made up";
   EXPECT_EQ(missing_from(hb, hc), 0) << what << ": pairs of " << hb.size() << " lost or changed in the file";
