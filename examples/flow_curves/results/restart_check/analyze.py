@@ -1,0 +1,28 @@
+"""Bridges per grain (nb) and their share without contact (open) across the checkpoints of a point:
+the first sample after each write_restart of the point script against the last before it, beside the
+scatter between neighbouring samples elsewhere. Usage: python3 analyze.py DIR... (point folders, with
+series.txt and log.1.lammps)."""
+import re
+import sys
+
+import numpy as np
+
+THERMO = re.compile(r"^\s+(\d+)\s+-?[\d.]+(e[-+]?\d+)?\s")
+
+for folder in sys.argv[1:]:
+    d = np.loadtxt(f"{folder}/series.txt")
+    ends, last = [], None
+    for line in open(f"{folder}/log.1.lammps"):
+        m = THERMO.match(line)
+        if m:
+            last = int(m.group(1))
+        elif line.startswith("write_restart point.restart.tmp") and last is not None:
+            ends.append(last)
+    st = d[:, 0]
+    for col, name in [(7, "nb"), (8, "open")]:
+        y = d[:, col]
+        ks = [int(np.searchsorted(st, e)) for e in ends]
+        jumps = [y[k + 1] - y[k] for k, e in zip(ks, ends) if k + 1 < len(st) and st[k] == e]
+        scatter = np.diff(y[st > st[0]]).std()
+        print(f"{folder} {name}: across {len(jumps)} checkpoints " + " ".join(f"{j:+.4f}" for j in jumps)
+              + f"; between neighbouring samples sd {scatter:.4f}")
