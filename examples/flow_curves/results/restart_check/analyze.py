@@ -8,12 +8,13 @@ import sys
 import numpy as np
 
 THERMO = re.compile(r"^\s+(\d+)\s+-?[\d.]+(e[-+]?\d+)?\s")
+HALT = re.compile(r"^Fix halt condition .* met on step (\d+)")    # a run fix halt ended: no last thermo line
 
 for folder in sys.argv[1:]:
     d = np.loadtxt(f"{folder}/series.txt")
     ends, last = [], None
     for line in open(f"{folder}/log.1.lammps"):
-        m = THERMO.match(line)
+        m = THERMO.match(line) or HALT.match(line)
         if m:
             last = int(m.group(1))
         elif line.startswith("write_restart point.restart.tmp") and last is not None:
