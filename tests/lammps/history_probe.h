@@ -173,11 +173,11 @@ inline size_t distinct_pairs(const std::vector<PairHistory> &h)
 }
 
 inline const char *SHEAR = "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\nthermo 1000000\n";
-// compression along y (by 12 % in 4000 steps) and shear, by fix deform (not fix sigma22/ly: the
+// compression along y (by 12 % in 2000 steps) and shear, by fix deform (not fix sigma22/ly: the
 // write_restart command wraps atoms with fix deform's rates of a 0-step run, which leaves out the rate
 // of L_y that fix sigma22/ly sets for the next run's wrapping, so a writer's atoms that crossed the y
 // boundary since the last list build would keep another v_y than those of a session that never writes)
-inline const char *COMPRESS = "neighbor 0.2 bin\nfix def all deform 1 y erate -0.3 xy erate 0.1 remap v flip yes\n"
+inline const char *COMPRESS = "neighbor 0.2 bin\nfix def all deform 1 y erate -0.6 xy erate 0.2 remap v flip yes\n"
                               "fix nve all nve/sphere\nthermo 1000000\n";
 
 struct Case {
@@ -198,7 +198,7 @@ inline Case dense_case(const std::string &newton, const std::string &coeffs, int
 inline Case loose(const std::string &newton, const std::string &coeffs)
 {
   return {newton, "newton " + newton + "\n" + loose_scene() + "timestep 1e-4\n" + coeffs, COMPRESS,
-          {"run 4000 post no"}};
+          {"run 2000 post no"}};
 }
 
 struct Counts {

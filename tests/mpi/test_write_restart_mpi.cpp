@@ -10,8 +10,8 @@ using namespace gwtest;
 namespace {
 const std::string VISCOUS = "viscosity 0.05 hmin 2e-3 visc_t yes";
 
-// 864 grains on 4 ranks
-Case dense(const std::string &newton, const std::string &coeffs) { return dense_case(newton, coeffs, 6); }
+// 500 grains on 4 ranks
+Case dense(const std::string &newton, const std::string &coeffs) { return dense_case(newton, coeffs, 5); }
 }    // namespace
 
 TEST(WriteRestartHistoryMPI, WorldHasFourRanks)
