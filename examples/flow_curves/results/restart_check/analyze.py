@@ -1,5 +1,5 @@
 """Bridges per grain (nb) and their share without contact (open) across the checkpoints of a point:
-the first sample after each write_restart of the point script against the last before it, beside the
+the first sample after each write_restart of the point script against the last at or before it, beside the
 scatter between neighbouring samples elsewhere. Usage: python3 analyze.py DIR... (point folders, with
 series.txt and log.1.lammps)."""
 import re
@@ -22,8 +22,9 @@ for folder in sys.argv[1:]:
     st = d[:, 0]
     for col, name in [(7, "nb"), (8, "open")]:
         y = d[:, col]
-        ks = [int(np.searchsorted(st, e)) for e in ends]
-        jumps = [y[k + 1] - y[k] for k, e in zip(ks, ends) if k + 1 < len(st) and st[k] == e]
+        # the last sample at or before the checkpoint, and the next one
+        ks = [int(np.searchsorted(st, e, side="right")) - 1 for e in ends]
+        jumps = [y[k + 1] - y[k] for k in ks if 0 <= k and k + 1 < len(st)]
         scatter = np.diff(y[st > st[0]]).std()
         print(f"{folder} {name}: across {len(jumps)} checkpoints " + " ".join(f"{j:+.4f}" for j in jumps)
               + f"; between neighbouring samples sd {scatter:.4f}")
