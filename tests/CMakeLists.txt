@@ -50,6 +50,7 @@ set(LMP_SOURCES
   lammps/test_pair_errors.cpp
   lammps/test_pair_restart.cpp
   lammps/test_pair_two_grains.cpp
+  lammps/test_pair_workflows.cpp
   lammps/test_stability.cpp)
 list(TRANSFORM LMP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${LMP_SOURCES})

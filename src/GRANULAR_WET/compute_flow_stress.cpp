@@ -35,7 +35,7 @@ constexpr int NACC = 3 * 6 + 3;    // normal, tangential, capillary tensors; con
 /* ---------------------------------------------------------------------- */
 
 ComputeFlowStress::ComputeFlowStress(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), temperature(nullptr), list(nullptr), stress(nullptr), nmax(0),
+    Compute(lmp, narg, arg), temperature(nullptr), pair(nullptr), list(nullptr), stress(nullptr), nmax(0),
     counts(nullptr)
 {
   if (narg != 4) {
@@ -97,9 +97,21 @@ ComputeFlowStress::~ComputeFlowStress()
 
 void ComputeFlowStress::init()
 {
-  if (!force->pair || !force->pair_match("^wet/hertz/mindlin", 0))
-    error->all(FLERR, "Compute flow/stress requires pair style wet/hertz/mindlin");
-  if (force->pair->single_enable == 0 || force->pair->single_extra < PWHM::NSV)
+  // the style itself, or its one instance under pair hybrid (the stress of its pairs only)
+  pair = force->pair ? force->pair_match("^wet/hertz/mindlin", 0) : nullptr;
+  if (!pair) {
+    if (force->pair && utils::strmatch(force->pair_style, "^hybrid") &&
+        force->pair_match("^wet/hertz/mindlin", 0, 1))
+      error->all(FLERR,
+                 "Compute flow/stress: pair style {} has more than one wet/hertz/mindlin "
+                 "sub-style; it needs exactly one",
+                 force->pair_style);
+    error->all(FLERR,
+               "Compute flow/stress requires pair style wet/hertz/mindlin (alone or as one "
+               "sub-style of pair hybrid), got {}",
+               force->pair ? force->pair_style : "none");
+  }
+  if (pair->single_enable == 0 || pair->single_extra < PWHM::NSV)
     error->all(FLERR,
                "Compute flow/stress: pair style {} does not provide the {} single() values "
                "it needs",
@@ -146,7 +158,7 @@ void ComputeFlowStress::init()
 void ComputeFlowStress::pair_loop(bool peratom)
 {
   if (peratom) reset_counts();
-  list = force->pair->list;
+  list = pair ? pair->list : nullptr;
   if (!list || !list->ilist)
     error->all(FLERR,
                "Compute flow/stress {} was invoked before pair style {} built its neighbor "
@@ -214,7 +226,6 @@ void ComputeFlowStress::tally_pairs(double *acc, bool peratom)
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  Pair *pair = force->pair;
   double *wn = acc, *wt = acc + 6, *wc = acc + 12;
 
   for (int ii = 0; ii < list->inum; ii++) {

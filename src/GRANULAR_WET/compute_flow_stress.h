@@ -46,7 +46,8 @@ class ComputeFlowStress : public Compute {
  private:
   std::string id_temp;
   class Compute *temperature;
-  class NeighList *list;    // the pair style's list, taken at each invocation
+  class Pair *pair;         // pair wet/hertz/mindlin, or that sub-style of pair hybrid
+  class NeighList *list;    // its neighbor list, taken at each invocation
   double **stress;          // NROWS x 6, backing the global array
   int nmax;
   double **counts;    // per-atom counts, nmax x NPERATOM (ghosts included for the reverse comm)

@@ -31,6 +31,17 @@ inline double effective_shear(double Ei, double nui, double Ej, double nuj)
   return 1.0 / (2.0 * (2.0 - nui) * (1.0 + nui) / Ei + 2.0 * (2.0 - nuj) * (1.0 + nuj) / Ej);
 }
 
+// the one material (E, nu) whose grains give each other the E* and G* of an unlike pair: a mixed
+// pair written as an explicit pair_coeff I J (write_data pair ij). Its own pair has
+// G*/E* = (1-nu)/(2(2-nu)), which is monotone in nu, so nu = (1-4r)/(1-2r) with r = G*/E*; r of a
+// mixed pair lies between those of its two materials (a mediant), so nu stays in (-1, 0.5)
+inline void equivalent_material(double Estar, double Gstar, double &E, double &nu)
+{
+  const double r = Gstar / Estar;
+  nu = (1.0 - 4.0 * r) / (1.0 - 2.0 * r);
+  E = 2.0 * (1.0 - nu * nu) * Estar;
+}
+
 /* ---------------- Hertz normal contact ---------------- */
 
 // F_N = (4/3) E* a_c h, written with kn = (4/3) E*

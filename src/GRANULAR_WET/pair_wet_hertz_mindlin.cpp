@@ -398,9 +398,31 @@ void PairWetHertzMindlin::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair {} requires ghost atoms to store velocity: use comm_modify vel yes",
                STYLE);
+  // clumps: the stock granular styles damp a contact with the bodies' masses (mass_rigid); this
+  // style's damping and time-step checks use the grains' own masses, which for a clump is wrong
   for (const auto &ifix : modify->get_fix_list())
     if (ifix->rigid_flag)
-      error->all(FLERR, "Pair {} does not support rigid bodies (fix {})", STYLE, ifix->style);
+      error->all(FLERR,
+                 "Pair {} does not support rigid bodies (fix {} of style {}): contact damping "
+                 "would use the mass of a grain, not of its body; use pair_style granular for "
+                 "clumps",
+                 STYLE, ifix->id, ifix->style);
+  // the contact history and the bridges advance once per step with dt: the pair cannot be split
+  // over rRESPA levels
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR,
+               "Pair {} does not support run_style {}: its tangential springs and bridges advance "
+               "with the outer time step; use run_style verlet",
+               STYLE, update->integrate_style);
+  // bonded grains: a special_lj factor 0 removes the pair (no contact, no bridge), 1 keeps it in
+  // full; a fraction would scale a contact whose spring and bridge are history, not a potential
+  for (int k = 1; k < 4; k++)
+    if (force->special_lj[k] != 0.0 && force->special_lj[k] != 1.0)
+      error->all(FLERR,
+                 "Pair {} requires special_bonds lj factors of 0 (the pair is excluded) or 1 (full "
+                 "force), got {} for 1-{} pairs: a fraction of a frictional contact with its "
+                 "history and bridge has no meaning",
+                 STYLE, force->special_lj[k], k + 1);
 
   // scene flags from the per-type and explicit coefficients (a mixed value vanishes when one
   // side's does)
@@ -421,9 +443,12 @@ void PairWetHertzMindlin::init_style()
   // (tangential velocity, torques), also when mu = 0
   if (viscous) wet = viscous_t ? WET_VISC_T : WET_VISC;
   if (viscous_t) friction = 1;
-  for (int i = 1; i <= atom->ntypes; i++)
-    if (!setflag[i][i])
-      error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
+  // alone, every type is this style's; under pair hybrid only those assigned to it (hybrid checks
+  // that every pair is set in some sub-style)
+  if (force->pair == this)
+    for (int i = 1; i <= atom->ntypes; i++)
+      if (!setflag[i][i])
+        error->all(FLERR, "Pair {}: coefficients for type {} are not set", STYLE, i);
 
   // bridges live beyond contact: keep their history for any gap, and do not let a size-based
   // list drop pairs farther apart than the skin at a rebuild (the type cutoff covers D_rupt)
@@ -454,15 +479,26 @@ void PairWetHertzMindlin::init_style()
     error->all(FLERR, "Pair {}: only one fix freeze at a time is allowed", STYLE);
   freeze_group_bit = fixlist.empty() ? 0 : fixlist.front()->groupbit;
 
-  // largest radius per type sets the cutoffs
+  // largest radius per type sets the cutoffs: of the grains present, and of those fix pour or fix
+  // deposit will insert during the run (their largest radius per type, as the stock granular styles
+  // ask them), so that a bridge or contact among inserted grains is within the neighbour cutoff
   const int ntypes = atom->ntypes;
-  for (int i = 1; i <= ntypes; i++) onerad[i] = 0.0;
+  auto inserters = modify->get_fix_by_style("^pour");
+  for (auto *ifix : modify->get_fix_by_style("^deposit")) inserters.push_back(ifix);
+  for (int i = 1; i <= ntypes; i++) {
+    onerad[i] = 0.0;
+    for (auto *ifix : inserters) {
+      int itype = i;
+      const auto *rad = static_cast<const double *>(ifix->extract("radius", itype));
+      if (rad) onerad[i] = MAX(onerad[i], *rad);
+    }
+  }
   for (int i = 0; i < atom->nlocal; i++)
     onerad[atom->type[i]] = MAX(onerad[atom->type[i]], atom->radius[i]);
   MPI_Allreduce(&onerad[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
   double rmax = 0.0;
   for (int i = 1; i <= ntypes; i++) rmax = MAX(rmax, maxrad[i]);
-  if (atom->natoms == 0)
+  if (atom->natoms == 0 && inserters.empty())
     error->all(FLERR,
                "Pair {} has no atoms to run with (all lost? an unstable run loses them: check the "
                "timestep against the contact time)",
@@ -471,6 +507,10 @@ void PairWetHertzMindlin::init_style()
     error->all(FLERR, "Pair {} needs atoms with a positive radius before a run", STYLE);
   for (int i = 1; i <= ntypes; i++)
     if (maxrad[i] <= 0.0) maxrad[i] = rmax;    // types with no atoms yet: do not shrink the bins
+  // cutsq < 0 until Pair::init (or pair hybrid) sets it from init_one's cutoff: a later init_one is
+  // fix adapt's reinit during the run, with the neighbour lists of that cutoff (see init_one)
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) cutsq[i][j] = -1.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -604,7 +644,41 @@ double PairWetHertzMindlin::init_one(int i, int j)
                  STYLE, i, j, drupt, dmax);
     cut += drupt;
   }
+  // fix adapt changes gamma, volume or theta during a run and calls init_one again (Pair::reinit):
+  // the neighbour lists keep the cutoff of the run's start, so a bridge reaching beyond it would be
+  // dropped at a rebuild, silently. Shorter reaches are fine
+  if (cutsq[i][j] >= 0.0 && cut * cut > cutsq[i][j] * (1.0 + 1e-12))
+    error->all(FLERR,
+               "Pair {}: fix adapt makes the bridges of types {} {} reach {:.6g} (contact plus "
+               "rupture distance), beyond the neighbour cutoff {:.6g} set at the start of the run: "
+               "bridges would be lost at neighbour list rebuilds; start the run with the largest "
+               "volume (or theta) and decrease it",
+               STYLE, i, j, cut, sqrt(cutsq[i][j]));
   return cut;
+}
+
+/* ----------------------------------------------------------------------
+   neighbor multi with collection/interval (finitecutflag): an atom's collection is set by its
+   diameter, and the stencils between two collections by the reach of grains up to their radii:
+   contact plus the largest rupture distance of any wet type pair (D_rupt grows with R_h, which grows
+   with both radii), so that no bridge is lost at a rebuild
+------------------------------------------------------------------------- */
+
+double PairWetHertzMindlin::atom2cut(int i)
+{
+  return 2.0 * atom->radius[i];
+}
+
+double PairWetHertzMindlin::radii2cut(double r1, double r2)
+{
+  double drupt = 0.0;
+  if (wet && r1 > 0.0 && r2 > 0.0) {
+    const double rh = 2.0 * r1 * r2 / (r1 + r2);
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (param[i][j].fcap > 0.0) drupt = MAX(drupt, bridge_of(param[i][j]).drupt(rh));
+  }
+  return r1 + r2 + drupt;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1647,13 +1721,18 @@ void PairWetHertzMindlin::write_data(FILE *fp)
 
 void PairWetHertzMindlin::write_data_all(FILE *fp)
 {
-  // only explicit pairs can be written faithfully; mixed pairs are left to mixing on read
+  // every pair I <= J, as read_data's PairIJ Coeffs needs. A mixed pair is written as an explicit
+  // one: its E*, G* as the one material that gives them (equivalent_material), the mixed values of
+  // the rest (init_one has set them)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (i != j && E[i][j] == 0.0) continue;
+      double Ej = E[i][j], nuj = nu[i][j];
+      if (!setflag[i][j])
+        equivalent_material(effective_youngs(E[i][i], nu[i][i], E[j][j], nu[j][j]),
+                            effective_shear(E[i][i], nu[i][i], E[j][j], nu[j][j]), Ej, nuj);
       fmt::print(fp, "{} {}", i, j);
-      write_coeff_line(fp, E[i][j], nu[i][j], mu[i][j], zeta[i][j], xt[i][j], gamma[i][j],
-                       volume[i][j], theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j],
+      write_coeff_line(fp, Ej, nuj, mu[i][j], zeta[i][j], xt[i][j], gamma[i][j], volume[i][j],
+                       theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j],
                        coulomb[i][j], overlap[i][j]);
     }
 }

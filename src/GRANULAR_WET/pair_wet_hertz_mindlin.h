@@ -34,6 +34,8 @@ class PairWetHertzMindlin : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+  double atom2cut(int) override;
+  double radii2cut(double, double) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;

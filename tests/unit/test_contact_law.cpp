@@ -195,6 +195,28 @@ TEST(Mindlin, StiffnessRatio)
   EXPECT_NEAR(ratio, 2 * (1 - nu) / (2 - nu), 1e-14);
 }
 
+TEST(Mixing, EquivalentMaterialGivesTheMixedPair)
+{
+  // one material whose self-pair has the E*, G* of two unlike ones (glass on steel, soft on stiff,
+  // auxetic on rubber-like), and of itself for a like pair
+  const double cases[][4] = {{7e10, 0.22, 2e11, 0.3}, {1e5, 0.3, 1e7, 0.1}, {1e6, -0.5, 3e5, 0.49},
+                             {5e4, 0.25, 5e4, 0.25}};
+  for (const auto &c : cases) {
+    const double es = effective_youngs(c[0], c[1], c[2], c[3]);
+    const double gs = effective_shear(c[0], c[1], c[2], c[3]);
+    double E = 0.0, nu = 0.0;
+    equivalent_material(es, gs, E, nu);
+    EXPECT_GT(nu, -1.0);
+    EXPECT_LT(nu, 0.5);
+    EXPECT_NEAR(effective_youngs(E, nu, E, nu) / es, 1.0, 1e-14);
+    EXPECT_NEAR(effective_shear(E, nu, E, nu) / gs, 1.0, 1e-14);
+    if (c[0] == c[2] && c[1] == c[3]) {
+      EXPECT_NEAR(E / c[0], 1.0, 1e-14);
+      EXPECT_NEAR(nu, c[1], 1e-14);
+    }
+  }
+}
+
 TEST(Damping, NeverTensile)
 {
   EXPECT_DOUBLE_EQ(normal_contact_force(1.0, 10.0, 1.0), 0.0);    // fast separation
