@@ -63,7 +63,8 @@ endforeach()
 # ---------------- MPI tests: whole executables on 4 ranks (they compare 1, 2, 4 ranks inside)
 set(MPI_SOURCES
   mpi/test_fix_sigma22_ly_mpi.cpp
-  mpi/test_pair_mpi.cpp)
+  mpi/test_pair_mpi.cpp
+  mpi/test_workflows_mpi.cpp)
 list(TRANSFORM MPI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${MPI_SOURCES})
   gw_lammps_test(${src})
