@@ -113,7 +113,9 @@ def packing(kappa, ratio):
         return path
     # each kappa from the loose lattice (a packing of a softer kappa, run at the stiffer one, stores
     # (kappa'/kappa)^(1/2) times the elastic energy it can dissipate and explodes to a gas)
-    args = ["-var", "kappa", repr(kappa), "-var", "ratio", repr(ratio), "-var", "out", path + ".tmp"]
+    # the committed matrix was prepared with the per-rank random() diameters, on one rank
+    args = ["-var", "kappa", repr(kappa), "-var", "ratio", repr(ratio), "-var", "out", path + ".tmp",
+            "-var", "draw", "legacy"]
     log = path + ".log"
     t0 = time.time()
     r = subprocess.run(["lmp", "-in", os.path.join(HERE, "in.prepare"), "-var", "plugin", plugin(),
