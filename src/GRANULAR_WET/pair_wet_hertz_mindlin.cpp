@@ -642,6 +642,18 @@ double PairWetHertzMindlin::init_one(int i, int j)
                  "use V << a^3 "
                  "(volume V with V^(1/3) below the diameter, or vratio below 1)",
                  STYLE, i, j, drupt, dmax);
+#ifndef GW_PAIR_RADII2CUT
+    // this LAMMPS sizes the collection/interval stencils by contact plus skin: a bridged pair whose gap
+    // exceeds the skin at a rebuild would not be found again
+    if (neighbor->style == Neighbor::MULTI && neighbor->interval_collection_flag &&
+        drupt > neighbor->skin)
+      error->all(FLERR,
+                 "Pair {}: neighbor multi with neigh_modify collection/interval finds pairs up to "
+                 "contact plus the skin {:.6g} in this LAMMPS version, but the bridges of types {} {} "
+                 "reach D_rupt = {:.6g} beyond contact and would be lost: use a skin of at least "
+                 "{:.6g}, collection/type, or neighbor bin",
+                 STYLE, neighbor->skin, i, j, drupt, drupt);
+#endif
     cut += drupt;
   }
   // fix adapt changes gamma, volume or theta during a run and calls init_one again (Pair::reinit):
@@ -664,6 +676,7 @@ double PairWetHertzMindlin::init_one(int i, int j)
    with both radii), so that no bridge is lost at a rebuild
 ------------------------------------------------------------------------- */
 
+#ifdef GW_PAIR_RADII2CUT
 double PairWetHertzMindlin::atom2cut(int i)
 {
   return 2.0 * atom->radius[i];
@@ -680,6 +693,7 @@ double PairWetHertzMindlin::radii2cut(double r1, double r2)
   }
   return r1 + r2 + drupt;
 }
+#endif
 
 /* ---------------------------------------------------------------------- */
 

@@ -34,8 +34,13 @@ class PairWetHertzMindlin : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+#if defined(GRANULAR_WET_LAMMPS_VERSION) && GRANULAR_WET_LAMMPS_VERSION <= 20250204
+  // neighbor multi with collection/interval asks a finite-size style for its reach (LAMMPS 4 Jul 2026
+  // sizes the stencils by contact plus skin itself: init_one checks the skin instead)
+#define GW_PAIR_RADII2CUT 1
   double atom2cut(int) override;
   double radii2cut(double, double) override;
+#endif
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;

@@ -203,13 +203,20 @@ TEST(Workflows, DepositIntoAnEmptyBox)
 
 TEST(Workflows, NeighborMultiGivesTheForcesOfBin)
 {
-  // wet, dry, and a volume that grows with the grains (V/a_h^3: D_rupt depends on the pair's radii)
-  const std::string vratio = "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 vratio 1e-3\n";
-  for (const std::string &c : {wet_coeffs(), dry_coeffs(), vratio}) {
+  // wet, dry, a volume that grows with the grains (V/a_h^3: D_rupt depends on the pair's radii), and
+  // a large volume (D_rupt = 0.74: beyond the slack of the stencils' bins, a stencil without D_rupt
+  // misses pairs); with the rupture distance of each
+  const std::string ps = "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.2 ";
+  const std::pair<std::string, double> cases[] = {{wet_coeffs(), 0.1},
+                                                  {dry_coeffs(), 0.0},
+                                                  {ps + "gamma 1.0 vratio 1e-3\n", 0.1},
+                                                  {ps + "gamma 1.0 volume 0.4\n", std::cbrt(0.4)}};
+  for (const auto &[c, drupt] : cases) {
     std::map<int, std::array<double, 6>> f[2];
     double pe[2], nb[2];
     int k = 0;
-    for (const char *neigh : {"neighbor 0.2 bin\n", "neighbor 0.2 multi\nneigh_modify collection/interval 2 0.99 1.2\n"}) {
+    // a skin (0.05) below D_rupt (0.1): the stencils must cover the bridges' reach themselves
+    for (const char *neigh : {"neighbor 0.05 bin\n", "neighbor 0.05 multi\nneigh_modify collection/interval 2 0.99 1.06\n"}) {
       Session s;
       s.cmds(dense_box(4, 4, 4) + c + neigh);
       s.cmds("fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v flip yes\nthermo 1000000\n");
@@ -220,7 +227,8 @@ TEST(Workflows, NeighborMultiGivesTheForcesOfBin)
       f[k] = forces(s);
       pe[k] = s.eval("pe");
       nb[k] = pair_counts(s)[1];
-      EXPECT_EQ(missing_pairs(s, 0.1), 0) << neigh << c;
+      // (a dry pair's list needs the contacts only: it is size-based, gaps below the skin)
+      EXPECT_EQ(missing_pairs(s, drupt), 0) << neigh << c;
       k++;
     }
     EXPECT_NE(pe[0], 0.0) << c;
