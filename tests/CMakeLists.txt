@@ -50,6 +50,7 @@ set(LMP_SOURCES
   lammps/test_pair_errors.cpp
   lammps/test_pair_restart.cpp
   lammps/test_pair_two_grains.cpp
+  lammps/test_pair_workflows.cpp
   lammps/test_stability.cpp
   lammps/test_write_restart_history.cpp)
 list(TRANSFORM LMP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
@@ -64,6 +65,7 @@ endforeach()
 set(MPI_SOURCES
   mpi/test_fix_sigma22_ly_mpi.cpp
   mpi/test_pair_mpi.cpp
+  mpi/test_workflows_mpi.cpp
   mpi/test_write_restart_mpi.cpp)
 list(TRANSFORM MPI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${MPI_SOURCES})
