@@ -177,13 +177,16 @@ def pour_report(results, doc, W0=10.0, base=0.5):
                ["case", "Bo", "N", "front", "runout", "height", "angle_deg"], rows)
     plt = _plt()
     fig, axes = plt.subplots(len(deposits), 1, figsize=(8, 1.6 * len(deposits) + 0.6), sharex=True)
-    for ax, (name, (bo, f)) in zip(np.atleast_1d(axes), deposits.items()):
-        ax.scatter(f["x"], f["z"], s=(2.2 * f["radius"]) ** 2 * 6, c=f["radius"], cmap="viridis", lw=0)
+    for ax, row, (name, (bo, f)) in zip(np.atleast_1d(axes), rows, deposits.items()):
+        ax.scatter(f["x"], f["z"], s=30.0 * (2.0 * f["radius"]) ** 2, c=f["radius"], cmap="viridis", lw=0)
         ax.axhline(base, color="0.5", lw=1)
+        ax.axvline(W0, color="0.5", ls=":", lw=1)        # the gate
+        ax.axvline(row[3], color="C3", ls="--", lw=1)    # the front
         ax.set_aspect("equal")
         ax.set_ylim(-0.5, max(12.0, (f["z"] + f["radius"]).max() + 0.5))
         ax.set_ylabel("z / d")
-        ax.set_title("dry" if bo == 0 else "Bo = %g" % bo, fontsize=9, loc="left")
+        ax.set_title("%s: front %g (dashed), gate at %g (dotted); colour: radius" % (
+            "dry" if bo == 0 else "Bo = %g" % bo, row[3], W0), fontsize=9, loc="left")
     np.atleast_1d(axes)[-1].set_xlabel("x / d")
     _save(fig, os.path.join(doc, "wet_pour_final.png"))
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4))
@@ -247,15 +250,16 @@ def drum_report(results, doc, R=7.5):
     frs = sorted({r[2] for r in rows})
     cases = sorted({(r[1], r[0]) for r in rows})
     fig, axes = plt.subplots(1, len(cases), figsize=(3.6 * len(cases), 3.6), squeeze=False)
+    last = {name: max(fr for n, fr in snaps if n == name) for _, name in cases}
     for ax, (bo, name) in zip(axes[0], cases):
-        f = snaps[(name, frs[-1])][1]
+        f = snaps[(name, last[name])][1]
         sp = np.hypot(f["vx"], f["vz"])
-        ax.scatter(f["x"], f["z"], s=(2.2 * f["radius"]) ** 2 * 5, c=sp, cmap="magma", lw=0)
+        ax.scatter(f["x"], f["z"], s=(140.0 / (2.0 * R + 2.0) * 2.0 * f["radius"]) ** 2, c=sp, cmap="magma", lw=0)
         ax.add_patch(plt.Circle((0, 0), R, fill=False, color="0.4"))
         ax.set_aspect("equal")
         ax.set_xlim(-R - 1, R + 1)
         ax.set_ylim(-R - 1, R + 1)
-        ax.set_title("%s, Fr = %g (colour: speed)" % ("dry" if bo == 0 else "Bo = %g" % bo, frs[-1]), fontsize=9)
+        ax.set_title("%s, Fr = %g (colour: speed)" % ("dry" if bo == 0 else "Bo = %g" % bo, last[name]), fontsize=9)
     fig.tight_layout()
     _save(fig, os.path.join(doc, "wet_drum_final.png"))
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(11, 3.4))
@@ -264,8 +268,8 @@ def drum_report(results, doc, R=7.5):
         lab = "dry" if bo == 0 else "Bo = %g" % bo
         a1.errorbar([r[2] for r in sel], [r[4] for r in sel], [r[5] for r in sel], fmt="o-", capsize=3, label=lab)
         a2.errorbar([r[2] for r in sel], [r[6] for r in sel], [r[7] for r in sel], fmt="o-", capsize=3, label=lab)
-        c, p = _mean_profile(snaps[(name, frs[-1])][2])
-        a3.plot(p, c, label=lab)
+        c, p = _mean_profile(snaps[(name, last[name])][2])
+        a3.plot(p, c, label="%s, Fr = %g" % (lab, last[name]))
     for a in (a1, a2):
         a.set_xscale("log")
         a.set_xlabel("Froude number Fr = omega^2 R / g")
@@ -273,7 +277,8 @@ def drum_report(results, doc, R=7.5):
     a2.set_ylabel("flowing layer thickness / d")
     a3.axvline(0.0, color="0.5", lw=1)
     a3.invert_yaxis()
-    a3.set_xlabel("downslope velocity / (omega R), Fr = %g" % frs[-1])
+    a3.set_xlabel("downslope velocity / (omega R)")
+    a3.legend(fontsize=7)
     a3.set_ylabel("depth below the surface / d")
     a1.legend(fontsize=8)
     fig.tight_layout()
