@@ -13,6 +13,7 @@ reads the committed results and writes the tables (CSV) and figures (PNG).
 """
 import argparse
 import csv
+import gzip
 import math
 import os
 import re
@@ -24,9 +25,10 @@ from .logs import InputError
 
 
 def read_dump(path):
-    """Frames of a LAMMPS text dump (dump custom or write_dump): a list of dicts, column name -> array, and 'step'."""
+    """Frames of a LAMMPS text dump (dump custom or write_dump; gzipped when the name ends in .gz): a list of
+    dicts, column name -> array, and 'step'."""
     frames = []
-    with open(path) as f:
+    with (gzip.open(path, "rt") if str(path).endswith(".gz") else open(path)) as f:
         lines = f.read().splitlines()
     i = 0
     while i < len(lines):
@@ -89,13 +91,16 @@ def heap_angle(x, top, base, front, x0=0.0, width=1.0, lo=0.2, hi=0.8):
 
 def drum_surface(x, top, R, width=1.0, frac=0.6):
     """The free surface of a drum centred at x = z = 0 of radius R: the line z = a + b x fitted to the highest
-    grain tops in bins of x over |x| < frac R. Returns (a, b, angle in degrees, atan b)."""
+    grain tops in bins of x over |x| < frac R. Returns (a, b, angle = atan b in degrees, rms distance of the
+    surface points from the line): the surface of the rolling regime is flat (rms below half a diameter); a
+    larger rms says the line does not describe the surface (slumps, clumps, grains carried over)."""
     centres, h = surface_profile(x, top, -frac * R, frac * R, width)
     sel = np.isfinite(h)
     if sel.sum() < 3:
         raise InputError("drum_surface: fewer than 3 surface points within |x| < %g" % (frac * R))
     b, a = np.polyfit(centres[sel], h[sel], 1)
-    return a, b, math.degrees(math.atan(b))
+    rms = float(np.sqrt(np.mean((h[sel] - a - b * centres[sel]) ** 2)))
+    return a, b, math.degrees(math.atan(b)), rms
 
 
 def flowing_layer(x, z, vx, vz, a, b, half_width=2.0, dh=0.5, depth_max=None):
@@ -170,11 +175,24 @@ def pour_rows(results, W0=10.0, base=0.5):
     return rows, deposits
 
 
+def _write_inc(path, title, header, rows):
+    """An rst csv-table (included by doc/examples_scenes.rst)."""
+    lines = [".. csv-table:: %s" % title, "   :header: %s" % ", ".join('"%s"' % h for h in header), ""]
+    lines += ["   " + ", ".join('"%s"' % v if isinstance(v, str) else "%g" % v for v in r) for r in rows]
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, path)
+
+
 def pour_report(results, doc, W0=10.0, base=0.5):
     from .plots import _plt, _save
     rows, deposits = pour_rows(results, W0, base)
     _write_csv(os.path.join(results, "runout.csv"),
                ["case", "Bo", "N", "front", "runout", "height", "angle_deg"], rows)
+    _write_inc(os.path.join(doc, "wet_pour_results.inc"),
+               "Collapse of the same poured column (W0 = %g), dry and wet" % W0,
+               ["case", "Bo", "N", "front L_f", "(L_f - W0)/W0", "H_f", "deposit angle (deg)"], rows)
     plt = _plt()
     fig, axes = plt.subplots(len(deposits), 1, figsize=(8, 1.6 * len(deposits) + 0.6), sharex=True)
     for ax, row, (name, (bo, f)) in zip(np.atleast_1d(axes), rows, deposits.items()):
@@ -217,26 +235,34 @@ def drum_rates(log):
     return [(float(fr), float(om)) for fr, om in found]
 
 
+#: the rms distance (in d) of a drum's surface from its line below which the surface is flat (rolling regime)
+FLAT = 0.5
+
+
 def drum_rows(results, R=7.5):
     """Per case and rate: Bo, Fr, omega, dynamic angle (mean, std over the frames), flowing layer thickness
-    (mean, std), number of frames."""
+    (mean, std), the surface's mean rms distance from its line, flat (1 when that is below FLAT), frames."""
     rows, snaps = [], {}
     for name, bo, d in _cases(results):
         for k, (fr, om) in enumerate(drum_rates(os.path.join(d, "log.lammps")), 1):
             path = os.path.join(d, "drum_%d.dump" % k)
             if not os.path.exists(path):
+                path += ".gz"
+            if not os.path.exists(path):
                 continue
             frames = read_dump(path)
-            ang, thick, profs = [], [], []
+            ang, thick, profs, rms = [], [], [], []
             for f in frames:
-                a, b, beta = drum_surface(f["x"], f["z"] + f["radius"], R)
+                a, b, beta, res = drum_surface(f["x"], f["z"] + f["radius"], R)
                 c, p, t = flowing_layer(f["x"], f["z"], f["vx"], f["vz"], a, b)
                 ang.append(beta)
+                rms.append(res)
                 thick.append(t)
                 profs.append((c, p / (om * R)))
             thick = np.array(thick)
             rows.append([name, bo, fr, round(om, 5), round(np.mean(ang), 2), round(np.std(ang), 2),
-                         round(np.nanmean(thick), 2), round(np.nanstd(thick), 2), len(frames)])
+                         round(np.nanmean(thick), 2), round(np.nanstd(thick), 2), round(np.mean(rms), 2),
+                         int(np.mean(rms) < FLAT), len(frames)])
             snaps[(name, fr)] = (bo, frames[-1], profs)
     return rows, snaps
 
@@ -245,7 +271,11 @@ def drum_report(results, doc, R=7.5):
     from .plots import _plt, _save
     rows, snaps = drum_rows(results, R)
     _write_csv(os.path.join(results, "drum.csv"), ["case", "Bo", "Fr", "omega", "angle_deg", "angle_std",
-                                                   "thickness", "thickness_std", "frames"], rows)
+                                                   "thickness", "thickness_std", "surface_rms", "flat", "frames"], rows)
+    _write_inc(os.path.join(doc, "wet_drum_results.inc"),
+               "Drum of radius %g: dynamic angle and flowing layer (mean and standard deviation over the frames)" % R,
+               ["case", "Bo", "Fr", "omega", "angle (deg)", "std", "thickness (d)", "std", "surface rms (d)",
+                "flat", "frames"], rows)
     plt = _plt()
     frs = sorted({r[2] for r in rows})
     cases = sorted({(r[1], r[0]) for r in rows})
@@ -259,21 +289,26 @@ def drum_report(results, doc, R=7.5):
         ax.set_aspect("equal")
         ax.set_xlim(-R - 1, R + 1)
         ax.set_ylim(-R - 1, R + 1)
-        ax.set_title("%s, Fr = %g (colour: speed)" % ("dry" if bo == 0 else "Bo = %g" % bo, last[name]), fontsize=9)
+        ax.set_title("%s, Fr = %g (colour: speed, own scale)" % ("dry" if bo == 0 else "Bo = %g" % bo, last[name]), fontsize=9)
     fig.tight_layout()
     _save(fig, os.path.join(doc, "wet_drum_final.png"))
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(11, 3.4))
     for bo, name in cases:
         sel = [r for r in rows if r[0] == name]
         lab = "dry" if bo == 0 else "Bo = %g" % bo
-        a1.errorbar([r[2] for r in sel], [r[4] for r in sel], [r[5] for r in sel], fmt="o-", capsize=3, label=lab)
-        a2.errorbar([r[2] for r in sel], [r[6] for r in sel], [r[7] for r in sel], fmt="o-", capsize=3, label=lab)
+        for ax, col in ((a1, 4), (a2, 6)):
+            line = ax.errorbar([r[2] for r in sel], [r[col] for r in sel], [r[col + 1] for r in sel], fmt="-",
+                               capsize=3, label=lab)
+            color = line[0].get_color()
+            for r in sel:    # filled: a flat surface (rolling regime); open: not flat
+                ax.plot(r[2], r[col], "o", color=color, mfc=color if r[9] else "white")
         c, p = _mean_profile(snaps[(name, last[name])][2])
         a3.plot(p, c, label="%s, Fr = %g" % (lab, last[name]))
     for a in (a1, a2):
         a.set_xscale("log")
         a.set_xlabel("Froude number Fr = omega^2 R / g")
     a1.set_ylabel("dynamic angle of repose (deg)")
+    a1.set_title("open: surface not flat (rms > %g d)" % FLAT, fontsize=8)
     a2.set_ylabel("flowing layer thickness / d")
     a3.axvline(0.0, color="0.5", lw=1)
     a3.invert_yaxis()

@@ -68,8 +68,9 @@ def drum_bed(beta_deg, R, delta, omega, u0, seed=2):
 def test_drum_angle_and_flowing_layer(beta, delta):
     R, omega = 10.0, 0.03
     x, z, r, vx, vz = drum_bed(beta, R, delta, omega, u0=0.5)
-    a, b, angle = scenes.drum_surface(x, z + 0.45, R)
+    a, b, angle, rms = scenes.drum_surface(x, z + 0.45, R)
     assert angle == pytest.approx(beta, abs=1.5)
+    assert rms < scenes.FLAT
     c, prof, thick = scenes.flowing_layer(x, z, vx, vz, a, b)
     assert prof[0] > 0 and prof[-1] < 0      # downslope at the top, the rigid rotation's upslope below
     assert thick == pytest.approx(delta, abs=0.5)
@@ -78,7 +79,7 @@ def test_drum_angle_and_flowing_layer(beta, delta):
 def test_flowing_layer_is_nan_without_flow():
     x, z, r, _, _ = drum_bed(30.0, 10.0, 3.0, 0.03, 0.0)
     vx, vz = -0.03 * z, 0.03 * x            # rigid rotation only: upslope everywhere in the bed
-    a, b, _ = scenes.drum_surface(x, z + 0.45, 10.0)
+    a, b, _, _ = scenes.drum_surface(x, z + 0.45, 10.0)
     _, prof, thick = scenes.flowing_layer(x, z, vx, vz, a, b)
     assert np.all(prof[1:] < 0) and math.isnan(thick)
 
@@ -91,6 +92,17 @@ def test_read_dump_frames(tmp_path):
     f = scenes.read_dump(str(p))
     assert [g["step"] for g in f] == [10, 20]
     assert f[1]["z"].tolist() == [0.25, 1.25] and f[0]["radius"].tolist() == [0.5, 0.4]
+    import gzip
+    with gzip.open(tmp_path / "d.dump.gz", "wt") as g:
+        g.write(p.read_text())
+    assert [g["step"] for g in scenes.read_dump(str(tmp_path / "d.dump.gz"))] == [10, 20]
     (tmp_path / "e.dump").write_text("nothing\n")
     with pytest.raises(InputError, match="no dump frame"):
         scenes.read_dump(str(tmp_path / "e.dump"))
+
+
+def test_drum_surface_of_a_clump_is_not_flat():
+    x, z, r, _, _ = drum_bed(30.0, 10.0, 3.0, 0.03, 0.0)
+    clump = (x > -2) & (x < 1)
+    z = np.where(clump, z + 3.0, z)            # a clump of grains 3 d above the surface in the middle
+    assert scenes.drum_surface(x, z + 0.45, 10.0)[3] > scenes.FLAT

@@ -82,7 +82,7 @@ def test_drum_lifts_the_bed_towards_plus_x(tmp_path):
     angles = []
     for f in frames:
         assert np.hypot(f["x"], f["z"]).max() < 4.0              # inside the ring of wall grains
-        a, b, beta = scenes.drum_surface(f["x"], f["z"] + f["radius"], 4.0)
+        a, b, beta, _ = scenes.drum_surface(f["x"], f["z"] + f["radius"], 4.0)
         angles.append(beta)
     # the wall grains turn about -y: the bed is carried up on the +x side, the surface rises towards +x
     assert min(angles) > 10.0, angles
