@@ -54,7 +54,9 @@ def main():
     build = os.environ.get("GRANULAR_WET_BUILD", os.path.join(HERE, "..", "..", "build"))
     plugin = a.plugin or os.path.join(build, "granularwetplugin.so")
     os.makedirs(a.out, exist_ok=True)
-    base = ["lmp", "-in", os.path.join(HERE, "in.bench_pair"), "-var", "plugin", os.path.abspath(plugin),
+    # paths relative to the folder the runs are in: the printed commands are kept with the results
+    base = ["lmp", "-in", os.path.relpath(os.path.join(HERE, "in.bench_pair"), a.out),
+            "-var", "plugin", os.path.relpath(plugin, a.out),
             "-var", "nsteps", str(a.nsteps), "-screen", "none"]
     if a.styles:
         base += ["-var", "style"] + a.styles.split()

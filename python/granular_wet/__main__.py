@@ -7,6 +7,7 @@
   profile     v_x(y) from a fix ave/chunk file (paper fig. 4)
   errorcost   error bar of a column against CPU/wall time
   rheometer   annular cell reading (T, Fn, omega, H) to (I, P*, mu*)
+  portable    rewrite logs and records so that they name no absolute path of the machine
   sweep       resumable (I, P*) sweep (same as python3 -m granular_wet.sweep)
 """
 import argparse
@@ -188,6 +189,20 @@ def cmd_rheometer(a):
     return 0
 
 
+def cmd_portable(a):
+    from . import sweep
+    changed = 0
+    for top in a.paths:
+        files = [top] if os.path.isfile(top) else [os.path.join(d, f) for d, _, fs in os.walk(top) for f in fs]
+        for f in sorted(files):
+            root = sweep.repository_root(f)
+            if sweep.portable_file(f, root=root, old_roots=tuple(a.old_root), home=a.home):
+                changed += 1
+                print(f)
+    print("%d files rewritten" % changed)
+    return 0
+
+
 def _run(func, prog, cmd, input_errors=(InputError,)):
     """Run a command; a failure ends in one line on stderr and a nonzero status."""
     try:
@@ -263,6 +278,16 @@ def main(argv=None):
         p.add_argument("--" + k, type=_positive, required=True)
     p.add_argument("--rate", default="paper", choices=["paper", "torque", "area"])
     p.set_defaults(func=cmd_rheometer)
+    p = sub.add_parser("portable", help="logs and records without absolute paths of the machine",
+                       description="Rewrite text files in place: a path inside the file's repository (or "
+                       "inside an --old-root, where that repository was on the machine that wrote the "
+                       "file) relative to the file's folder, a path in the home folder as ~/...; numbers "
+                       "and everything else unchanged. The sweep writes its records so already.")
+    p.add_argument("paths", nargs="+", help="files or folders (walked)")
+    p.add_argument("--old-root", action="append", default=[],
+                   help="an absolute path where the repository was when the files were written")
+    p.add_argument("--home", default=None, help="the home folder of the machine that wrote them (default: ~)")
+    p.set_defaults(func=cmd_portable)
     try:
         a = ap.parse_args(argv)
     except SystemExit as e:  # --help, or a usage error already printed in one line

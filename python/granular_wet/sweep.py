@@ -277,6 +277,7 @@ class Sweep:
             # job runs would be read half old, half new. Jobs run a frozen copy.
             self.input, self.input_sha = frozen_copy(self.input, "inputs", "%%s-%s" % os.path.basename(self.input))
         self.out = os.path.abspath(out)
+        self.root = repository_root(self.out)  # paths inside it are recorded relative to each point
         self.lmp = lmp
         self.mpirun = mpirun
         self.np = np_
@@ -295,6 +296,10 @@ class Sweep:
     @property
     def checkpoint(self):
         return self.opts["mode"] == "checkpoint"
+
+    def portable(self, text, cwd):
+        """text as the records keep it: no absolute path of this machine (portable_paths)."""
+        return portable_paths(text, cwd, self.root)
 
     def say(self, msg):
         self.stream.write("[sweep %s] %s\n" % (_hms(time.time() - self.t_start), msg))
@@ -373,7 +378,7 @@ class Sweep:
                 os.unlink(f)
         cmd = build_command(p, self.opts, self.input, self.lmp, self.mpirun, self.np, log=log_name, extra=extra)
         out = open(os.path.join(d, "stdout.txt"), "a" if self.checkpoint else "w")
-        out.write("# " + " ".join(shlex.quote(c) for c in cmd) + "\n")
+        out.write("# " + self.portable(" ".join(shlex.quote(c) for c in cmd), d) + "\n")
         out.flush()
         preexec = (lambda: os.nice(self.nice)) if self.nice else None
         proc = subprocess.Popen(cmd, cwd=d, stdout=out, stderr=subprocess.STDOUT, env=self.env(),
@@ -381,7 +386,8 @@ class Sweep:
         out.close()
         t0 = time.time()
         if self.checkpoint:
-            segment = {"segment": k, "started": _now(), "host": socket.gethostname(), "command": cmd,
+            segment = {"segment": k, "started": _now(), "host": socket.gethostname(),
+                       "command": [self.portable(c, d) for c in cmd],
                        "log": log_name, "wall_s": 0.0, "cpu_s": 0.0, "outcome": "running"}
             if self.input_sha:
                 segment["input_sha256"] = self.input_sha
@@ -408,6 +414,9 @@ class Sweep:
             j.proc.returncode = j.rc
             j.cpu = (ru.ru_utime + ru.ru_stime) if ru is not None else None
             self.running.remove(j)
+            # the log echoes the command line and LAMMPS names the folders it loaded plugins from
+            for f in (j.log_path, os.path.join(self.point_dir(j.point), "stdout.txt")):
+                portable_file(f, root=self.root)
             finished.append(j)
         return finished
 
@@ -430,7 +439,7 @@ class Sweep:
     def finish(self, j):
         p, d = j.point, self.point_dir(j.point)
         elapsed = time.time() - j.t0
-        record = {"tag": p["tag"], "I": p["I"], "Pstar": p["Pstar"], "command": j.proc.args,
+        record = {"tag": p["tag"], "I": p["I"], "Pstar": p["Pstar"], "command": [self.portable(c, d) for c in j.proc.args],
                   "elapsed": elapsed, "returncode": j.rc}
         if j.rc != 0:
             self.update_segment(j, "failed")
@@ -588,6 +597,63 @@ class Sweep:
             row["elapsed"] = r.get("elapsed")
             rows.append(row)
         return rows
+
+
+#: An absolute path in a record: a slash that starts a word, up to a blank, quote or bracket.
+_ABS_PATH = re.compile(r"(?<![\w.~$/-])/[^\s\"'`,;:()\[\]{}<>|=]+")
+
+
+def repository_root(path):
+    """The git working tree that holds path (the nearest folder above it with a .git), or None."""
+    d = os.path.abspath(path)
+    while True:
+        if os.path.exists(os.path.join(d, ".git")):
+            return d
+        up = os.path.dirname(d)
+        if up == d:
+            return None
+        d = up
+
+
+def portable_paths(text, cwd, root, old_roots=(), home=None):
+    """text with this machine's absolute paths replaced, so that a committed log or record names no
+    folder of the machine that ran it: a path inside the repository root (or inside one of
+    old_roots, where the same repository was before) relative to cwd, the folder the command ran
+    in; a path inside the home folder (the cache of frozen plugins and inputs) as ~/...; any
+    other (a system path such as /usr/bin/python3) as it is."""
+    home = os.path.expanduser("~") if home is None else home
+    cwd_rel = os.path.relpath(os.path.abspath(cwd), root) if root else None
+
+    def inside(p, top):
+        top = top.rstrip("/")
+        return top and (p == top or p.startswith(top + "/"))
+
+    def sub(m):
+        p = m.group(0)
+        if root:
+            for top in (root,) + tuple(old_roots):
+                if inside(p, top):
+                    return os.path.relpath(os.path.join(root, p[len(top.rstrip("/")):].lstrip("/")),
+                                           os.path.join(root, cwd_rel))
+        if inside(p, home):
+            return "~" + p[len(home.rstrip("/")):]
+        return p
+    return _ABS_PATH.sub(sub, text)
+
+
+def portable_file(path, cwd=None, root=None, old_roots=(), home=None):
+    """Rewrite a text file with portable_paths (cwd: the folder its commands ran in, by default its
+    own); True when it changed. Binary files (restart files) are left alone."""
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError):
+        return False
+    new = portable_paths(text, cwd or os.path.dirname(os.path.abspath(path)), root, old_roots, home)
+    if new == text:
+        return False
+    flowcurve.atomic_write_text(path, new)
+    return True
 
 
 def tag_matches(tag, patterns):

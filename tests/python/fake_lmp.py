@@ -36,6 +36,8 @@ nrows = 600
 sleep = float(os.environ.get("FAKE_LMP_SLEEP", "0.3"))
 with open(log, "w") as f:
     f.write("LAMMPS (fake)\nvariable I equal %s\nPer MPI rank memory allocation (min/avg/max) = 1 | 1 | 1 Mbytes\n" % I)
+    # as LAMMPS echoes a command with its variables expanded, e.g. plugin load ${plugin}
+    f.write("include %s\n" % os.path.abspath(inp))
     f.write("   Step          v_mu          v_phi    \n")
     for k in range(nrows):
         tr = 0.5 * 2.718281828 ** (-k / 20.0)
