@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Pair-time benchmark (pair CPU seconds from `timer full`): runs in.bench_pair (all styles in one LAMMPS process, one script) and prints
-pair time per atom-step and the ratios asked for: dry <= 0.5 x granular, dry <= 0.8 x gran/hertz/history,
+pair time per atom-step and the target ratios: dry <= 0.5 x granular, dry <= 0.8 x gran/hertz/history,
 wet <= 1.25 x dry (median over the repetitions of the ratio within each repetition), and the same for the
 portable loop (pair_style ... simd no) for information.
 

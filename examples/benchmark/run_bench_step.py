@@ -11,7 +11,7 @@ other) on one stress-controlled shear scene (N = 4000, I = 0.01 by default):
              ours_dry - bare_dry is what the control and the measurement cost
 
 Each variant starts from its own prepared steady state (made once, cached in OUT/prep). Prints, per
-variant, the seconds per atom-step of each part (median over the repetitions), and the ratios asked for:
+variant, the seconds per atom-step of each part (median over the repetitions), and the target ratios:
 ours_dry/stock_dry (target <= 0.6), ours_wet/ours_dry (<= 1.3), (ours_dry - bare_dry)/ours_dry (<= 0.05).
 
     /usr/bin/python3 examples/benchmark/run_bench_step.py [--N 4000] [--I 0.01] [--nsteps 5000] [--reps 3]

@@ -935,7 +935,7 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
     }
     if (EVFLAG && s.dissip) dissip[DISS_LUBRICATION] += (jown ? 1.0 : 0.5) * lost;
   }
-  // without tangential lubrication the central force alone, as before it existed
+  // the tangential lubrication adds to the central force; without it the pair force is central
   if (WET >= WET_VISC_T) {
     fxp += delx * fpair;
     fyp += dely * fpair;

@@ -175,7 +175,7 @@ TEST(PairRestart, WriteDataKeepsChoices)
 
 // Restart files of older builds still read: format 2 (tag -2, the viscosity, no choices), format 1 tagged
 // (-1) and untagged (dt_fraction first; neither viscosity nor choices). They are made here from a format-3
-// file by removing what the older layouts lack; read, they give the forces of the session that wrote
+// file by removing what the older layouts lack; read, they give the forces of the run that wrote
 // them (whose coefficients all older formats can hold), and the choices are the defaults
 namespace {
 

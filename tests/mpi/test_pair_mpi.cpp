@@ -51,7 +51,7 @@ MPI_Comm first_ranks(int n)
   return c;
 }
 
-// the bridges with lubrication, normal and tangential (issue 11)
+// the bridges with lubrication, normal and tangential
 const std::string VISCOUS = wet_coeffs("viscosity 0.05 visc_t yes");
 
 std::array<double, NQ> run_on(int nranks, const std::string &newton, int steps, const std::string &coeffs = wet_coeffs())
