@@ -1,0 +1,183 @@
+# GRANULAR_WET (GPL-2.0): the numbers that README.md's summary and doc/flow_curves.rst's comparison
+# with the paper state in prose are those of the committed results. Each sentence is found by its
+# words, each number in it is recomputed from examples/flow_curves/results/*.csv (and the paper's values
+# in granular_wet.paperdata) and must be what the sentence prints, to the printed precision: a
+# regenerated table cannot leave a stale sentence behind.
+import csv
+import os
+import re
+
+import pytest
+
+from granular_wet import paperdata
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+RESULTS = os.path.join(ROOT, "examples", "flow_curves", "results")
+NUM = r"([+-]?\d+(?:\.\d+)?)"
+SIM = {p["Pstar"]: p for p in paperdata.points(kind="simulation")}
+EXP = {p["Pstar"]: p for p in paperdata.points(kind="experiment")}
+IS = ("0.1", "0.03", "0.01", "0.003", "0.001")
+
+
+def _text(name):
+    with open(os.path.join(ROOT, name), encoding="utf-8") as f:
+        t = f.read()
+    # rst's maths as the README writes it, then one space between words
+    for a, b in ((r"\mu^*_c", "muc"), (r"\mu^*", "mu*"), (r"\Phi", "Phi"), (r"P^*", "P*"), (r"\sigma_{22}^{cap}", "s22cap")):
+        t = t.replace(":math:`%s`" % a, b)
+    return " ".join(t.split())
+
+
+def _rows(name):
+    with open(os.path.join(RESULTS, name)) as f:
+        return list(csv.DictReader(f))
+
+
+FLOW = _rows("flow_curves.csv")
+SENS = _rows("sensitivity.csv")
+
+
+def point(pstar, I, model="ours", variant=""):
+    got = [r for r in FLOW if r["Pstar_target"] == pstar and r["I_target"] == I and r["model"] == model
+           and r["variant"] == variant]
+    assert len(got) == 1, (pstar, I, model, variant, len(got))
+    return {k: (float(v) if re.match(r"^[-+]?[\d.]+(e[-+]?\d+)?$", v) else v) for k, v in got[0].items()}
+
+
+def sens(pstar, variant):
+    got = [r for r in SENS if r["Pstar"] == pstar and r["variant"] == variant]
+    assert len(got) == 1, (pstar, variant)
+    return {k: float(got[0][k]) for k in ("mu", "mu_err", "phi", "phi_err")}
+
+
+def printed_as(s, value):
+    """s (as printed) is value rounded to s's decimals."""
+    d = len(s.split(".")[1]) if "." in s else 0
+    return abs(float(s) - value) <= 0.5 * 10 ** -d + 1e-9
+
+
+def find(text, pattern):
+    m = re.search(pattern.replace(" ", r"\s+").replace("NUM", NUM), text)
+    assert m, "no sentence matches %r" % pattern
+    return m.groups()
+
+
+def check(text, pattern, *values):
+    got = find(text, pattern)
+    assert len(got) == len(values)
+    bad = [(g, v) for g, v in zip(got, values) if v is not None and not printed_as(g, v)]
+    assert not bad, "%r: printed %s, the results give %s" % (pattern, [b[0] for b in bad], [round(b[1], 6) for b in bad])
+    return got
+
+
+# ---------------------------------------------------------------- README's "In short"
+README = _text("README.md")
+
+
+def test_readme_quasistatic_values():
+    dry, p2, p3, p1, p05 = (point(p, "0.001") for p in ("dry", "2", "3", "1", "0.5"))
+    check(README, r"dry mu\* NUM \(the paper: 0\.25\)", dry["mu"])
+    check(README, r"P\* = 2 mu\* NUM / Phi NUM", p2["mu"], p2["phi"])
+    check(README, r"P\* = 3 mu\* NUM / Phi NUM", p3["mu"], p3["phi"])
+    check(README, r"P\* = 1 NUM / NUM and P\* = 0\.5 NUM / NUM", p1["mu"], p1["phi"], p05["mu"], p05["phi"])
+    check(README, r"our mu\* is NUM above the first and NUM above the second",
+          p3["mu"] - SIM[3.0]["mu"], p3["mu"] - EXP[3.0]["mu"])
+    check(README, r"at P\* = 2 its experiment is NUM below its simulation, and ours is NUM above",
+          SIM[2.0]["mu"] - EXP[2.0]["mu"], p2["mu"] - SIM[2.0]["mu"])
+
+
+def test_readme_stock_and_n():
+    ours = [point("dry", I) for I in IS]
+    stock = [point("dry", I, "stock", "stock") for I in IS]
+    within, lo, hi = find(README, r"mu\* within NUM, in error bars\) for NUM-NUM times our CPU time")
+    diffs = [abs(s["mu"] - o["mu"]) for s, o in zip(stock, ours)]
+    assert max(diffs) <= float(within) + 5e-4, diffs
+    assert all(d <= (s["mu_err"] ** 2 + o["mu_err"] ** 2) ** 0.5 for d, s, o in zip(diffs, stock, ours)), diffs
+    ratios = [s["cpu_s"] / o["cpu_s"] for s, o in zip(stock, ours)]
+    assert printed_as(lo, min(ratios)) and printed_as(hi, max(ratios)), ratios
+    (phi_within,) = find(README, r"gives the N = 1000 mu\* at P\* = 2, I = 0\.01 and 0\.003, and Phi within NUM")
+    for I in ("0.01", "0.003"):
+        a, b = point("2", I), point("2", I, variant="N 4000")
+        assert abs(a["mu"] - b["mu"]) <= (a["mu_err"] ** 2 + b["mu_err"] ** 2) ** 0.5, I
+        assert abs(a["phi"] - b["phi"]) <= float(phi_within), I
+
+
+# ---------------------------------------------------------------- doc/flow_curves.rst, against the paper
+FC = _text("doc/flow_curves.rst")
+
+
+def test_flow_curves_quasistatic_points():
+    dry, p2, p3 = point("dry", "0.001"), point("2", "0.001"), point("3", "0.001")
+    check(FC, r"\*\*Dry\*\* \(final: NUM strains of steady shear, NUM s of CPU\)\. mu\* = NUM \+- NUM against "
+              r"the paper's 0\.25: NUM above it", dry["strain"], dry["cpu_s"], dry["mu"], dry["mu_err"], dry["mu"] - 0.25)
+    check(FC, r"Phi = NUM \+- NUM \(the paper gives no dry solid fraction\)", dry["phi"], dry["phi_err"])
+    check(FC, r"\*\*P\* = 3\*\* \(final: NUM strains of steady shear, NUM s of CPU\)\. Phi = NUM \+- NUM agrees",
+          p3["strain"], p3["cpu_s"], p3["phi"], p3["phi_err"])
+    check(FC, r"mu\* = NUM \+- NUM does not\. The paper's simulation \(NUM\) and its experiment \(NUM\)",
+          p3["mu"], p3["mu_err"], SIM[3.0]["mu"], EXP[3.0]["mu"])
+    check(FC, r"ours lies NUM above the first and NUM above the second, more than ten times its error bar",
+          p3["mu"] - SIM[3.0]["mu"], p3["mu"] - EXP[3.0]["mu"])
+    assert (p3["mu"] - EXP[3.0]["mu"]) > 10 * p3["mu_err"]
+    assert ("(a lower bound: the block transform found no plateau)" in FC) == (not p3["mu_plateau"])
+    p3_01 = point("3", "0.01")
+    check(FC, r"mu\* is the same at I = 0\.01 \(NUM \+- NUM\)", p3_01["mu"], p3_01["mu_err"])
+    check(FC, r"\*\*P\* = 2\*\* \(final: NUM strains of steady shear, NUM s of CPU\)\. mu\* = NUM \+- NUM against "
+              r"the paper's simulation 0\.364: NUM above it", p2["strain"], p2["cpu_s"], p2["mu"], p2["mu_err"],
+          p2["mu"] - SIM[2.0]["mu"])
+    n_err = {"two": 2, "three": 3, "four": 4}[find(FC, r"within the campaign's tolerance of 0\.01 but (\w+) error "
+                                                       r"bars \(here the block transform found a plateau\)")[0]]
+    assert round((p2["mu"] - SIM[2.0]["mu"]) / p2["mu_err"]) == n_err and p2["mu_plateau"]
+    check(FC, r"The paper's experiment \(0\.340\) lies NUM below its simulation, and NUM below ours",
+          SIM[2.0]["mu"] - EXP[2.0]["mu"], p2["mu"] - EXP[2.0]["mu"])
+    check(FC, r"Phi = NUM \+- NUM is NUM above the paper's 0\.597", p2["phi"], p2["phi_err"], p2["phi"] - SIM[2.0]["phi"])
+    check(FC, r"\(its experiments by NUM\), ours by NUM\.", EXP[3.0]["phi"] - EXP[2.0]["phi"], p3["phi"] - p2["phi"])
+
+
+def test_flow_curves_experiments_and_gap():
+    dry = paperdata.DRY_MU_QUASISTATIC
+    p = {P: EXP[P]["mu"] / dry - 1 for P in (2.0, 3.0)}
+    check(FC, r"Its effective pressures, with the dry 0\.25, are NUM and NUM: a ratio of NUM",
+          p[2.0], p[3.0], p[3.0] / p[2.0])
+    (pct,) = find(FC, r"differ by up to NUM %; with a dry value")
+    ratios = [(EXP[3.0]["mu"] / d - 1) / (EXP[2.0]["mu"] / d - 1)
+              for d in (dry * (1 + float(pct) / 100), dry * (1 - float(pct) / 100))]
+    check(FC, r"with a dry value of 0\.25 \+- \d+ % the ratio lies anywhere between NUM and NUM", *ratios)
+    s3, s2 = point("3", "0.01"), point("2", "0.01")
+    check(FC, r"\(NUM and NUM at P\* = 3 and 2, I = 0\.01: ratio NUM\)", s3["s22cap"], s2["s22cap"],
+          s2["s22cap"] / s3["s22cap"])
+    check(FC, r"the paper's two simulated values imply a ratio of NUM instead of 2/3",
+          (SIM[3.0]["mu"] / dry - 1) / (SIM[2.0]["mu"] / dry - 1))
+
+
+@pytest.mark.parametrize("variant,words", [("coulomb_total", r"\*coulomb total\* gives"),
+                                           ("cap_zero", r"\*overlap_cap zero\*"), ("default", r"the default")])
+def test_flow_curves_force_law_choices_against_the_experiments(variant, words):
+    a, b = sens("3", variant), sens("2", variant)
+    check(FC, words + r" NUM and NUM \(NUM and NUM", a["mu"], b["mu"], a["mu"] - EXP[3.0]["mu"], b["mu"] - EXP[2.0]["mu"])
+
+
+def test_flow_curves_stock_comparison():
+    ours = [point("dry", I) for I in IS]
+    stock = [point("dry", I, "stock", "stock") for I in IS]
+    seg = find(FC, r"At I = 0\.1, 0\.03, 0\.01, 0\.003 and 0\.001, mu\* is (.*?) against our (.*?) \(differences")
+    for part, rows in zip(seg, (stock, ours)):
+        vals = re.findall(NUM + r"(?: \+- " + NUM + ")?", part)
+        assert len(vals) == 5, part
+        for (v, e), r in zip(vals, rows):
+            assert printed_as(v, r["mu"]) and (not e or printed_as(e, r["mu_err"])), (v, e, r["tag"])
+    ratios, times = find(FC, r"The stock run costs (.*?) times our CPU time \((.*?)\), the preparation")
+    ratios = re.findall(NUM, ratios)
+    assert len(ratios) == 5 and all(printed_as(x, s["cpu_s"] / o["cpu_s"]) for x, s, o in zip(ratios, stock, ours))
+    pairs = re.findall(r"(\d+) s against (\d+) s", times)
+    assert len(pairs) == 5
+    assert all(printed_as(a, s["cpu_s"]) and printed_as(b, o["cpu_s"]) for (a, b), s, o in zip(pairs, stock, ours))
+
+
+def test_flow_curves_n4000_at_i001():
+    a, b = point("2", "0.01", variant="N 4000"), point("2", "0.01")
+    got = check(FC, r"\*\*The number of grains, P\* = 2, I = 0\.01\*\* \(N = 4000 against the default 1000, both final "
+                    r"over 10 steady strains; NUM s of CPU against NUM s\)\. Nothing moves: mu\* NUM \+- NUM (\(no plateau: "
+                    r"a lower bound\) )?against NUM \+- NUM", a["cpu_s"], b["cpu_s"], a["mu"], a["mu_err"], None,
+                b["mu"], b["mu_err"])
+    assert bool(got[4]) == (not a["mu_plateau"])
