@@ -337,8 +337,9 @@ def figure_flow_curves(rows, path):
     main = [dict(r, Pstar=r["Pstar_target"]) for r in rows if not r["variant"]]
     if not main:
         return None
-    return plots.plot_flow_curves(main, path, paper=True,
-                                  title="stress-controlled shear, N = 1000, kappa = 1e4 (error bars: block transform)")
+    return plots.plot_flow_curves(main, path, paper=True, excess=True,
+                                  title="N = 1000, kappa = 1e4; bars: block-transform error (1 sigma); "
+                                  "open marks: the paper at I = 1e-3")
 
 
 def figure_stock(rows, path):
@@ -548,58 +549,96 @@ def study_table(rows, pending):
     return out + _pending_note(pending)
 
 
-def viscous_rise(rows):
-    """(P*, J = eta* I, mu*_visc/mu*_default - 1, its error) of each viscous point ("visc") beside the
-    default point at its (P*, I); eta* read from the point's pair_extra (viscosity eta)."""
+def viscous_rise(rows, variant="visc"):
+    """(P*, J = eta* I, mu*_visc/mu*_default - 1, its error) of each viscous point of the variant
+    ("visc", or a check such as "visc_hmin0.005") beside the default point at its (P*, I); eta* read
+    from the point's pair_extra (viscosity eta)."""
     ref = _defaults(rows)
     out = []
     for r in rows:
         m = re.search(r"\bviscosity\s+(\S+)", r.get("pair_extra") or "")
         d = ref.get(_point(r))
-        if r["variant"] == "visc" and m and d is not None:
+        if r["variant"] == variant and m and d is not None:
             rel, err = relative_change(r["mu"], r["mu_err"], d["mu"], d["mu_err"])
             out.append((float(r["Pstar"]), float(m.group(1)) * r["I"], rel / 100.0, err / 100.0))
     return sorted(out)
 
 
+#: The checks of the viscous flow curve drawn beside it: variant -> (label, marker).
+VISCOUS_CHECKS = {"visc_hmin0.005": (r"with lubrication, $h_{min}$ = 0.005", "D"),
+                  "visc_dt0.0267": ("with lubrication, the campaign's time step", "v")}
+
+
 def figure_viscosity(rows, path):
-    """mu*(I) and Phi(I) with and without the lubrication of the bridges, per P*, with the paper's points;
-    and the relative rise of mu* against the viscous number J = eta* I beside the paper's excess."""
+    """mu*(I) and Phi(I) with and without the lubrication of the bridges, per P*, with the paper's points
+    and the checks (cut-off, time step) as marks of their own; and the relative rise of mu* against the
+    viscous number J = eta* I beside the range of the paper's excess of its experiments."""
     if not rows:
         return None
     plt = plots._plt()
-    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4))
+    from matplotlib.lines import Line2D
+    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 5.6))
     groups = {}
     for r in rows:
-        # the lines: the viscous flow curve ("visc") and the default one; checks (hmin, time step) are rows only
         groups.setdefault((float(r["Pstar"]), "viscous" if r["variant"] == "visc" else r["variant"]), []).append(r)
     colors = {}
+    for ps in sorted({k[0] for k in groups}, reverse=True):
+        colors[ps] = "C%d" % len(colors)
     for (ps, var), rs in sorted(groups.items()):
-        if var not in ("viscous", "default"):
-            continue
         rs = sorted(rs, key=lambda r: r["I"])
-        c = colors.setdefault(ps, "C%d" % len(colors))
-        kw = dict(color=c, capsize=3, marker="o" if var == "viscous" else "s", ls="-" if var == "viscous" else "--",
-                  label="P* = %g, %s" % (ps, "with lubrication" if var == "viscous" else "without"))
+        c = colors[ps]
+        if var in ("viscous", "default"):
+            kw = dict(color=c, capsize=3, ms=4, marker="o" if var == "viscous" else "s",
+                      ls="-" if var == "viscous" else "--",
+                      label="P* = %g, %s" % (ps, "with lubrication" if var == "viscous" else "without"))
+        elif var in VISCOUS_CHECKS:
+            kw = dict(color=c, capsize=3, ms=7, mfc="none", ls="none", marker=VISCOUS_CHECKS[var][1],
+                      label="P* = %g, %s" % (ps, VISCOUS_CHECKS[var][0]))
+        else:
+            continue
         a1.errorbar([r["I"] for r in rs], [r["mu"] for r in rs], yerr=[r["mu_err"] for r in rs], **kw)
         a2.errorbar([r["I"] for r in rs], [r["phi"] for r in rs], yerr=[r["phi_err"] for r in rs], **kw)
+    paper_marks = {"simulation": "P", "experiment": "*"}
+    shift = {"simulation": 0.85, "experiment": 1.18}  # beside each other at I = 1e-3, where they overlap
     for pt in paperdata.WET_POINTS:
-        m = "s" if pt["kind"] == "simulation" else "^"
-        a1.plot(pt["I"], pt["mu"], m, mfc="none", ms=9, color=colors.get(pt["Pstar"], "k"))
-        a2.plot(pt["I"], pt["phi"], m, mfc="none", ms=9, color=colors.get(pt["Pstar"], "k"))
+        m = paper_marks[pt["kind"]]
+        for ax, key in ((a1, "mu"), (a2, "phi")):
+            ax.plot(pt["I"] * shift[pt["kind"]], pt[key], m, ms=10, color=colors.get(pt["Pstar"], "k"), mec="k",
+                    mew=0.6)
     plots.flow_axes(a1, a2)
-    a1.legend(fontsize=7)
-    rise = viscous_rise(rows)
-    for ps in sorted({x[0] for x in rise}):
-        pts = [x for x in rise if x[0] == ps]
-        c = colors.get(ps, "k")
-        a3.errorbar([x[1] for x in pts], [100 * x[2] for x in pts], yerr=[100 * x[3] for x in pts], fmt="o-",
-                    color=c, capsize=3, label="P* = %g" % ps)
-        if ps in paperdata.INERTIAL_EXCESS:
-            a3.axhline(100 * paperdata.INERTIAL_EXCESS[ps], color=c, ls=":",
-                       label="P* = %g: the paper's experiments over its simulations" % ps)
+    handles, labels = a1.get_legend_handles_labels()
+    handles += [Line2D([], [], marker=paper_marks[k], ls="none", color="gray", mec="k", mew=0.6, ms=10)
+                for k in ("simulation", "experiment")]
+    labels += ["the paper's simulation, I = 1e-3 (drawn left of it)", "the paper's experiment, I = 1e-3 (right)"]
+    a1.legend(handles, labels, fontsize=6.5, loc="upper left")
+    eta = {}  # each P*'s eta*, from its viscous points' pair coefficients
+    for r in rows:
+        m = re.search(r"\bviscosity\s+(\S+)", r.get("pair_extra") or "")
+        if m:
+            eta[float(r["Pstar"])] = float(m.group(1))
+    for ps, c in colors.items():
+        if ps in paperdata.INERTIAL_EXCESS and ps in eta:
+            # the paper: above I = 3e-3 its experiments exceed its simulations by up to this much, at an I
+            # it does not give: a range below the maximum over the J of I > 3e-3, not a curve
+            j0 = paperdata.INERTIAL_FROM * eta[ps]
+            a3.fill_between([j0, 1.0], [0.1, 0.1], [100 * paperdata.INERTIAL_EXCESS[ps]] * 2, color=c, alpha=0.12,
+                            lw=0, label="P* = %g: the paper's experiments over its simulations, up to %.0f %% "
+                            "at I > 3e-3" % (ps, 100 * paperdata.INERTIAL_EXCESS[ps]))
+            a3.plot([j0, 1.0], [100 * paperdata.INERTIAL_EXCESS[ps]] * 2, ls=":", color=c, lw=1)
+    for var, (lab, mark) in [("visc", ("with lubrication", "o"))] + list(VISCOUS_CHECKS.items()):
+        rise = viscous_rise(rows, var)
+        for ps in sorted({x[0] for x in rise}, reverse=True):
+            pts = [x for x in rise if x[0] == ps]
+            a3.errorbar([x[1] for x in pts], [100 * x[2] for x in pts], yerr=[100 * x[3] for x in pts],
+                        fmt=mark + ("-" if var == "visc" else ""), color=colors.get(ps, "k"), capsize=3,
+                        ms=4 if var == "visc" else 7, mfc=None if var == "visc" else "none",
+                        label="P* = %g, %s" % (ps, lab))
     a3.set_xscale("log")
     a3.set_yscale("log")
+    xs = [x[1] for v in ["visc"] + list(VISCOUS_CHECKS) for x in viscous_rise(rows, v)]
+    if xs:
+        a3.set_xlim(min(xs) / 1.5, max(xs) * 1.5)
+    a3.set_ylim(5, 200)
     from matplotlib import ticker
     # plain numbers on the log axis: the decades, and the minor ticks at 2 and 5 of each
     a3.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: "%g" % v))
@@ -607,8 +646,8 @@ def figure_viscosity(rows, path):
     a3.set_xlabel(r"$J = \eta^* I$")
     a3.set_ylabel(r"$\mu^*_{visc}/\mu^*_{inviscid} - 1$ (%)")
     a3.grid(True, which="both", alpha=0.3)
-    a3.legend(fontsize=7)
-    fig.suptitle("viscous bridges (the paper's oil, 0.5 Pa s) against inviscid ones; open marks: the paper at I = 1e-3")
+    a3.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, frameon=False)
+    fig.suptitle("viscous bridges (the paper's oil, 0.5 Pa s) against inviscid ones")
     fig.tight_layout()
     return plots._save(fig, path)
 
@@ -739,32 +778,94 @@ def error_cost_rows(grid, points_dir, n_points=14, tags=None):
             c, e, pl = flowcurve.error_vs_cost(ser[key][steady], cost[steady], n_points=n_points, progress=False)
             item[name] = (c, e, pl)
             # tau_int of the whole steady series, in strain, and its scatter (sample standard deviation)
-            item[name + "_tau_strain"] = stats.tau_int(ser[key][steady]) * dstrain
+            tau, window, _ = stats.tau_window(ser[key][steady])
+            item[name + "_tau_strain"] = tau * dstrain
+            # Sokal's error of the windowed sum, and the error of the block-transform error bar
+            item[name + "_tau_err_strain"] = tau * math.sqrt(2.0 * (2 * window + 1) / max(steady.sum(), 1)) * dstrain
+            item[name + "_error_error"] = stats.block_transform(ser[key][steady]).error_error
             item[name + "_std"] = float(np.std(ser[key][steady], ddof=1)) if steady.sum() > 1 else float("nan")
         out.append(item)
     return out, pending
 
 
+def _cost_panel_key(it):
+    # one panel per P*, the stock styles in a panel of their own
+    return (flowcurve.pstar_sort_key(it["Pstar"]), it["tag"].endswith("_stock"))
+
+
+def _cost_label(it):
+    """A curve's direct label: its tag without the P* part (I0.01_P2_N4000 -> I0.01 N4000)."""
+    parts = [t for t in it["tag"].split("_") if not re.match(r"^P(\d|dry)", t) and t != "stock"]
+    return " ".join(parts)
+
+
+def _spread(ys, gap):
+    """Positions near ys (sorted order kept) at least gap apart: the direct labels do not overlap."""
+    order = sorted(range(len(ys)), key=lambda k: ys[k])
+    out = list(ys)
+    for a, b in zip(order, order[1:]):
+        out[b] = max(out[b], out[a] + gap)
+    return out
+
+
 def figure_error_cost(items, path):
+    """Error bar of mu* (top) and Phi (bottom) against CPU time, one column per P* (the stock styles in
+    one of their own); a colour per I, a line style per variant at the same I, each curve labelled at
+    its end."""
     if not items:
         return None
     plt = plots._plt()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for ax, name, lab in ((axes[0], "mu", r"error of $\mu^*$"), (axes[1], "phi", r"error of $\Phi$")):
-        for k, it in enumerate(sorted(items, key=lambda i: (str(i["Pstar"]), i["N"], i["tag"]))):
-            c, e, pl = it[name]
-            col = "C%d" % k
-            lab_pt = "%s: %s, I = %g, N = %d" % (it["tag"], flowcurve.pstar_label(it["Pstar"]), float(it["I"]), it["N"])
-            ax.loglog(c, e, "-", color=col, lw=0.8)
-            ax.loglog(c[pl], e[pl], "o", color=col, ms=4, label=lab_pt)
-            ax.loglog(c[~pl], e[~pl], "x", color=col, ms=4)
-            ax.loglog(c, e[-1] * np.sqrt(c[-1] / c), ":", color=col, lw=0.6)
-        ax.set_xlabel("CPU time (s, one core)")
-        ax.set_ylabel(lab)
+    panels = {}
+    for it in items:
+        panels.setdefault(_cost_panel_key(it), []).append(it)
+    keys = sorted(panels)
+    i_values = sorted({float(it["I"]) for it in items})
+    fig, axes = plt.subplots(2, len(keys), figsize=(3.2 * len(keys) + 1.2, 7.0), squeeze=False, sharey="row")
+    styles = ["-", "--", "-.", (0, (1, 1)), (0, (5, 1, 1, 1, 1, 1))]
+    ends = {}
+    for col, key in enumerate(keys):
+        its = sorted(panels[key], key=lambda i: (float(i["I"]), i["N"], i["tag"]))
+        seen = {}
+        title = flowcurve.pstar_label(its[0]["Pstar"]) + (", stock LAMMPS" if key[1] else "")
+        one_i = len({float(it["I"]) for it in its}) == 1
+        for k, it in enumerate(its):
+            i_val = float(it["I"])
+            seen[i_val] = seen.get(i_val, -1) + 1
+            if one_i:  # the variants of one point (N, controller): a colour each
+                colour, ls = "C%d" % (k % 10), "-"
+            else:  # a colour per I across the columns, a line style per variant at one I
+                colour, ls = "C%d" % (i_values.index(i_val) % 10), styles[seen[i_val] % len(styles)]
+            for row, name in enumerate(("mu", "phi")):
+                ax = axes[row][col]
+                c, e, pl = it[name]
+                ax.loglog(c, e, color=colour, ls=ls, lw=0.9)
+                ax.loglog(c[pl], e[pl], "o", color=colour, ms=3.5)
+                ax.loglog(c[~pl], e[~pl], "x", color=colour, ms=3.5)
+                ax.loglog(c, e[-1] * np.sqrt(c[-1] / c), ":", color=colour, lw=0.6, alpha=0.7)
+                text = _cost_label(it)
+                others = [_cost_label(o)[len(text) + 1:] for o in its if _cost_label(o).startswith(text + " ")]
+                if " " not in text and others:  # beside variants at its I: name it as they are named
+                    text += " N%d" % it["N"] if all(re.match(r"^N\d+$", o) for o in others) else " default"
+                ends.setdefault((row, col), []).append((c[-1], e[-1], colour, text))
+        axes[0][col].set_title(title, fontsize=10)
+        axes[1][col].set_xlabel("CPU time (s, one core)")
+    axes[0][0].set_ylabel(r"error of $\mu^*$")
+    axes[1][0].set_ylabel(r"error of $\Phi$")
+    for (row, col), pts in ends.items():
+        ax = axes[row][col]
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=7)
-    fig.suptitle("block-transform error against CPU time (o: plateau, x: lower bound; dotted: cost^-1/2)")
-    fig.tight_layout()
+        ax.set_xlim(right=max(x for x, *_ in pts) * 8)
+    fig.tight_layout(rect=(0, 0, 1, 0.93 if len(keys) < 3 else 0.95))
+    for (row, col), pts in ends.items():
+        # direct labels right of each curve's end, spread in log(error) so that they do not overlap
+        ax = axes[row][col]
+        lo, hi = np.log10(ax.get_ylim())
+        ly = _spread([np.log10(y) for _, y, _, _ in pts], 0.055 * (hi - lo))
+        for (x, y, cc, text), l in zip(pts, ly):
+            ax.annotate(text, (x, y), xytext=(x * 1.4, 10 ** l), fontsize=6.5, color=cc, va="center",
+                        annotation_clip=False, arrowprops=dict(arrowstyle="-", color=cc, lw=0.4, alpha=0.6))
+    fig.suptitle("block-transform error against CPU time" + ("\n" if len(keys) < 3 else " ")
+                 + "(o: plateau, x: lower bound; dotted: cost$^{-1/2}$)", fontsize=11)
     return plots._save(fig, path)
 
 
@@ -809,21 +910,29 @@ def figure_n_dependence(items, path):
         n = np.array([it["N"] for it in its], dtype=float)
         for name, mark, lab in (("mu", "o-", r"$\mu^*$"), ("phi", "s--", r"$\Phi$")):
             label = "%s, I = %g: %s" % (flowcurve.pstar_label(its[0]["Pstar"]), i_val, lab)
-            axes[0].semilogx(n, [it[name + "_tau_strain"] for it in its], mark, color="C%d" % k, label=label)
-        scaled = np.array([it["mu"][1][-1] * np.sqrt(it["mu"][0][-1]) for it in its])
+            axes[0].errorbar(n, [it[name + "_tau_strain"] for it in its], yerr=[it[name + "_tau_err_strain"] for it in its],
+                             fmt=mark, color="C%d" % k, capsize=3, label=label)
+        root = np.array([np.sqrt(it["mu"][0][-1]) for it in its])
+        scaled = np.array([it["mu"][1][-1] for it in its]) * root
+        scaled_err = np.array([it["mu_error_error"] for it in its]) * root
         plateau = np.array([bool(it["mu"][2][-1]) for it in its])
-        axes[1].semilogx(n, scaled, "-", color="C%d" % k, lw=0.8)
-        axes[1].semilogx(n[plateau], scaled[plateau], "o", color="C%d" % k,
+        axes[1].plot(n, scaled, "-", color="C%d" % k, lw=0.8)
+        axes[1].errorbar(n[plateau], scaled[plateau], yerr=scaled_err[plateau], fmt="o", capsize=3, color="C%d" % k,
                          label="%s, I = %g" % (flowcurve.pstar_label(its[0]["Pstar"]), i_val))
-        axes[1].semilogx(n[~plateau], scaled[~plateau], "x", color="C%d" % k)
+        axes[1].errorbar(n[~plateau], scaled[~plateau], yerr=scaled_err[~plateau], fmt="x", capsize=3,
+                         color="C%d" % k)
     axes[0].set_ylabel(r"$\tau_{int}$ (strain)")
     axes[1].set_ylabel(r"error of $\mu^*$ $\times$ CPU$^{1/2}$ (s$^{1/2}$)")
     for ax in axes:
+        ax.set_xscale("log")
         ax.set_xlabel("N (grains)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
+    axes[0].set_ylim(bottom=0)
     axes[1].set_ylim(bottom=0)
-    fig.suptitle("the number of grains: correlation time, and the cost of an error bar (o: plateau, x: lower bound)")
+    fig.suptitle("the number of grains: correlation time (bars: Sokal's error of the window sum) and the cost\n"
+                 "of an error bar (bars: the error of the error bar, 1/sqrt(2(blocks - 1)); o: plateau, x: lower bound)",
+                 fontsize=10)
     fig.tight_layout()
     return plots._save(fig, path)
 

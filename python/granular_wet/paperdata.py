@@ -24,6 +24,8 @@ INERTIAL_REMARK = ("I > 3e-3: experimental mu* above simulation by up to 30% (P*
                    "Phi within 0.5-0.8%")
 #: The same excess as numbers: the largest (experiment / simulation - 1) of mu* above I = 3e-3, by P*.
 INERTIAL_EXCESS = {3.0: 0.30, 2.0: 0.17}
+#: The inertial number above which that excess is stated.
+INERTIAL_FROM = 3e-3
 
 
 def points(Pstar=None, kind=None):

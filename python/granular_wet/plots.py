@@ -65,8 +65,28 @@ def flow_axes(ax_mu, ax_phi):
         ax.grid(True, which="both", alpha=0.3)
 
 
-def plot_flow_curves(rows, path, paper=True, title=None):
-    """mu*(I) and Phi(I), one series per P*, error bars from the table, the paper's points."""
+def excess_band(ax, I, mu, excess, color, i_from=paperdata.INERTIAL_FROM, label=None):
+    """The paper's inertial remark drawn on a flow curve: above I = i_from its experiments exceed its
+    simulations by up to `excess` (relative). The band rises from the curve at i_from to (1 + excess)
+    times it at the curve's largest I, linearly in ln I (the paper gives the largest excess, not where it
+    is reached)."""
+    I, mu = np.asarray(I, dtype=float), np.asarray(mu, dtype=float)
+    ok = np.isfinite(I) & np.isfinite(mu) & (I > 0)
+    I, mu = I[ok], mu[ok]
+    if I.size < 2 or I.max() <= i_from:
+        return None
+    order = np.argsort(I)
+    x = np.geomspace(i_from, I.max(), 40)
+    base = np.exp(np.interp(np.log(x), np.log(I[order]), np.log(mu[order])))
+    ramp = excess * np.log(x / i_from) / np.log(I.max() / i_from)
+    ax.plot(x, base * (1 + ramp), ls="--", lw=1.0, color=color)
+    return ax.fill_between(x, base, base * (1 + ramp), color=color, alpha=0.12, lw=0, label=label)
+
+
+def plot_flow_curves(rows, path, paper=True, title=None, excess=False):
+    """mu*(I) and Phi(I), one series per P*, error bars from the table, the paper's points. excess: also
+    the paper's faster rise of its experiments' mu* above I = 3e-3 (excess_band) on the curves of the
+    P* it gives it for."""
     groups = _groups(rows)
     logs.require_columns(set().union(*[set(r) for r in rows]) if rows else set(), ["I", "mu"],
                          "columns", "the flow-curve table")
@@ -75,29 +95,34 @@ def plot_flow_curves(rows, path, paper=True, title=None):
     if npts == 0:
         raise logs.InputError("the flow-curve table has no point with a value of I > 0 and of mu: nothing to plot")
     plt = _plt()
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4.4))
     colors = {}
+    # small marks and capped bars: the error bars are of the size of the marks at this scale
+    style = dict(marker="o", ms=3.5, capsize=3, elinewidth=1.2, capthick=1.2)
     for k, (p, rs) in enumerate(groups.items()):
         I = _col(rs, "I")
         label = flowcurve.pstar_label(p)
-        line = ax1.errorbar(I, _col(rs, "mu"), yerr=_err(rs, "mu_err"), marker="o", capsize=3,
-                            label=label)
+        line = ax1.errorbar(I, _col(rs, "mu"), yerr=_err(rs, "mu_err"), label=label, **style)
         colors[p] = line[0].get_color()
         phi = _col(rs, "phi")
         if np.isfinite(phi).any():
-            ax2.errorbar(I, phi, yerr=_err(rs, "phi_err"), marker="o", capsize=3, color=colors[p], label=label)
+            ax2.errorbar(I, phi, yerr=_err(rs, "phi_err"), color=colors[p], label=label, **style)
+        if excess and p in paperdata.INERTIAL_EXCESS:
+            excess_band(ax1, I, _col(rs, "mu"), paperdata.INERTIAL_EXCESS[p], colors[p],
+                        label="%s: the paper's experiments, up to +%.0f %% above I = 3e-3"
+                        % (label, 100 * paperdata.INERTIAL_EXCESS[p]))
     if paper:
         ax1.axhline(paperdata.DRY_MU_QUASISTATIC, color="gray", ls=":", label="dry, quasistatic (paper)")
         for pt in paperdata.WET_POINTS:
             c = colors.get(pt["Pstar"], "k")
             m = "s" if pt["kind"] == "simulation" else "^"
-            lab = "paper %s P* = %g" % (pt["kind"][:3], pt["Pstar"])
+            lab = "the paper's %s, P* = %g" % (pt["kind"], pt["Pstar"])
             ax1.plot(pt["I"], pt["mu"], m, mfc="none", color=c, ms=9, label=lab)
             ax2.plot(pt["I"], pt["phi"], m, mfc="none", color=c, ms=9, label=lab)
     flow_axes(ax1, ax2)
     # below both panels: inside, it hides the curves of the stronger cohesion
     handles, labels = ax1.get_legend_handles_labels()
-    ncol = min(len(labels), 5)
+    ncol = min(len(labels), 4 if excess else 5)
     fig.legend(handles, labels, loc="lower center", ncol=ncol, fontsize=7, frameon=False)
     if title:
         fig.suptitle(title)

@@ -181,3 +181,20 @@ def test_flow_curves_n4000_at_i001():
                     r"a lower bound\) )?against NUM \+- NUM", a["cpu_s"], b["cpu_s"], a["mu"], a["mu_err"], None,
                 b["mu"], b["mu_err"])
     assert bool(got[4]) == (not a["mu_plateau"])
+
+
+def test_flow_curves_figure_caption():
+    # the rise of our curves and of the tops of the bands of the paper's excess (plots.excess_band)
+    import math
+    rise = {}
+    for P in ("2", "3"):
+        lo, hi, top = point(P, "0.003")["mu"], point(P, "0.03")["mu"], point(P, "0.1")["I"]
+        ramp = paperdata.INERTIAL_EXCESS[float(P)] * math.log(0.03 / paperdata.INERTIAL_FROM) / math.log(
+            top / paperdata.INERTIAL_FROM)
+        rise[P] = (hi - lo, hi * (1 + ramp) - lo)
+    check(FC, r"From I = 0\.003 to 0\.03 our curves rise by NUM \(P\* = 2\) and NUM \(P\* = 3\), the tops of the "
+              r"bands by NUM and NUM\.", rise["2"][0], rise["3"][0], rise["2"][1], rise["3"][1])
+    main = [r for r in FLOW if r["model"] == "ours" and not r["variant"]]
+    for col, name in (("mu_err", "mu\\*"), ("phi_err", "Phi")):
+        e = [float(r[col]) for r in main]
+        check(FC, r"error bars \(one standard error\), .*?NUM-NUM in %s" % name, min(e), max(e))
