@@ -649,6 +649,8 @@ def portable_file(path, cwd=None, root=None, old_roots=(), home=None):
             text = f.read()
     except (OSError, UnicodeDecodeError):
         return False
+    if "\0" in text:  # binary, though it decodes
+        return False
     new = portable_paths(text, cwd or os.path.dirname(os.path.abspath(path)), root, old_roots, home)
     if new == text:
         return False

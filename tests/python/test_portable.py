@@ -87,3 +87,23 @@ def test_sweep_writes_relative_records(tmp_path):
     assert record["command"][record["command"].index("-in") + 1] == "../../template.in"
     for f in ("log.lammps", "stdout.txt", "result.json"):
         assert str(repo) not in (d / f).read_text(), f
+
+
+def test_portable_command_rewrites_a_copied_record(tmp_path):
+    # results copied from a machine where the repository was /scratch/u/gw and the home folder /home/u
+    repo = tmp_path / "repo"
+    (repo / ".git").mkdir(parents=True)
+    d = repo / "results" / "I0.01_P2"
+    d.mkdir(parents=True)
+    log = d / "log.1.lammps"
+    log.write_text("Loaded 1 plugins from /scratch/u/gw/build\nplugin load /home/u/.cache/granular_wet/plugins/p.so\n"
+                   "  1000   0.37959062   0.60242362\n")
+    (d / "restart.bin").write_bytes(b"\x00\xff/scratch/u/gw\x00")
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
+    r = subprocess.run([PYTHON, "-m", "granular_wet", "portable", str(repo / "results"), "--old-root", "/scratch/u/gw",
+                        "--home", "/home/u"], env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert log.read_text() == ("Loaded 1 plugins from ../../build\nplugin load ~/.cache/granular_wet/plugins/p.so\n"
+                               "  1000   0.37959062   0.60242362\n")
+    assert (d / "restart.bin").read_bytes() == b"\x00\xff/scratch/u/gw\x00"  # binary files untouched
+    assert "1 files rewritten" in r.stdout
