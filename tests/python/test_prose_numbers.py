@@ -150,6 +150,13 @@ def test_flow_curves_experiments_and_gap():
           (SIM[3.0]["mu"] / dry - 1) / (SIM[2.0]["mu"] / dry - 1))
 
 
+def test_flow_curves_largest_miss_against_the_experiments():
+    miss = {v: max(abs(sens(P, v)["mu"] - EXP[float(P)]["mu"]) for P in ("2", "3"))
+            for v in ("coulomb_total", "cap_zero", "default")}
+    check(FC, r"does better than the default \(largest miss NUM against NUM,",
+          max(miss["coulomb_total"], miss["cap_zero"]), miss["default"])
+
+
 @pytest.mark.parametrize("variant,words", [("coulomb_total", r"\*coulomb total\* gives"),
                                            ("cap_zero", r"\*overlap_cap zero\*"), ("default", r"the default")])
 def test_flow_curves_force_law_choices_against_the_experiments(variant, words):
