@@ -79,7 +79,7 @@ BLOCKS = [b for p in PAGES for b in _blocks(p)]
 def _placeholder(tok):
     # DIR, G, STEM, <tag>, [--run ...], $c, a path of another work tree (made by the block)
     return (any(c in tok for c in "<>[]$*|") or tok.startswith("../") or "/path/" in tok
-            or re.search(r"(^|/)[A-Z]{1,6}(\.\w+)?$", tok) is not None)
+            or re.search(r"(^|/)[A-Z][A-Z_]{0,11}(\.\w+)?$", tok) is not None)
 
 
 def _tokens(line):
@@ -198,9 +198,11 @@ def _grid_complete(line):
 
 def _quick(where, line):
     """How to run a command quickly: the line itself, a script's --help, or None (not run)."""
-    bare = " ".join(_tokens(line))
-    if where.endswith("(synopsis)") or re.search(r"\[|<", bare) or bare.startswith("for "):
-        return None
+    toks = _tokens(line)
+    bare = " ".join(toks)
+    if (where.endswith("(synopsis)") or re.search(r"\[|<", bare) or bare.startswith("for ")
+            or any(_placeholder(t) for t in toks if not t.startswith("../"))):
+        return None  # a synopsis, a loop, or an example with OLD_ROOT in it
     if re.search(r"-m granular_wet(\.campaign)? ", bare + " "):
         if "-m granular_wet.sweep" in bare:
             return None
@@ -215,7 +217,17 @@ def _quick(where, line):
     return None
 
 
-QUICK = [(w, cwd, ctx, _quick(w, l)) for w, cwd, ctx, l in COMMANDS if _quick(w, l)]
+def _unique(cmds):
+    seen, out = set(), []
+    for w, cwd, ctx, q in cmds:
+        key = (cwd, tuple(ctx), " ".join(_tokens(q)))
+        if key not in seen:  # the README's report is also the page's: run it once
+            seen.add(key)
+            out.append((w, cwd, ctx, q))
+    return out
+
+
+QUICK = _unique([(w, cwd, ctx, _quick(w, l)) for w, cwd, ctx, l in COMMANDS if _quick(w, l)])
 
 
 def _link_tree(src, dst, real):
