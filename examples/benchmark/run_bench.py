@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Pair-time benchmark (pair CPU seconds from `timer full`): runs in.bench_pair (all styles in one LAMMPS process, one script) and prints
-pair time per atom-step and the ratios asked for: dry <= 0.5 x granular, dry <= 0.8 x gran/hertz/history,
+pair time per atom-step and the target ratios: dry <= 0.5 x granular, dry <= 0.8 x gran/hertz/history,
 wet <= 1.25 x dry (median over the repetitions of the ratio within each repetition), and the same for the
 portable loop (pair_style ... simd no) for information.
 
@@ -54,7 +54,9 @@ def main():
     build = os.environ.get("GRANULAR_WET_BUILD", os.path.join(HERE, "..", "..", "build"))
     plugin = a.plugin or os.path.join(build, "granularwetplugin.so")
     os.makedirs(a.out, exist_ok=True)
-    base = ["lmp", "-in", os.path.join(HERE, "in.bench_pair"), "-var", "plugin", os.path.abspath(plugin),
+    # paths relative to the folder the runs are in: the printed commands are kept with the results
+    base = ["lmp", "-in", os.path.relpath(os.path.join(HERE, "in.bench_pair"), a.out),
+            "-var", "plugin", os.path.relpath(plugin, a.out),
             "-var", "nsteps", str(a.nsteps), "-screen", "none"]
     if a.styles:
         base += ["-var", "style"] + a.styles.split()
