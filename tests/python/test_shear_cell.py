@@ -1,0 +1,119 @@
+# GRANULAR_WET (GPL-2.0): the virtual rheometer (examples/shear_cell/in.shear_cell) with the real LAMMPS and
+# plugin, a small cell run briefly: the top wall carries the set normal force (its momentum balance),
+# moves at the set velocity as one body, no grain escapes; the profiles' reader and the band analysis.
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from granular_wet import logs, shearcell, sweep
+
+from test_fix_vs_python import LMP, PLUGIN, ROOT
+from test_flow_point import env
+
+CELL = os.path.join(ROOT, "examples", "shear_cell", "in.shear_cell")
+# 6 x 6 wall, H = 6: 200 grains and two walls of 25; compression about 20 tau0, 0.1 strain of preparation,
+# 0.05 strain of transient and 0.15 of production at I = 0.1 (about 130000 steps, 3e7 atom-steps)
+SMALL = ["-var", "I", "0.1", "-var", "H", "6", "-var", "Lx", "6", "-var", "Lz", "6", "-var", "settle_time", "3",
+         "-var", "prep_strain", "0.1", "-var", "discard", "0.05", "-var", "min_strain", "0.15",
+         "-var", "max_strain", "0.15", "-var", "profile_every", "0.05", "-var", "bin", "1.0"]
+
+needs_lammps = pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the plugin (build first)")
+
+
+def small_cmd(*extra):
+    """SMALL with extra -var pairs replacing its own (LAMMPS keeps the first of two index variables)."""
+    mine = {extra[i + 1] for i in range(len(extra) - 1) if extra[i] == "-var"}
+    small = [x for i in range(0, len(SMALL), 3) if SMALL[i + 1] not in mine for x in SMALL[i:i + 3]]
+    return [LMP, "-in", CELL, "-log", "log.lammps", "-var", "plugin", PLUGIN] + small + list(extra)
+
+
+def run_small(folder, *extra):
+    r = subprocess.run(small_cmd(*extra), cwd=folder, env=env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       timeout=600)
+    return r.returncode, r.stdout.decode()
+
+
+@needs_lammps
+@pytest.mark.parametrize("pstar", ["2.0", "dry"])
+def test_cell_walls_load_velocity_and_containment(tmp_path, pstar):
+    rc, out = run_small(tmp_path, "-var", "Pstar", pstar, "-var", "trace", "1")
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    t = logs.read_ave_file(str(tmp_path / "trace.txt"))
+    vy, F = t["c_tvy"], t["f_af[2]"]
+    area, nwall, dt = 36.0, 25, 0.03 * 0.6 / 100.0
+    mass = nwall * np.pi / 6.0  # the top wall's grains: diameter 1, density 1
+    # the top wall moves as one body (every grain the same vy and vx at every step) ...
+    assert np.max(t["c_tmax[1]"] - t["c_tmin[1]"]) < 1e-12
+    assert np.max(t["c_tmax[2]"] - t["c_tmin[2]"]) < 1e-12
+    # ... at the set velocity V = I H, H the gap when production starts, constant
+    assert t["c_tmax[2]"] == pytest.approx(np.full(len(vy), 0.1 * t["v_Hc"][0]), rel=1e-12)
+    # ... loaded by the set normal force sigma22 Lx Lz: its momentum changes by the grains' force minus
+    # that load, step by step (velocity Verlet: the mean of the forces at both ends of the step)
+    dp = mass * np.diff(vy)
+    impulse = 0.5 * dt * (F[1:] + F[:-1] - 2.0 * area)
+    assert np.max(np.abs(dp - impulse)) < 1e-9 * max(np.max(np.abs(dp)), 1e-3)
+    # and over the run the grains carry that load on average (the wall's momentum is bounded)
+    assert np.mean(F) / area == pytest.approx(1.0, abs=0.1)
+    # no grain escapes: every flowing grain between the walls (in the roughness at most) and the side walls
+    assert np.all(t["c_fmin[1]"] > t["c_ybot"] - 0.25) and np.all(t["c_fmax[1]"] < t["c_ytop"] + 0.75)
+    assert np.all(t["c_fmin[2]"] > 0.4) and np.all(t["c_fmax[2]"] < 6.0 - 0.4)
+    d = sweep.read_done_file(str(tmp_path / "done.txt"))
+    # the reading: apparent I close to the set one (H moves a little), mu* of both walls plausible, the side
+    # walls' share of the shear force small but there
+    assert d["Iapp"][0] == pytest.approx(0.1, rel=0.05)
+    assert 0.1 < d["mu"][0] < 1.0 and 0.1 < d["mub"][0] < 1.0
+    assert 0.0 < d["side"][0] < 0.5
+    # the profiles' analysis on the run's own output: a velocity rising from the bottom wall to the top one
+    st = logs.read_flow_stats(str(tmp_path / "stats.txt"))
+    prof = shearcell.read_profiles(str(tmp_path / "profile.chunk"), int(st.header["steady_from_step"]))
+    a = shearcell.analyse(prof, d["ybot"], d["ybot"] + d["H"][0], 0.1 * t["v_Hc"][0])
+    assert np.all(np.diff(a["u"]) > -0.1) and 0.0 <= a["u"][0] < 0.5 < a["u"][-1] <= 1.0
+    assert np.all((a["phi"] > 0.3) & (a["phi"] < 0.75))
+    assert 0.2 < a["mu_core"] < 1.0
+
+
+@needs_lammps
+def test_cell_resumes_from_its_checkpoint(tmp_path):
+    # checkpoints every chunk; the point killed after its last one (done.txt removed) finishes on the
+    # restored statistics at once, with the same result
+    rc, out = run_small(tmp_path, "-var", "ckpt", "2e6")
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    first = (tmp_path / "done.txt").read_text()
+    (tmp_path / "done.txt").unlink()
+    rc, out = run_small(tmp_path, "-var", "ckpt", "2e6")
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    assert "read_restart" in out or "Reading restart file" in out
+    assert (tmp_path / "done.txt").read_text() == first
+
+
+def _profile(y, v, V=1.0):
+    n = np.full_like(y, 1.1)
+    return {"y": y, "n": n, "count": n, "phi": np.full_like(y, 0.6), "vx": v * V, "s22": np.ones_like(y),
+            "s12": np.full_like(y, 0.3), "nblocks": 1}
+
+
+def test_analysis_of_a_linear_profile():
+    y = np.arange(0.25, 20.0, 0.5)
+    a = shearcell.analyse(_profile(y, (y - 0.5) / 19.0), 0.5, 19.5, 1.0)
+    assert a["w80"] == pytest.approx(1.0, rel=1e-9)
+    assert a["core"] == pytest.approx(1.0, rel=1e-9)
+    assert a["bands"] == []
+    assert a["I"] == pytest.approx(np.full(len(a["y"]), 1.0 / 19.0), rel=1e-9)
+    assert a["slip_bot"] == pytest.approx(np.mean((a["y"][a["y"] <= 2.0] - 0.5) / 19.0))
+
+
+def test_analysis_finds_a_band_at_the_top_wall():
+    # a band of width ~3 at the top wall: u = exp(-(19.5 - y)/w0) carries 80 % of the jump over w0 ln 9
+    y = np.arange(0.25, 20.0, 0.5)
+    w0 = 1.5
+    u = np.exp(-(19.5 - y) / w0)
+    a = shearcell.analyse(_profile(y, u), 0.5, 19.5, 1.0)
+    assert a["w80"] == pytest.approx(w0 * np.log(9.0) / (0.8 * 19.0), rel=0.05)
+    assert a["core"] < 0.01
+    assert len(a["bands"]) == 1
+    lo, hi, width, peak = a["bands"][0]
+    # the rate exceeds 2 V/H where exp(-(19.5-y)/w0)/w0 > 2/19: within w0 ln(19/(2 w0)) of the wall
+    assert lo == pytest.approx(19.5 - w0 * np.log(19.0 / (2.0 * w0)), abs=0.6) and hi == pytest.approx(19.0, abs=0.3)
+    assert peak > 5.0
