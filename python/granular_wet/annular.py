@@ -59,22 +59,24 @@ def reading(cell, mu_of_I, I_app, Pstar=None, phi_of_I=None, definition="paper",
     return I, mu, phi
 
 
-def jop_fit(I, y, err=None):
-    """Least-squares fit of y(I) = y1 + (y2 - y1) / (1 + I0/I) (the form of Jop, Forterre and Pouliquen,
-    Nature 441, 727, 2006): returns (function, parameters (y1, y2, I0), chi2 per degree of freedom)."""
-    from scipy.optimize import curve_fit
+def log_interpolant(I, y):
+    """y(I) through the measured points, monotone piecewise cubic in ln I (scipy's PCHIP), continued by
+    its end cubics a little beyond the points (the cells' radii reach 1.2 I_app)."""
+    from scipy.interpolate import PchipInterpolator
     I = np.asarray(I, dtype=float)
-    y = np.asarray(y, dtype=float)
-    sig = None if err is None else np.asarray(err, dtype=float)
+    order = np.argsort(I)
+    f = PchipInterpolator(np.log(I[order]), np.asarray(y, dtype=float)[order], extrapolate=True)
+    return lambda x: f(np.log(np.asarray(x, dtype=float)))
 
-    def f(x, y1, y2, lnI0):
-        return y1 + (y2 - y1) / (1.0 + np.exp(lnI0) / x)
 
-    p0 = (y[np.argmin(I)], y[np.argmin(I)] + 2.0 * (y[np.argmax(I)] - y[np.argmin(I)]), math.log(0.3))
-    p, _ = curve_fit(f, I, y, p0=p0, sigma=sig, absolute_sigma=sig is not None, maxfev=20000)
-    res = (y - f(I, *p)) / (1.0 if sig is None else sig)
-    dof = max(len(I) - 3, 1)
-    return (lambda x: f(np.asarray(x, dtype=float), *p)), (p[0], p[1], math.exp(p[2])), float(np.sum(res ** 2) / dof)
+def quadratic_fit(I, y, err):
+    """Weighted least-squares y = c0 + c1 I + c2 I^2: (function, (c0, c1, c2), chi2 per degree of freedom)."""
+    I = np.asarray(I, dtype=float)
+    w = 1.0 / np.asarray(err, dtype=float)
+    A = np.vstack([np.ones_like(I), I, I ** 2]).T
+    c = np.linalg.lstsq(A * w[:, None], np.asarray(y, dtype=float) * w, rcond=None)[0]
+    chi2 = float(np.sum(((A @ c - y) * w) ** 2)) / max(len(I) - 3, 1)
+    return (lambda x: c[0] + c[1] * np.asarray(x, dtype=float) + c[2] * np.asarray(x, dtype=float) ** 2), tuple(c), chi2
 
 
 def bias_table(curves, cells=("A1", "A2"), I_values=(0.003, 0.01, 0.03, 0.1), definitions=("paper", "torque")):

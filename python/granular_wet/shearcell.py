@@ -102,7 +102,9 @@ def analyse(prof, ybot, ytop, V, width=1.0, band_factor=2.0):
     near_t = (yy >= ytop - 1.5) & np.isfinite(u)
     slip_bot = float(np.mean(u[near_b])) if near_b.any() else math.nan
     slip_top = float(1.0 - np.mean(u[near_t])) if near_t.any() else math.nan
-    w80 = (_crossing(yy, u, 0.9) - _crossing(yy, u, 0.1)) / (0.8 * H)
+    # the walls' own planes close the profile (u = 0 and 1 there): a band against a wall crosses 0.9 there
+    yw, uw = np.concatenate([[ybot], yy, [ytop]]), np.concatenate([[0.0], u, [1.0]])
+    w80 = (_crossing(yw, uw, 0.9) - _crossing(yw, uw, 0.1)) / (0.8 * H)
     bands = []
     fast = np.isfinite(gamma) & (gamma >= band_factor * g_app)
     k = 0

@@ -53,13 +53,16 @@ def test_constant_curve_reads_itself_and_I_goes_through_eq7c():
     assert 0.0 < mu < 0.01
 
 
-def test_jop_fit_recovers_its_parameters():
+def test_curves_through_the_points():
     I = np.array([1e-3, 3e-3, 1e-2, 3e-2, 1e-1])
-    f0 = lambda i: 0.26 + (0.6 - 0.26) / (1.0 + 0.4 / i)
-    fn, (y1, y2, I0), chi2 = annular.jop_fit(I, f0(I), 1e-3 * np.ones(5))
-    assert (y1, y2, I0) == pytest.approx((0.26, 0.6, 0.4), rel=1e-5)
-    assert chi2 < 1e-8
-    assert float(fn(0.05)) == pytest.approx(f0(0.05), rel=1e-8)
+    y = 0.26 + 0.01 * np.log(I / 1e-3)              # linear in ln I: PCHIP keeps it so, between and beyond
+    f = annular.log_interpolant(I[::-1], y[::-1])
+    assert f(I) == pytest.approx(y, rel=1e-12)
+    assert float(f(0.05)) == pytest.approx(0.26 + 0.01 * np.log(50.0), rel=1e-12)
+    assert float(f(0.12)) == pytest.approx(0.26 + 0.01 * np.log(120.0), rel=1e-12)
+    q, c, chi2 = annular.quadratic_fit(I, 0.3 + 0.2 * I + 3.0 * I ** 2, np.full(5, 1e-3))
+    assert c == pytest.approx((0.3, 0.2, 3.0), rel=1e-8) and chi2 < 1e-12
+    assert float(q(0.2)) == pytest.approx(0.3 + 0.04 + 0.12, rel=1e-10)
 
 
 def test_bias_table_sign_for_a_rising_curve():

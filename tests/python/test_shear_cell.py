@@ -13,7 +13,7 @@ from test_fix_vs_python import LMP, PLUGIN, ROOT
 from test_flow_point import env
 
 CELL = os.path.join(ROOT, "examples", "shear_cell", "in.shear_cell")
-# 6 x 6 wall, H = 6: 200 grains and two walls of 25; compression about 20 tau0, 0.1 strain of preparation,
+# 6 x 6 wall, H = 6: 200 grains and two walls of 36; compression about 20 tau0, 0.1 strain of preparation,
 # 0.05 strain of transient and 0.15 of production at I = 0.1 (about 130000 steps, 3e7 atom-steps)
 SMALL = ["-var", "I", "0.1", "-var", "H", "6", "-var", "Lx", "6", "-var", "Lz", "6", "-var", "settle_time", "3",
          "-var", "prep_strain", "0.1", "-var", "discard", "0.05", "-var", "min_strain", "0.15",
@@ -42,7 +42,7 @@ def test_cell_walls_load_velocity_and_containment(tmp_path, pstar):
     assert rc == 0 and "DONE" in out, out[-3000:]
     t = logs.read_ave_file(str(tmp_path / "trace.txt"))
     vy, F = t["c_tvy"], t["f_af[2]"]
-    area, nwall, dt = 36.0, 25, 0.03 * 0.6 / 100.0
+    area, nwall, dt = 36.0, 36, 0.03 * 0.6 / 100.0
     mass = nwall * np.pi / 6.0  # the top wall's grains: diameter 1, density 1
     # the top wall moves as one body (every grain the same vy and vx at every step) ...
     assert np.max(t["c_tmax[1]"] - t["c_tmin[1]"]) < 1e-12
@@ -111,7 +111,7 @@ def test_analysis_finds_a_band_at_the_top_wall():
     u = np.exp(-(19.5 - y) / w0)
     a = shearcell.analyse(_profile(y, u), 0.5, 19.5, 1.0)
     assert a["w80"] == pytest.approx(w0 * np.log(9.0) / (0.8 * 19.0), rel=0.05)
-    assert a["core"] < 0.01
+    assert a["core"] < 0.1  # the middle half moves at a few % of the homogeneous rate
     assert len(a["bands"]) == 1
     lo, hi, width, peak = a["bands"][0]
     # the rate exceeds 2 V/H where exp(-(19.5-y)/w0)/w0 > 2/19: within w0 ln(19/(2 w0)) of the wall
