@@ -96,6 +96,7 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
         rec = {"tag": p["tag"], "Pstar": p["Pstar"], "I_target": float(p["I"]), "point": p, "done": False}
         st_path = os.path.join(d, "stats.txt")
         if not os.path.exists(st_path):
+            rec["started"] = os.path.isdir(d)
             res.append(rec)
             continue
         st = logs.read_flow_stats(st_path)
@@ -131,10 +132,10 @@ def cell_excess(rec, fits):
 
 
 def cell_inc(recs, fits):
-    lines, pending = [], []
+    lines, pending, preparing = [], [], []
     for r in recs:
         if "mu" not in r:
-            pending.append(r["tag"])
+            (preparing if r.get("started") else pending).append(r["tag"])
             continue
         ex, exe = cell_excess(r, fits)
         pr = r.get("profile", {})
@@ -154,6 +155,8 @@ def cell_inc(recs, fits):
     t = campaign._rst_table(("point", "I app", "H", "strain", "mu* (top wall)", "excess over LE", "mu* (bottom)",
                              "side share", "sigma22 top", "w80", "core rate", "slip bot / top", "bands (y - y_bot)",
                              "Phi core", "CPU s"), lines) if lines else "No point has statistics yet.\n"
+    if preparing:
+        t += "\nIn preparation (no production statistics yet): %s.\n" % ", ".join(preparing)
     if pending:
         t += "\nNot started yet: %s.\n" % ", ".join(pending)
     return t

@@ -1,13 +1,14 @@
 # GRANULAR_WET (GPL-2.0): the virtual rheometer (examples/shear_cell/in.shear_cell) with the real LAMMPS and
 # plugin, a small cell run briefly: the top wall carries the set normal force (its momentum balance),
 # moves at the set velocity as one body, no grain escapes; the profiles' reader and the band analysis.
+import json
 import os
 import subprocess
 
 import numpy as np
 import pytest
 
-from granular_wet import logs, shearcell, sweep
+from granular_wet import hypotheses, logs, shearcell, sweep
 
 from test_fix_vs_python import LMP, PLUGIN, ROOT
 from test_flow_point import env
@@ -38,6 +39,9 @@ def run_small(folder, *extra):
 @needs_lammps
 @pytest.mark.parametrize("pstar", ["2.0", "dry"])
 def test_cell_walls_load_velocity_and_containment(tmp_path, pstar):
+    top = tmp_path
+    tmp_path = top / "cell"
+    tmp_path.mkdir()
     rc, out = run_small(tmp_path, "-var", "Pstar", pstar, "-var", "trace", "1")
     assert rc == 0 and "DONE" in out, out[-3000:]
     t = logs.read_ave_file(str(tmp_path / "trace.txt"))
@@ -72,6 +76,18 @@ def test_cell_walls_load_velocity_and_containment(tmp_path, pstar):
     assert np.all(np.diff(a["u"]) > -0.1) and 0.0 <= a["u"][0] < 0.5 < a["u"][-1] <= 1.0
     assert np.all((a["phi"] > 0.3) & (a["phi"] < 0.75))
     assert 0.2 < a["mu_core"] < 1.0
+    # the report reads the point as the sweep lays it out (one folder per tag) and sets its mu* against
+    # the Lees-Edwards curve at its apparent I
+    (top / "grid.json").write_text(json.dumps({"mode": "checkpoint", "points": [{"I": 0.1, "Pstar": pstar,
+                                                                                  "tag": "cell"}]}))
+    rec, = hypotheses.cell_points(str(top / "grid.json"), str(top))
+    assert rec["mu"] == pytest.approx(d["mu"][0], rel=1e-7) and rec["ybot"] == pytest.approx(d["ybot"], rel=1e-7)
+    assert rec["profile"]["w80"] == pytest.approx(a["w80"], rel=1e-3)  # V read as <V/H> <H>
+    fits = hypotheses.fitted(hypotheses.le_curves())
+    ex, exe = hypotheses.cell_excess(rec, fits)
+    ref = float(fits["dry" if pstar == "dry" else 2.0][0](rec["Iapp"]))
+    assert ex == pytest.approx(rec["mu"] / ref - 1.0) and exe == pytest.approx(rec["mu_err"] / ref)
+    assert "cell (running)" in hypotheses.cell_inc([rec], fits)
 
 
 @needs_lammps
