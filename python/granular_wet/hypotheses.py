@@ -101,7 +101,9 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
             continue
         st = logs.read_flow_stats(st_path)
         rec["done"] = os.path.exists(os.path.join(d, sweep.RESULT))
-        rec["strain"] = st.header.get("strain")
+        # steady strain: samples times the sampling interval (the box is orthogonal: fix flow/stats' own
+        # strain is 0 here)
+        rec["strain"] = st.header.get("steady", 0) * float(p.get("sample", 1.0e-3))
         for key, name in (("v_muw", "mu"), ("v_Iapp", "Iapp"), ("v_Hc", "H"), ("v_sigw", "sigw"), ("v_mub", "mub"),
                           ("v_side", "side"), ("v_Phiapp", "phiapp")):
             if key in st.estimates:

@@ -18,7 +18,7 @@ CELL = os.path.join(ROOT, "examples", "shear_cell", "in.shear_cell")
 # 0.05 strain of transient and 0.15 of production at I = 0.1 (about 130000 steps, 3e7 atom-steps)
 SMALL = ["-var", "I", "0.1", "-var", "H", "6", "-var", "Lx", "6", "-var", "Lz", "6", "-var", "settle_time", "3",
          "-var", "prep_strain", "0.1", "-var", "discard", "0.05", "-var", "min_strain", "0.15",
-         "-var", "max_strain", "0.15", "-var", "profile_every", "0.05", "-var", "bin", "1.0"]
+         "-var", "max_strain", "0.15", "-var", "profile_every", "0.1", "-var", "bin", "1.0"]
 
 needs_lammps = pytest.mark.skipif(LMP is None or PLUGIN is None, reason="needs lmp and the plugin (build first)")
 
