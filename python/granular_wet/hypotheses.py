@@ -213,8 +213,12 @@ def figure_excess(ann_rows, recs, fits, path):
         ax.set_xlabel("I (as read)")
         ax.set_title(_label(p))
     axs[0].set_ylabel("mu* read / mu*(I) Lees-Edwards - 1 (%)")
-    axs[1].legend(fontsize=6, loc="upper left")
-    fig.tight_layout()
+    seen = {}
+    for ax in axs:  # one legend for every panel's curves, below them
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    fig.legend(list(seen.values()), list(seen.keys()), fontsize=7, loc="lower center", ncol=3)
+    fig.tight_layout(rect=(0, 0.14, 1, 1))
     return plots._save(fig, path)
 
 
