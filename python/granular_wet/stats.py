@@ -1,7 +1,9 @@
 # GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
 """Error bars of time averages of correlated series.
 
-- block_transform: Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989), with a plateau test.
+- block_transform: Flyvbjerg & Petersen, J. Chem. Phys. 91, 461 (1989), with a plateau test and the
+  correction of the chosen level for the part of the variance of the mean its blocks miss
+  (exp_corrected_error).
 - tau_int: integrated autocorrelation time (FFT autocorrelation, Sokal's automatic window).
 - detect_steady_state: start of the stationary part (maximises the number of effective samples,
   the criterion of Chodera, J. Chem. Theory Comput. 12, 1799 (2016), re-implemented in numpy).
@@ -44,6 +46,10 @@ class BlockResult:
     plateau_level: int       # index in levels, -1 without plateau
     levels: list = field(default_factory=list)
     samples_needed: int = 0  # without plateau: fewest samples for one (samples_for_plateau), else 0
+    level: int = -1          # the level the error comes from (rule "lee": plateau or last usable)
+    corr_time: float = 0.0   # rule "lee": the exponential correlation time of the correction (samples)
+    capped: bool = False     # rule "lee": corr_time at its upper bound (the error is a lower bound)
+    raw_error: float = 0.0   # rule "lee": that level's own, uncorrected estimate
 
 
 #: A tau_int estimate needs at least this many times tau_int samples (see tau_too_short).
@@ -78,6 +84,76 @@ def samples_for_plateau(n, ratio, min_blocks=16):
         b *= 2
 
 
+def exp_mean_variance(length, corr_time):
+    """Variance of the mean of `length` consecutive samples of a unit-variance stationary series
+    whose autocorrelation is rho(t) = exp(-t / corr_time) (an AR(1) series), relative to the
+    variance of one sample: (1/L^2) sum_{i,j<L} rho(|i-j|) = (1+phi)/((1-phi) L)
+    - 2 phi (1-phi^L)/((1-phi)^2 L^2), phi = exp(-1/corr_time); 1/L for white noise, 1 for a
+    correlation time much longer than L. Same formula as flow_stats.h exp_mean_variance."""
+    L = float(length)
+    q = -np.expm1(-1.0 / corr_time)       # 1 - phi, without the cancellation of 1 - exp(-small)
+    p = -np.expm1(-L / corr_time)         # 1 - phi^L
+    return float(((2.0 - q) / q) / L - 2.0 * (1.0 - q) * p / (q * q * L * L))
+
+
+def exp_level_expectation(block_size, nblocks, corr_time):
+    """Expected var_mean of a block-transform level (blocks of block_size samples, nblocks of them,
+    their variance c0 about their own mean divided by nblocks - 1) for the series of
+    exp_mean_variance: (v(B) - v(nblocks B)) / (nblocks - 1), v = exp_mean_variance."""
+    return (exp_mean_variance(block_size, corr_time)
+            - exp_mean_variance(block_size * nblocks, corr_time)) / (nblocks - 1)
+
+
+#: Bounds of the correlation time (samples) that exp_corrected_error fits: below the lower one a
+#: series is white noise to double precision; above the upper one (EXP_TMAX_RUNS times the series)
+#: the levels of the series cannot tell a longer time from it.
+EXP_TMIN = 1.0e-3
+EXP_TMAX_RUNS = 1.0
+
+
+def exp_corrected_error(levels, k, n):
+    """Error bar of the mean of n samples from block-transform level k, corrected for the part of
+    the variance of the mean that blocks of that size miss (the rule of fix flow/stats,
+    flow_stats.h exp_corrected_error).
+
+    A level's estimate var_mean is low while its blocks are not much longer than the correlation
+    time (and in a short series it stays low at every level: the old lower bound). With an
+    exponential autocorrelation rho(t) = exp(-t/T), the ratio var_mean_k / var_mean_0 of the level
+    to the unblocked one is a known, rising function of T (exp_level_expectation); T is the time
+    at which it equals the observed ratio (bisection in log T over [EXP_TMIN, EXP_TMAX_RUNS n]),
+    and the error is sqrt(var_mean_k v(n) / E_k(T)), v(n) = exp_mean_variance(n, T) the variance
+    of the mean of the whole series. For an AR(1) series the result covers the true mean about
+    as often as an error bar from independent samples, whatever the length of the series
+    (doc/error_vs_cost.rst measures it). Returns (error, T, capped); capped: T reached its upper
+    bound (the series is dominated by a mode as long as itself: the error is then a lower bound).
+    """
+    lv = levels[k]
+    v0 = levels[0].var_mean
+    if k == 0 or not v0 > 0 or not lv.var_mean > 0:
+        return float(np.sqrt(max(lv.var_mean, 0.0))), EXP_TMIN, False
+
+    def ratio(t):
+        return exp_level_expectation(lv.block_size, lv.nblocks, t) / exp_level_expectation(1, n, t)
+
+    robs = lv.var_mean / v0
+    lo, hi = np.log(EXP_TMIN), np.log(EXP_TMAX_RUNS * n)
+    capped = False
+    if robs <= ratio(np.exp(lo)):
+        t = np.exp(lo)
+    elif robs >= ratio(np.exp(hi)):
+        t, capped = np.exp(hi), True
+    else:
+        for _ in range(60):  # the ratio rises with T: bisection to a relative 1e-9 of log T
+            mid = 0.5 * (lo + hi)
+            if ratio(np.exp(mid)) < robs:
+                lo = mid
+            else:
+                hi = mid
+        t = np.exp(0.5 * (lo + hi))
+    fac = exp_mean_variance(n, t) / exp_level_expectation(lv.block_size, lv.nblocks, t)
+    return float(np.sqrt(lv.var_mean * fac)), float(t), capped
+
+
 def block_levels(x, min_blocks=2):
     """All levels of pairwise averaging down to min_blocks blocks (an odd last sample is dropped)."""
     x = np.asarray(x, dtype=float)
@@ -100,8 +176,10 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
     rule="lee" (default, the rule of fix flow/stats, flow_stats.h): the plateau is the smallest level
     with at least min_blocks (default 16) blocks and block size B = 2^k such that
     B^3 > 2 n (v_k/v_0)^2 (Lee et al., Phys. Rev. E 83, 066706, 2011, as in pyblock), v_k the variance
-    of the mean at level k. Without such a level, plateau=False and the error is the largest estimate
-    over the usable levels (a lower bound). The same samples give the fix's error bar exactly.
+    of the mean at level k. Without such a level, plateau=False and the level used is the last one
+    with at least min_blocks blocks (the first level if none has). The error is that level's estimate
+    corrected for what its blocks miss (exp_corrected_error); raw_error is the level's own estimate.
+    The same samples give the fix's error bar to rounding.
 
     rule="consistency" (min_blocks default 32): among the levels with at least min_blocks blocks (fewer blocks give error
     estimates too noisy to judge), the plateau starts at the first level k that has at least
@@ -129,15 +207,22 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
     if rule == "lee":
         v0 = levels[0].var_mean
         if not v0 > 0:    # constant series: zero error is exact
-            return BlockResult(float(x.mean()), 0.0, 0.0, True, 0, levels)
+            return BlockResult(float(x.mean()), 0.0, 0.0, True, 0, levels, level=0)
         for k in usable:
             if float(levels[k].block_size) ** 3 > 2.0 * x.size * (levels[k].var_mean / v0) ** 2:
                 plateau_level = k
                 break
-        usable_list = []    # skip the consistency scan below
-    else:
-        usable_list = usable
-    for i, k in enumerate(usable_list):
+        k = plateau_level if plateau_level >= 0 else (usable[-1] if usable else 0)
+        lv = levels[k]
+        err, t, capped = exp_corrected_error(levels, k, x.size)
+        need = 0
+        if plateau_level < 0:
+            # the samples a plateau needs, from the largest ratio seen (a lower bound, as before)
+            kmax = max(sorted(set(usable) | {0}), key=lambda j: levels[j].var_mean)
+            need = samples_for_plateau(x.size, levels[kmax].var_mean / v0, min_blocks)
+        return BlockResult(float(x.mean()), err, err / np.sqrt(2.0 * (lv.nblocks - 1)), plateau_level >= 0,
+                           plateau_level, levels, need, level=k, corr_time=t, capped=capped, raw_error=lv.error)
+    for i, k in enumerate(usable):
         later = usable[i + 1:]
         if len(later) < min_following:
             break
@@ -148,16 +233,15 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
             break
     if plateau_level >= 0:
         lv = levels[plateau_level]
-        return BlockResult(float(x.mean()), lv.error, lv.error_error, True, plateau_level, levels)
-    # no plateau: the largest estimate over the usable levels (lee: and the first level, as the fix)
-    if rule == "lee":
-        pool = sorted(set(usable) | {0})
-    else:
-        pool = usable if usable else list(range(len(levels)))
+        return BlockResult(float(x.mean()), lv.error, lv.error_error, True, plateau_level, levels,
+                           level=plateau_level, raw_error=lv.error)
+    # no plateau: the largest estimate over the usable levels, a lower bound
+    pool = usable if usable else list(range(len(levels)))
     k = max(pool, key=lambda j: levels[j].var_mean)
     need = samples_for_plateau(x.size, levels[k].var_mean / levels[0].var_mean if levels[0].var_mean > 0 else 1.0,
                                min_blocks)
-    return BlockResult(float(x.mean()), levels[k].error, levels[k].error_error, False, -1, levels, need)
+    return BlockResult(float(x.mean()), levels[k].error, levels[k].error_error, False, -1, levels, need,
+                       level=k, raw_error=levels[k].error)
 
 
 def autocorrelation(x):

@@ -584,13 +584,15 @@ void FixFlowStats::write_file() const
                static_cast<bigint>(vec[V_STEADYSTEP]), nsample);
   utils::print(fp,
                "# quantity n mean error rel_error tau_int tau_error plateau error_error "
-               "error_tau block_size tau_short samples_needed\n");
+               "error_tau block_size tau_short samples_needed raw_error corr_time capped\n");
   for (int i = 0; i < nvalues; i++) {
     const FS::Estimate &e = est[i];
-    utils::print(fp, "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {} {} {}\n",
+    utils::print(fp,
+                 "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {} {} {} {:.17g} "
+                 "{:.17g} {}\n",
                  values[i].key, e.n, e.mean, e.error, e.rel_error, e.tau, e.tau_error,
                  e.plateau ? 1 : 0, e.error_error, e.error_tau, e.block_size, e.tau_short ? 1 : 0,
-                 e.samples_needed);
+                 e.samples_needed, e.raw_error, e.corr_time, e.capped ? 1 : 0);
   }
   // the full block transform, so that an offline check can compare level by level
   for (int i = 0; i < nvalues; i++) {

@@ -8,7 +8,10 @@
      the variance of the mean at each level of pairwise blocking, with its own
      error, and the choice of the plateau level by the criterion of Lee et al.
      (Phys. Rev. E 83, 066706, 2011; also used by pyblock):
-     the smallest block size B = 2^k with B^3 > 2 n (s_k^2 / s_0^2)^2;
+     the smallest block size B = 2^k with B^3 > 2 n (s_k^2 / s_0^2)^2; the chosen level (that
+     one, or the last level with enough blocks when there is none) corrected for the part of the
+     variance of the mean its blocks miss, by the exponential autocorrelation that gives the
+     level's rise above the unblocked level (exp_corrected_error);
    - integrated autocorrelation time tau_int = 1 + 2 sum_t rho(t) (so that
      var(mean) = tau_int var(x) / n; AR(1): tau_int = (1+phi)/(1-phi)), with
      the autocorrelation from a zero-padded FFT (FFTW3) and Sokal's automatic
@@ -101,14 +104,92 @@ inline std::vector<BlockLevel> block_levels(const double *x, std::size_t n)
   return levels;
 }
 
+/* ---------------- correction of a level for an exponential autocorrelation ---------------- */
+
+// Variance of the mean of L consecutive samples of a unit-variance series with autocorrelation
+// rho(t) = exp(-t/T) (AR(1)), relative to one sample's: (1/L^2) sum_{i,j<L} rho(|i-j|)
+// = (1+phi)/((1-phi) L) - 2 phi (1-phi^L)/((1-phi)^2 L^2), phi = exp(-1/T); 1/L for white noise,
+// -> 1 for T >> L. expm1 keeps 1 - phi exact for large T (granular_wet.stats.exp_mean_variance).
+inline double exp_mean_variance(double L, double T)
+{
+  const double q = -std::expm1(-1.0 / T);    // 1 - phi
+  const double p = -std::expm1(-L / T);      // 1 - phi^L
+  return ((2.0 - q) / q) / L - 2.0 * (1.0 - q) * p / (q * q * L * L);
+}
+
+// expected var_mean of a block-transform level (nblocks blocks of block_size samples, their
+// variance about their own mean over nblocks - 1) for that series
+inline double exp_level_expectation(double block_size, double nblocks, double T)
+{
+  return (exp_mean_variance(block_size, T) - exp_mean_variance(block_size * nblocks, T)) /
+      (nblocks - 1.0);
+}
+
+// bounds of the fitted correlation time, in samples: white noise below, the series' length above
+constexpr double EXP_TMIN = 1.0e-3;
+constexpr double EXP_TMAX_RUNS = 1.0;
+
+struct CorrectedError {
+  double error = 0.0;
+  double corr_time = EXP_TMIN;    // T, samples
+  bool capped = false;            // T at its upper bound: a mode as long as the series; a lower bound
+};
+
+// Error bar of the mean of n samples from level k. A level's var_mean is low while its blocks are
+// not much longer than the correlation time, and in a short series at every level. With
+// rho(t) = exp(-t/T) the ratio of level k to level 0 is a rising function of T; T is where it
+// equals the observed ratio (bisection in log T over [EXP_TMIN, EXP_TMAX_RUNS n]), and the error is
+// sqrt(var_mean_k v(n, T) / E_k(T)). On AR(1) series this covers the true mean at the rate of an
+// error bar from independent samples at any length (doc/error_vs_cost.rst); the same rule as
+// granular_wet.stats.exp_corrected_error.
+inline CorrectedError exp_corrected_error(const std::vector<BlockLevel> &levels, std::size_t k,
+                                          std::size_t n)
+{
+  CorrectedError c;
+  const BlockLevel &L = levels[k];
+  const double v0 = levels[0].var_mean;
+  if (k == 0 || !(v0 > 0.0) || !(L.var_mean > 0.0)) {
+    c.error = std::sqrt(std::max(L.var_mean, 0.0));
+    return c;
+  }
+  const double nd = static_cast<double>(n);
+  const double bs = static_cast<double>(L.block_size), nb = static_cast<double>(L.nblocks);
+  auto ratio = [&](double T) {
+    return exp_level_expectation(bs, nb, T) / exp_level_expectation(1.0, nd, T);
+  };
+  const double robs = L.var_mean / v0;
+  double lo = std::log(EXP_TMIN), hi = std::log(EXP_TMAX_RUNS * nd), T;
+  if (robs <= ratio(std::exp(lo)))
+    T = std::exp(lo);
+  else if (robs >= ratio(std::exp(hi))) {
+    T = std::exp(hi);
+    c.capped = true;
+  } else {
+    for (int it = 0; it < 60; ++it) {    // the ratio rises with T
+      const double mid = 0.5 * (lo + hi);
+      if (ratio(std::exp(mid)) < robs)
+        lo = mid;
+      else
+        hi = mid;
+    }
+    T = std::exp(0.5 * (lo + hi));
+  }
+  c.corr_time = T;
+  c.error = std::sqrt(L.var_mean * exp_mean_variance(nd, T) / exp_level_expectation(bs, nb, T));
+  return c;
+}
+
 struct BlockResult {
   std::vector<BlockLevel> levels;
   double mean = 0.0;
   bool plateau = false;    // a level met the criterion with at least min_blocks blocks
-  int level = -1;          // chosen level (plateau) or the level of the largest estimate
-  double error = 0.0;      // error bar of the mean at that level (a lower bound without plateau)
+  int level = -1;          // chosen level: the plateau, or the last level with min_blocks blocks
+  double error = 0.0;      // error bar of the mean: that level, corrected (exp_corrected_error)
   double error_error = 0.0;
-  std::size_t samples_needed = 0;    // without plateau: samples_for_plateau(), else 0
+  double raw_error = 0.0;          // that level's own estimate, uncorrected
+  double corr_time = EXP_TMIN;     // T of the correction, samples
+  bool capped = false;             // T at its upper bound (the error is a lower bound)
+  std::size_t samples_needed = 0;  // without plateau: samples_for_plateau(), else 0
 };
 
 // Fewest samples n' > n for which the criterion of Lee et al. can be met if the variance of the
@@ -128,8 +209,9 @@ inline std::size_t samples_for_plateau(std::size_t n, double ratio, std::size_t 
 }
 
 // Lee et al. criterion: smallest level k with (2^k)^3 > 2 n (s_k^2/s_0^2)^2 and at least
-// min_blocks blocks. Without such a level the series is too short or not stationary: the
-// largest estimate over levels with at least min_blocks blocks is returned as a lower bound.
+// min_blocks blocks. Without such a level the series is too short or not stationary: the last
+// level with at least min_blocks blocks (level 0 if none) is used. The error is the chosen level
+// corrected by exp_corrected_error.
 inline BlockResult block_transform(const double *x, std::size_t n, std::size_t min_blocks = 16)
 {
   BlockResult r;
@@ -147,30 +229,33 @@ inline BlockResult block_transform(const double *x, std::size_t n, std::size_t m
     return r;
   }
   const double nd = static_cast<double>(n);
+  std::size_t last = 0;    // last level with min_blocks blocks
   for (std::size_t k = 0; k < r.levels.size(); ++k) {
     const BlockLevel &L = r.levels[k];
     if (L.nblocks < min_blocks) break;
+    last = k;
     const double ratio = L.var_mean / v0;
     const double b = static_cast<double>(L.block_size);
     if (b * b * b > 2.0 * nd * ratio * ratio) {
       r.plateau = true;
       r.level = static_cast<int>(k);
-      r.error = L.error;
-      r.error_error = L.error_error;
-      return r;
+      break;
     }
   }
-  // no plateau: report the largest estimate as a lower bound
-  for (std::size_t k = 0; k < r.levels.size(); ++k) {
-    const BlockLevel &L = r.levels[k];
-    if (L.nblocks < min_blocks && k > 0) break;
-    if (r.level < 0 || L.error > r.error) {
-      r.level = static_cast<int>(k);
-      r.error = L.error;
-      r.error_error = L.error_error;
-    }
+  if (!r.plateau) {
+    r.level = static_cast<int>(last);
+    // the samples a plateau needs, from the largest ratio seen over those levels (a lower bound)
+    double vmax = v0;
+    for (std::size_t k = 1; k <= last; ++k) vmax = std::max(vmax, r.levels[k].var_mean);
+    r.samples_needed = samples_for_plateau(n, vmax / v0, min_blocks);
   }
-  r.samples_needed = samples_for_plateau(n, r.levels[r.level].var_mean / v0, min_blocks);
+  const BlockLevel &L = r.levels[r.level];
+  const CorrectedError c = exp_corrected_error(r.levels, r.level, n);
+  r.error = c.error;
+  r.error_error = c.error / std::sqrt(2.0 * static_cast<double>(L.nblocks - 1));
+  r.raw_error = L.error;
+  r.corr_time = c.corr_time;
+  r.capped = c.capped;
   return r;
 }
 
@@ -320,8 +405,11 @@ inline TransientResult detect_transient(const double *x, std::size_t n, std::siz
 struct Estimate {
   std::size_t n = 0;    // samples used (after the cut)
   double mean = 0.0;
-  double error = 0.0;    // block transform
+  double error = 0.0;    // block transform, corrected (BlockResult)
   double error_error = 0.0;
+  double raw_error = 0.0;    // the chosen level's own estimate
+  double corr_time = 0.0;    // T of the correction, samples
+  bool capped = false;
   double rel_error = 0.0;    // error / |mean| (0 when error = 0, huge() when mean = 0 < error)
   bool plateau = false;
   int level = -1;
@@ -355,6 +443,9 @@ inline Estimate estimate(const double *x, std::size_t n, std::size_t min_blocks 
   e.mean = b.mean;
   e.error = b.error;
   e.error_error = b.error_error;
+  e.raw_error = b.raw_error;
+  e.corr_time = b.corr_time;
+  e.capped = b.capped;
   e.plateau = b.plateau;
   e.level = b.level;
   e.block_size = (b.level >= 0) ? b.levels[b.level].block_size : 0;

@@ -76,6 +76,8 @@ def test_fix_agrees_with_python(tmp_path, seed):
     b = stats.block_transform(steady)
     assert [lv["error"] for lv in est.levels["v_x"]] == pytest.approx([lv.error for lv in b.levels], rel=1e-10)
     assert est["v_x"]["block_size"] == b.levels[b.plateau_level].block_size
+    assert est["v_x"]["raw_error"] == pytest.approx(b.raw_error, rel=1e-12)
+    assert est["v_x"]["corr_time"] == pytest.approx(b.corr_time, rel=1e-9)
 
     # the same samples: the same mean; the same FFT autocorrelation with Sokal's window: the same tau
     assert mean_f == pytest.approx(py.mean, rel=1e-12, abs=1e-12)
@@ -106,6 +108,15 @@ def test_fix_and_python_flag_a_short_series_alike(tmp_path):
     assert not py.plateau and not est["plateau"]
     assert est["samples_needed"] == py.samples_needed > est["n"] == py.n
     assert py.n_eff <= py.n
+    # one rule for the error bar without a plateau: the same level, corrected alike (the correlation
+    # time found by the same bisection), well above that level's own estimate
+    b = stats.block_transform(series["v_x"][series["steady"]])
+    assert est["error"] == pytest.approx(py.error, rel=1e-9) and py.error == b.error
+    assert est["raw_error"] == pytest.approx(b.raw_error, rel=1e-12)
+    assert est["corr_time"] == pytest.approx(b.corr_time, rel=1e-9)
+    assert est["capped"] is b.capped is False
+    assert est["block_size"] == b.levels[b.level].block_size
+    assert est["error"] > 1.2 * est["raw_error"]
 
 
 AUTO = PREAMBLE + """

@@ -69,9 +69,64 @@ def test_too_short_correlated_series_has_no_plateau():
     b = stats.block_transform(x)
     assert not b.plateau
     assert b.plateau_level == -1
-    # the error returned is then the largest estimate seen, still below the true one
-    exact = np.sqrt(1 / (1 - 0.999 ** 2)) * np.sqrt(1999 / 2000)
-    assert b.error < exact
+    # the last level with 16 blocks, corrected for what its blocks miss: far above its own estimate
+    assert b.level == max(k for k, lv in enumerate(b.levels) if lv.nblocks >= 16)
+    assert b.raw_error == b.levels[b.level].error
+    assert b.error > 2 * b.raw_error
+
+
+def test_exp_mean_variance_is_the_double_sum():
+    for t in (1e-3, 0.5, 3.0, 40.0, 1e4, 1e7):
+        for n in (1, 2, 7, 64, 1000):
+            i = np.arange(n)
+            direct = np.exp(-np.abs(i[:, None] - i[None, :]) / t).sum() / n ** 2
+            assert stats.exp_mean_variance(n, t) == pytest.approx(direct, rel=1e-8)
+    assert stats.exp_level_expectation(8, 16, 1e-3) == pytest.approx(1 / 128, rel=1e-14)
+
+
+def _ar1_replicas(phi, n, reps, seed):
+    from granular_wet.coverage import ar1_series
+    return ar1_series(np.random.default_rng(seed), n, -1 / np.log(phi), reps)
+
+
+@pytest.mark.parametrize("phi,n,old_below", [(149 / 151, 1500, 0.5),   # tau_int 150, 10 tau: no plateau
+                                             (0.98, 4000, 0.62)])       # tau_int 99, 40 tau: rarely one
+def test_corrected_error_covers_at_the_measured_rate(phi, n, old_below):
+    # the fraction of AR(1) replicas whose true mean (0) lies within +-error: 0.683 for an exact error
+    # bar (sqrt(0.68 0.32 / 800) = 0.016); the lower bound of the rule before the correction (the
+    # largest level's own estimate) covers far less on these series, as the main job's Phi is
+    from granular_wet.coverage import old_rule_error
+    x = _ar1_replicas(phi, n, 800, seed=int(n))
+    exact = np.sqrt(stats.exp_mean_variance(n, -1 / np.log(phi)))
+    res = [stats.block_transform(xi) for xi in x]
+    m = np.abs(x.mean(axis=1))
+    new = np.array([b.error for b in res])
+    old = np.array([old_rule_error(b) for b in res])
+    assert 0.60 < np.mean(m <= new) < 0.75
+    assert np.mean(m <= old) < old_below
+    assert np.median(new) / exact == pytest.approx(1.0, abs=0.15)
+    assert np.all(new >= np.array([b.raw_error for b in res]))
+    assert np.mean([b.capped for b in res]) < 0.05
+
+
+def test_corrected_error_is_the_plateau_on_long_series():
+    # 2^16 samples of tau_int 19: the plateau level misses almost nothing, the correction is small
+    x = ar1(0.9, 2 ** 16, seed=2024)
+    b = stats.block_transform(x)
+    assert b.plateau and b.level == b.plateau_level
+    assert b.error == pytest.approx(b.raw_error, rel=0.05)
+    assert b.corr_time == pytest.approx(-1 / np.log(0.9), rel=0.3)
+
+
+def test_correction_capped_for_a_drift():
+    # a linear drift (not stationary) rises with the block size faster than an exponential time as
+    # long as the series allows: the correction stops there, and says so
+    n = 2 ** 12
+    x = np.linspace(0, 20, n) + np.random.default_rng(3).normal(size=n)
+    b = stats.block_transform(x)
+    assert not b.plateau and b.capped
+    assert b.corr_time == pytest.approx(n, rel=1e-6)
+    assert b.error > b.raw_error
 
 
 def test_drift_has_no_plateau():

@@ -140,6 +140,103 @@ TEST(FlowStats, NoPlateauWhenTooShortOrNotStationary)
   EXPECT_TRUE(block_transform(fast.data(), fast.size()).plateau);
 }
 
+TEST(FlowStats, ExpMeanVarianceMatchesDirectSum)
+{
+  // (1/L^2) sum_{i,j<L} exp(-|i-j|/T), summed term by term
+  for (double T : {1e-3, 0.5, 3.0, 40.0, 1e4, 1e7}) {
+    for (double L : {1.0, 2.0, 7.0, 64.0, 1000.0}) {
+      double s = 0.0;
+      for (int i = 0; i < int(L); ++i)
+        for (int j = 0; j < int(L); ++j) s += std::exp(-std::fabs(double(i - j)) / T);
+      EXPECT_NEAR(exp_mean_variance(L, T), s / (L * L), 1e-8 * s / (L * L)) << "T " << T << " L " << L;
+    }
+  }
+  // the level expectation of white noise: var_mean = 1 / (samples used) at every level
+  EXPECT_NEAR(exp_level_expectation(8.0, 16.0, 1e-3), 1.0 / 128.0, 1e-15);
+}
+
+TEST(FlowStats, LevelExpectationIsTheMeanOverReplicas)
+{
+  // E[var_mean of a level] = (v(B) - v(nb B)) / (nb - 1) exactly for AR(1), blocks of any size
+  const std::size_t n = 256, reps = 4000;
+  const double phi = 0.9, T = -1.0 / std::log(phi);
+  std::vector<double> sum(8, 0.0);
+  for (unsigned r = 0; r < reps; ++r) {
+    const auto x = ar1(n, phi, 1000 + r);
+    const auto L = block_levels(x.data(), n);
+    for (std::size_t k = 0; k < sum.size() && k < L.size(); ++k) sum[k] += L[k].var_mean / reps;
+  }
+  for (std::size_t k : {0u, 2u, 4u, 6u}) {
+    const double B = double(1u << k), nb = double(n >> k);
+    const double e = exp_level_expectation(B, nb, T);
+    // relative error of a mean of 4000 estimates from nb blocks: about sqrt(2 / (nb - 1) / 4000)
+    EXPECT_NEAR(sum[k], e, 4.0 * e * std::sqrt(2.0 / (nb - 1.0) / reps)) << "level " << k;
+  }
+}
+
+// Coverage: the fraction of AR(1) replicas whose true mean (0) lies within +-error. The
+// series are 10 tau_int long (a Phi of the main job): no level has a plateau, and the largest
+// level's estimate (the rule before the correction) covers about 0.42; the corrected error 0.65.
+TEST(FlowStats, CorrectedErrorCoversShortSeries)
+{
+  const double phi = 149.0 / 151.0;    // tau_int = 150
+  const std::size_t n = 1500, reps = 1000;
+  const double exact = std::sqrt(exp_mean_variance(double(n), -1.0 / std::log(phi)));
+  int covered = 0, plateaus = 0, capped = 0;
+  std::vector<double> errs;
+  for (unsigned r = 0; r < reps; ++r) {
+    const auto x = ar1(n, phi, 77 + r);
+    const BlockResult b = block_transform(x.data(), n);
+    const double m = mean(x.data(), n);
+    covered += std::fabs(m) <= b.error;
+    plateaus += b.plateau;
+    capped += b.capped;
+    errs.push_back(b.error);
+    EXPECT_GE(b.error, b.raw_error);
+  }
+  const double f = double(covered) / reps;
+  // 0.683 for an exact error bar; sqrt(0.68 0.32 / 1000) = 0.015
+  EXPECT_GT(f, 0.60);
+  EXPECT_LT(f, 0.75);
+  EXPECT_LT(plateaus, int(reps / 20));
+  EXPECT_LT(capped, int(reps / 20));
+  std::nth_element(errs.begin(), errs.begin() + reps / 2, errs.end());
+  EXPECT_NEAR(errs[reps / 2] / exact, 1.0, 0.15);
+}
+
+TEST(FlowStats, CorrectedErrorCoversAtThePlateau)
+{
+  // 420 tau_int (mu* of the campaign's long points): the plateau level, corrected, covers too
+  const double phi = 0.95;    // tau_int = 39
+  const std::size_t n = 1 << 14, reps = 1000;
+  int covered = 0, plateaus = 0;
+  for (unsigned r = 0; r < reps; ++r) {
+    const auto x = ar1(n, phi, 5000 + r);
+    const BlockResult b = block_transform(x.data(), n);
+    covered += std::fabs(mean(x.data(), n)) <= b.error;
+    plateaus += b.plateau;
+    if (b.plateau) EXPECT_LT(b.error, 1.3 * b.raw_error);    // the plateau level misses little
+  }
+  EXPECT_GT(plateaus, int(reps / 2));
+  EXPECT_GT(double(covered) / reps, 0.62);
+  EXPECT_LT(double(covered) / reps, 0.75);
+}
+
+TEST(FlowStats, CorrectionCappedForADrift)
+{
+  // a linear drift (not stationary) rises with the block size faster than any exponential time up
+  // to the series' length: the correction stops there and says so
+  std::mt19937_64 gen(3);
+  std::normal_distribution<double> g;
+  std::vector<double> x(1 << 12);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 20.0 * double(i) / double(x.size()) + g(gen);
+  const BlockResult b = block_transform(x.data(), x.size());
+  EXPECT_FALSE(b.plateau);
+  EXPECT_TRUE(b.capped);
+  EXPECT_NEAR(b.corr_time, double(x.size()), 1e-6 * double(x.size()));
+  EXPECT_GT(b.error, b.raw_error);
+}
+
 TEST(FlowStats, ConstantAndTinySeries)
 {
   const std::vector<double> c(100, 3.5);
