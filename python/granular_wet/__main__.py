@@ -133,7 +133,8 @@ def cmd_reduce(a):
         if res[k + "_plateau"]:
             verdict = "plateau"
         else:
-            verdict = "NO PLATEAU (error is a lower bound): " + _needs_longer(n, res[k + "_samples_needed"])
+            verdict = "no plateau (error corrected for the correlation its blocks miss): " + _needs_longer(
+                n, res[k + "_samples_needed"])
         print("%-10s %.8g +- %.3g  %s  %s  %s" % (k, res[k], res[k + "_err"], tau_txt, neff_txt, verdict))
     return 0
 

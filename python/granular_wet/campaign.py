@@ -150,7 +150,7 @@ def _paper(pstar, I, kind):
 
 
 def _tolerance(r, tol_mu=0.01, tol_phi=0.002):
-    """'yes', or 'no' with the reason: a value without a plateau (its error bar a lower bound), or
+    """'yes', or 'no' with the reason: a value without a plateau (the point script stops on a plateau only), or
     above the tolerance (the point script's defaults, tol_mu and tol_phi)."""
     if r.get("met_tolerance"):
         return "yes"
@@ -763,7 +763,7 @@ def figure_error_cost(items, path):
         ax.set_ylabel(lab)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=7)
-    fig.suptitle("block-transform error against CPU time (o: plateau, x: lower bound; dotted: cost^-1/2)")
+    fig.suptitle("block-transform error against CPU time (o: plateau, x: no plateau, corrected; dotted: cost^-1/2)")
     fig.tight_layout()
     return plots._save(fig, path)
 
@@ -823,9 +823,93 @@ def figure_n_dependence(items, path):
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     axes[1].set_ylim(bottom=0)
-    fig.suptitle("the number of grains: correlation time, and the cost of an error bar (o: plateau, x: lower bound)")
+    fig.suptitle("the number of grains: correlation time, and the cost of an error bar (o: plateau, x: no plateau, corrected)")
     fig.tight_layout()
     return plots._save(fig, path)
+
+
+#: Targets of the cost table (doc/error_vs_cost.rst): error bars of mu* and of Phi.
+COST_TARGETS = {"mu": (0.02, 0.01, 0.005), "phi": (0.002, 0.001)}
+#: The settings the cost table prices: the main job's preparation and transient (in.flow_point's
+#: prep_strain and discard, main_job.json), at least COST_MIN_STRAIN steady strains.
+COST_OVERHEAD_STRAIN = 1.0
+COST_MIN_STRAIN = 1.0
+#: ... and at least this many tau_int of the quantity (the corrected error bar's coverage is measured
+#: from there on, doc/error_vs_cost.rst)
+COST_MIN_TAUS = 5.0
+
+
+def _fit_log_model(rows, value):
+    """Least squares of log value = c_P + b log I over the rows (one intercept per P*, one slope):
+    ({P*: c_P}, b, rms residual of log value). Each row counts once."""
+    pstars = sorted({str(r["Pstar_target"]) for r in rows}, key=flowcurve.pstar_sort_key)
+    a = np.zeros((len(rows), len(pstars) + 1))
+    y = np.zeros(len(rows))
+    for i, r in enumerate(rows):
+        a[i, pstars.index(str(r["Pstar_target"]))] = 1.0
+        a[i, -1] = math.log(float(r["I_target"]))
+        y[i] = math.log(value(r))
+    coef, *_ = np.linalg.lstsq(a, y, rcond=None)
+    res = y - a @ coef
+    dof = max(len(rows) - len(coef), 1)
+    return {p: float(c) for p, c in zip(pstars, coef[:-1])}, float(coef[-1]), float(np.sqrt(np.sum(res ** 2) / dof))
+
+
+def cost_model(rows):
+    """The fitted model of the cost of an error bar, from the campaign's N = 1000 points of our model:
+    K = error^2 x steady strain (for a stationary series the scatter^2 times tau_int in strain, so that
+    error = sqrt(K / strain)) of mu* and of Phi, and the CPU per strain (preparation and transient
+    prorated), each as log y = c(P*) + b log I. Returns {"mu": fit, "phi": fit, "cpu": fit}."""
+    use = [r for r in rows if r.get("N") == DEFAULTS["N"] and r.get("model") == DEFAULTS["model"] and not r.get("variant")
+           and r.get("strain") and r.get("cpu_s") and r.get("mu_err") and r.get("phi_err")]
+    if len({str(r["Pstar_target"]) for r in use}) < 1 or len({float(r["I_target"]) for r in use}) < 2:
+        return None
+    use = [r for r in use if r.get("n_samples") and r.get("mu_tau") and r.get("phi_tau")]
+    return {"mu": _fit_log_model(use, lambda r: r["mu_err"] ** 2 * r["strain"]),
+            "phi": _fit_log_model(use, lambda r: r["phi_err"] ** 2 * r["strain"]),
+            "mu_tau": _fit_log_model(use, lambda r: r["mu_tau"] * r["strain"] / r["n_samples"]),
+            "phi_tau": _fit_log_model(use, lambda r: r["phi_tau"] * r["strain"] / r["n_samples"]),
+            "cpu": _fit_log_model(use, lambda r: r["cpu_s"] / (r["strain"] + (r.get("strain_from") or 0.0))),
+            "points": len(use)}
+
+
+def cost_table(rows):
+    """rst: the CPU seconds (and steady strain) of each target error bar at every (P*, I) of the
+    campaign, from cost_model; the settings and the fit's scatter after the table."""
+    m = cost_model(rows)
+    if m is None:
+        return "Too few finished points for the cost model.\n"
+
+    def pred(fit, pstar, i_val):
+        c, b, _ = fit
+        return math.exp(c[str(pstar)] + b * math.log(i_val))
+
+    lines = []
+    grid = sorted({(str(r["Pstar_target"]), float(r["I_target"])) for r in rows
+                   if str(r["Pstar_target"]) in m["mu"][0]}, key=lambda k: (flowcurve.pstar_sort_key(k[0]), -k[1]))
+    for pstar, i_val in grid:
+        cps = pred(m["cpu"], pstar, i_val)
+        row = [flowcurve.pstar_label(pstar).replace("P* = ", ""), "%g" % i_val, "%.0f" % cps]
+        for name in ("mu", "phi"):
+            k = pred(m[name], pstar, i_val)
+            shortest = max(COST_MIN_STRAIN, COST_MIN_TAUS * pred(m[name + "_tau"], pstar, i_val))
+            for target in COST_TARGETS[name]:
+                strain = max(k / target ** 2, shortest)
+                row.append("%.0f (%.3g)" % (cps * (strain + COST_OVERHEAD_STRAIN), strain))
+        lines.append(row)
+    head = ["P*", "I", "CPU per strain (s)"] + ["mu* %g: CPU s (strain)" % t for t in COST_TARGETS["mu"]] + \
+        ["Phi %g: CPU s (strain)" % t for t in COST_TARGETS["phi"]]
+    text = _rst_table(head, lines)
+    text += ("\nFitted to %d points (N = 1000, kappa = 1e4, dtfrac 0.0267, one core): log y = c(P*) + b log I for "
+             "y = error^2 x steady strain of mu* (b = %.2f, points scatter about it by a factor %.2f), of Phi "
+             "(b = %.2f, factor %.2f), tau_int in strain of mu* (b = %.2f, factor %.2f) and of Phi (b = %.2f, "
+             "factor %.2f), and the CPU per strain (b = %.2f, factor %.2f). Each entry: "
+             "CPU = CPU per strain x (steady strain + %g strain of preparation and transient), steady strain = "
+             "error^2 x strain / target^2, at least %g strain and %g tau_int of the quantity.\n"
+             % (m["points"], m["mu"][1], math.exp(m["mu"][2]), m["phi"][1], math.exp(m["phi"][2]),
+                m["mu_tau"][1], math.exp(m["mu_tau"][2]), m["phi_tau"][1], math.exp(m["phi_tau"][2]),
+                m["cpu"][1], math.exp(m["cpu"][2]), COST_OVERHEAD_STRAIN, COST_MIN_STRAIN, COST_MIN_TAUS))
+    return text
 
 
 def write_error_cost(grid, points_dir, doc, name, base=None, n_figure=False, stream=sys.stdout):
@@ -843,6 +927,13 @@ def write_error_cost(grid, points_dir, doc, name, base=None, n_figure=False, str
                                 "do not edit.\n\n" + error_cost_table(items, pending))
     f = figure_error_cost(items, os.path.join(doc, name + ".png"))
     stream.write("%s\n%s\n" % (inc, f or "(no finished point: no figure)"))
+    if name == "error_vs_cost":
+        # the cost of a target error bar at every (P*, I), from the fitted model of these points
+        rows, _ = load(grid, points_dir)
+        rec = os.path.join(doc, "error_vs_cost_recommendation.inc")
+        flowcurve.atomic_write_text(rec, ".. This file is generated by python3 -m granular_wet.campaign errorcost; "
+                                    "do not edit.\n\n" + cost_table(rows))
+        stream.write("%s\n" % rec)
     f = figure_n_dependence(items, os.path.join(doc, name + "_tau.png")) if n_figure else None
     if f:
         stream.write("%s\n" % f)

@@ -166,7 +166,7 @@ def plot_error_vs_cost(cost, error, path, plateau=None, xlabel="CPU time (s)", t
         plateau = np.asarray(plateau, dtype=bool)
         ax.loglog(cost, error, "-", color="gray")
         ax.loglog(cost[plateau], error[plateau], "o", label="plateau found")
-        ax.loglog(cost[~plateau], error[~plateau], "x", label="no plateau (lower bound)")
+        ax.loglog(cost[~plateau], error[~plateau], "x", label="no plateau (corrected error)")
     if cost.size:
         ax.loglog(cost, error[-1] * np.sqrt(cost[-1] / cost), ":", label=r"$\propto$ cost$^{-1/2}$")
     ax.set_xlabel(xlabel)

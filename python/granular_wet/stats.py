@@ -117,7 +117,7 @@ def exp_corrected_error(levels, k, n):
     flow_stats.h exp_corrected_error).
 
     A level's estimate var_mean is low while its blocks are not much longer than the correlation
-    time (and in a short series it stays low at every level: the old lower bound). With an
+    time (and in a short series it stays low at every level). With an
     exponential autocorrelation rho(t) = exp(-t/T), the ratio var_mean_k / var_mean_0 of the level
     to the unblocked one is a known, rising function of T (exp_level_expectation); T is the time
     at which it equals the observed ratio (bisection in log T over [EXP_TMIN, EXP_TMAX_RUNS n]),
@@ -217,7 +217,7 @@ def block_transform(x, min_blocks=None, rule="lee", z=3.0, min_following=2):
         err, t, capped = exp_corrected_error(levels, k, x.size)
         need = 0
         if plateau_level < 0:
-            # the samples a plateau needs, from the largest ratio seen (a lower bound, as before)
+            # the samples a plateau needs, from the largest ratio seen (a lower bound on them)
             kmax = max(sorted(set(usable) | {0}), key=lambda j: levels[j].var_mean)
             need = samples_for_plateau(x.size, levels[kmax].var_mean / v0, min_blocks)
         return BlockResult(float(x.mean()), err, err / np.sqrt(2.0 * (lv.nblocks - 1)), plateau_level >= 0,
@@ -334,7 +334,7 @@ def detect_steady_state(x, ncand=NCAND, c=5.0, max_samples=MAX_SAMPLES):
 @dataclass
 class SeriesStats:
     mean: float
-    error: float          # block-transform error (plateau value, or lower bound if no plateau)
+    error: float          # block-transform error (block_transform: the chosen level, corrected)
     tau_int: float
     n_eff: float          # n / max(tau_int, 1), never above n
     plateau: bool

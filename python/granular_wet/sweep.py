@@ -43,7 +43,9 @@ import subprocess
 import sys
 import time
 
-from . import flowcurve, logs
+import numpy as np
+
+from . import flowcurve, logs, stats
 
 RESULT = "result.json"
 FAILED = "failed.json"
@@ -231,12 +233,27 @@ def reduce_checkpoint_point(d, point, opts):
     names = {v: k for k, v in opts["columns"].items()}
     red = {"strain": st.header.get("strain"), "n_samples": st.header.get("steady"),
            "steady_from_step": st.header.get("steady_from_step"), "wall_lammps": st.header.get("wall")}
+    # the raw series the fix wrote at the end of its run, when it holds the same steady samples: the
+    # error bars by the rule of this version (granular_wet.stats, the rule of fix flow/stats), so
+    # that results recorded by an older fix are reported by the current rule
+    series = None
+    try:
+        ser = logs.read_flow_series(os.path.join(d, opts.get("series_file", "series.txt")))
+        if int(ser["steady"].sum()) == int(st.header.get("steady", -1)):
+            series = ser
+    except (OSError, logs.InputError):
+        pass
     for key, e in st.estimates.items():
         k = names.get(key, key)
         red[k] = e["mean"]
         red[k + "_err"] = e["error"]
         red[k + "_tau"] = e["tau_int"]
         red[k + "_plateau"] = e["plateau"]
+        if series is not None and key in series:
+            y = series[key][series["steady"]]
+            if y.size >= 2 and np.ptp(y) > 0:
+                b = stats.block_transform(y)
+                red[k + "_err"], red[k + "_plateau"] = b.error, b.plateau
     for k, v in done_columns(done).items():
         red.setdefault(k, v)  # the estimates file has the full digits of what the done file repeats
     if "met_tolerance" in red:

@@ -1,0 +1,414 @@
+# GRANULAR_WET: analysis tools for DEM of wet granular materials (GPL-2.0).
+"""Coverage of the error bars of fix flow/stats: how often the true mean lies within +-1 error bar.
+
+    python3 -m granular_wet.coverage synthetic [--reps 300] [--out CSV]   # minutes: the synthetic series
+    python3 -m granular_wet.coverage report [--csv CSV] [--doc doc]       # table and figure, seconds
+
+(a) synthetic series of known mean (0): AR(1), and the sum of a fast and a slow AR(1) mode, of the
+lengths n and correlation times tau_int that the committed campaign points measured (their stats.txt)
+and that the main job's points have (1 and 1.5 steady strains at its sampling interval), many
+replicas each; the fraction of replicas whose |mean| is within the reported error, for the rule of
+fix flow/stats (granular_wet.stats.block_transform) and for the rule before the correction
+(old_rule_error); expected: 0.68 (0.667 for an error bar from 16 blocks, the t distribution).
+(b) replicas of campaign points (examples/flow_curves/replicas.json, results/replicas/): independent
+runs (other seeds, so other prepared packings); each one's steady series, and its prefixes of given
+strain, reduced by both rules, their means compared with the mean of the others.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+from . import flowcurve, logs, plots, stats, sweep
+
+#: Expected coverage of +-1 sigma for a normal error.
+NOMINAL = math.erf(1.0 / math.sqrt(2.0))
+#: The two-mode series: a slow mode SLOW_FACTOR times slower than the fast one carrying SLOW_WEIGHT
+#: of the variance, scaled so that tau_int is that of the point.
+SLOW_FACTOR = 10.0
+SLOW_WEIGHT = 0.1
+#: Strains of the prefixes of the replicas (the main job's 1 to 1.5 steady strains first).
+PREFIX_STRAINS = (1.0, 1.5, 3.0)
+
+
+def old_rule_error(b, min_blocks=16):
+    """The error bar of the rule before the correction, for the comparison only: the plateau
+    level's own estimate, or without a plateau the largest estimate over the levels with at least
+    min_blocks blocks (and the first), then called a lower bound."""
+    if b.plateau:
+        return b.levels[b.plateau_level].error
+    pool = [k for k, lv in enumerate(b.levels) if lv.nblocks >= min_blocks] or [0]
+    return max(b.levels[k].error for k in set(pool) | {0})
+
+
+def ar1_series(rng, n, corr_time, reps):
+    """reps stationary AR(1) series of unit variance, x_t = phi x_{t-1} + sqrt(1-phi^2) e_t,
+    phi = exp(-1/corr_time) (tau_int = (1+phi)/(1-phi)), started from the stationary law."""
+    from scipy.signal import lfilter
+    phi = math.exp(-1.0 / corr_time)
+    e = rng.standard_normal((reps, n)) * math.sqrt(1.0 - phi * phi)
+    e[:, 0] = rng.standard_normal(reps)  # x_0 from the stationary law: no transient
+    return lfilter([1.0], [1.0, -phi], e, axis=1)
+
+
+def tau_of_time(corr_time):
+    phi = math.exp(-1.0 / corr_time)
+    return (1.0 + phi) / (1.0 - phi)
+
+
+def time_of_tau(tau):
+    """Exponential time T of an AR(1) series with this tau_int (tau_int >= 1)."""
+    tau = max(float(tau), 1.0 + 1e-9)
+    return -1.0 / math.log((tau - 1.0) / (tau + 1.0))
+
+
+def model_series(rng, model, n, tau, reps):
+    """(series, exact standard error of the mean) of a model with integrated time tau (samples)."""
+    if model == "ar1":
+        t = time_of_tau(tau)
+        x = ar1_series(rng, n, t, reps)
+        var_mean = stats.exp_mean_variance(n, t)
+    elif model == "two_mode":
+        # tau = (1-w) tau(T) + w tau(SLOW_FACTOR T): solve for T by bisection on log T
+        lo, hi = math.log(1e-3), math.log(1e9)
+        for _ in range(80):
+            mid = 0.5 * (lo + hi)
+            t = math.exp(mid)
+            if (1 - SLOW_WEIGHT) * tau_of_time(t) + SLOW_WEIGHT * tau_of_time(SLOW_FACTOR * t) < tau:
+                lo = mid
+            else:
+                hi = mid
+        t = math.exp(0.5 * (lo + hi))
+        x = (math.sqrt(1 - SLOW_WEIGHT) * ar1_series(rng, n, t, reps)
+             + math.sqrt(SLOW_WEIGHT) * ar1_series(rng, n, SLOW_FACTOR * t, reps))
+        var_mean = ((1 - SLOW_WEIGHT) * stats.exp_mean_variance(n, t)
+                    + SLOW_WEIGHT * stats.exp_mean_variance(n, SLOW_FACTOR * t))
+    else:
+        raise ValueError("model must be ar1 or two_mode, got %r" % (model,))
+    return x, math.sqrt(var_mean)
+
+
+#: The few-block levels whose excess over the reported error bar is judged (blocks, inclusive).
+FEW_BLOCKS = (4, 9)
+
+
+def few_block_ratio(levels, reported):
+    """Largest error of the levels with FEW_BLOCKS blocks over the reported error (nan without one):
+    levels as (nblocks, error) pairs."""
+    e = [err for nb, err in levels if FEW_BLOCKS[0] <= nb <= FEW_BLOCKS[1]]
+    return max(e) / reported if e and reported > 0 else float("nan")
+
+
+def campaign_configs(root):
+    """(group, label, n, tau_int in samples, observed few-block ratio and plateau flag) of every
+    committed campaign point's mu* and Phi (their stats.txt: the ratio of the levels with 4-9 blocks
+    to the error bar it reported), and of the main job's points: 1 and 1.5 steady strains at its
+    sampling interval (main_job.json) with the tau_int in strain of the campaign's point."""
+    res = os.path.join(root, "examples", "flow_curves", "results", "campaign")
+    out = []
+    points, _ = sweep.load_grid(os.path.join(root, "examples", "flow_curves", "campaign.json"))
+    by_tag = {}
+    for p in points:
+        try:
+            st = logs.read_flow_stats(os.path.join(res, p["tag"], "stats.txt"))
+        except (OSError, logs.InputError):
+            continue
+        strain = float(st.header["strain"]) - float(p.get("discard", 1.0))
+        for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
+            e = st.estimate(key)
+            if e:
+                lv = [(l["nblocks"], l["error"]) for l in st.levels.get(key, [])]
+                out.append(("campaign", "%s %s" % (p["tag"], name), int(e["n"]), float(e["tau_int"]),
+                            few_block_ratio(lv, float(e["error"])), bool(e["plateau"])))
+                by_tag[(p["tag"], name)] = float(e["tau_int"]) * strain / max(int(e["n"]), 1)
+    with open(os.path.join(root, "examples", "flow_curves", "main_job.json")) as f:
+        mj = json.load(f)
+    sample = float(mj.get("vars", {}).get("sample", 1.0e-3))
+    for p in mj["points"]:
+        tag = sweep.make_tag(p)
+        for name in ("mu", "phi"):
+            tau_strain = by_tag.get((tag, name))
+            if tau_strain is None:
+                continue
+            for strain in (float(mj["vars"].get("min_strain", 1.0)), float(mj["vars"].get("max_strain", 1.5))):
+                out.append(("main job", "%s %s %g strain" % (tag, name, strain), int(round(strain / sample)),
+                            tau_strain / sample, float("nan"), False))
+    return out
+
+
+SYN_COLUMNS = ["group", "label", "model", "n", "tau", "reps", "cover_new", "cover_old", "cover_new_plateau",
+               "cover_old_plateau", "plateau_frac", "capped_frac", "ratio_new", "ratio_old", "few_observed",
+               "few_p"]
+
+
+def synthetic(root, reps=300, seed=2026, stream=sys.stdout):
+    """Coverage of both rules on the synthetic series of every configuration: rows of SYN_COLUMNS.
+    ratio_*: median reported error over the exact standard error of the mean. few_p: for a campaign
+    point whose stats.txt reported a plateau, the fraction of the replicas with a plateau whose
+    few-block ratio (few_block_ratio, to the uncorrected plateau level's error as the file then
+    reported) is at least the observed one: uniform in [0, 1] if the excess is noise."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for group, label, n, tau, few_obs, plateau_obs in campaign_configs(root):
+        for model in ("ar1", "two_mode"):
+            x, exact = model_series(rng, model, n, tau, reps)
+            cn, co, pl, cap, en, eo, few = [], [], [], [], [], [], []
+            for xi in x:
+                b = stats.block_transform(xi)
+                m = abs(float(xi.mean()))
+                eold = old_rule_error(b)
+                if b.plateau:
+                    few.append(few_block_ratio([(lv.nblocks, lv.error) for lv in b.levels], eold))
+                cn.append(m <= b.error)
+                co.append(m <= eold)
+                pl.append(b.plateau)
+                cap.append(b.capped)
+                en.append(b.error)
+                eo.append(eold)
+            cn, co, pl = np.array(cn), np.array(co), np.array(pl)
+            rows.append({"group": group, "label": label, "model": model, "n": n, "tau": round(tau, 2), "reps": reps,
+                         "cover_new": cn.mean(), "cover_old": co.mean(),
+                         "cover_new_plateau": cn[pl].mean() if pl.any() else "",
+                         "cover_old_plateau": co[pl].mean() if pl.any() else "",
+                         "plateau_frac": pl.mean(), "capped_frac": float(np.mean(cap)),
+                         "ratio_new": float(np.median(en)) / exact, "ratio_old": float(np.median(eo)) / exact,
+                         "few_observed": few_obs if plateau_obs else "",
+                         "few_p": float(np.mean(np.array(few) >= few_obs)) if plateau_obs and few and
+                         math.isfinite(few_obs) else ""})
+            stream.write("%-34s %-8s n %6d n/tau %7.1f: covered %.2f (before: %.2f), plateau %.2f\n" % (
+                label, model, n, n / tau, cn.mean(), co.mean(), pl.mean()))
+            stream.flush()
+    return rows
+
+
+def write_csv(path, rows, columns):
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.4g" % v if isinstance(v, float) else v) for k, v in r.items()})
+    os.replace(tmp, path)
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+# ---------------------------------------------------------------- real replicas
+
+REP_COLUMNS = ["point", "quantity", "strain", "replicas", "spread", "rms_new", "rms_old", "cover_new", "cover_old",
+               "chi2_new", "chi2_old", "plateau_frac"]
+
+
+def replica_groups(grid, points_dir):
+    """{(I, P*): [series dict, ...]} of the finished replicas of a grid (their series.txt)."""
+    points, _ = sweep.load_grid(grid)
+    groups = {}
+    for p in points:
+        d = os.path.join(points_dir, p["tag"])
+        if not os.path.exists(os.path.join(d, sweep.RESULT)):
+            continue
+        ser = logs.read_flow_series(os.path.join(d, "series.txt"))
+        groups.setdefault((float(p["I"]), str(p["Pstar"])), []).append(ser)
+    return groups
+
+
+def leave_one_out(means, errors):
+    """Coverage and reduced chi^2 of replicas' (mean, error) against the mean of the other
+    replicas, whose own uncertainty (their spread / sqrt(R - 1)) is added in quadrature."""
+    means, errors = np.asarray(means, float), np.asarray(errors, float)
+    r = means.size
+    cov, chi = [], []
+    for i in range(r):
+        others = np.delete(means, i)
+        ref = others.mean()
+        var_ref = others.var(ddof=1) / others.size
+        d2 = (means[i] - ref) ** 2
+        cov.append(d2 <= errors[i] ** 2 + var_ref)
+        chi.append(d2 / (errors[i] ** 2 + var_ref))
+    return float(np.mean(cov)), float(np.mean(chi))
+
+
+def replica_rows(groups, strains=PREFIX_STRAINS):
+    rows = []
+    for (i_val, pstar), sers in sorted(groups.items()):
+        for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
+            full = [float(s["strain"][s["steady"]][-1] - s["strain"][s["steady"]][0]) for s in sers]
+            for strain in list(strains) + [None]:
+                if strain is not None and strain > min(full) + 1e-9:
+                    continue
+                means, new, old, pl = [], [], [], []
+                for s in sers:
+                    y = s[key][s["steady"]]
+                    e = s["strain"][s["steady"]]
+                    if strain is not None:
+                        y = y[e - e[0] <= strain + 1e-9]
+                    b = stats.block_transform(y)
+                    means.append(float(y.mean()))
+                    new.append(b.error)
+                    old.append(old_rule_error(b))
+                    pl.append(b.plateau)
+                cn, xn = leave_one_out(means, new)
+                co, xo = leave_one_out(means, old)
+                rows.append({"point": "I = %g, P* = %s" % (i_val, pstar), "quantity": name,
+                             "strain": "%g" % (strain if strain is not None else min(full)), "replicas": len(means),
+                             "spread": float(np.std(means, ddof=1)), "rms_new": float(np.sqrt(np.mean(np.square(new)))),
+                             "rms_old": float(np.sqrt(np.mean(np.square(old)))), "cover_new": cn, "cover_old": co,
+                             "chi2_new": xn, "chi2_old": xo, "plateau_frac": float(np.mean(pl))})
+    return rows
+
+
+# ---------------------------------------------------------------- table and figure
+
+def _f(r, k):
+    v = r.get(k, "")
+    return float(v) if v not in ("", None) else float("nan")
+
+
+def summary_rows(syn):
+    """Pooled coverage per (group, quantity, model) of the synthetic rows."""
+    out = []
+    keys = []
+    for r in syn:
+        q = r["label"].split()[1]
+        k = (r["group"], q, r["model"])
+        if k not in keys:
+            keys.append(k)
+    for k in keys:
+        rs = [r for r in syn if (r["group"], r["label"].split()[1], r["model"]) == k]
+        w = np.array([_f(r, "reps") for r in rs])
+        pl = np.array([_f(r, "plateau_frac") for r in rs])
+        ntau = np.array([_f(r, "n") / _f(r, "tau") for r in rs])
+
+        def pooled(col, weights):
+            v = np.array([_f(r, col) for r in rs])
+            ok = np.isfinite(v) & (weights > 0)
+            return float(np.sum(v[ok] * weights[ok]) / np.sum(weights[ok])) if ok.any() else float("nan")
+
+        out.append({"group": k[0], "quantity": k[1], "model": k[2], "configs": len(rs),
+                    "ntau": (float(ntau.min()), float(ntau.max())),
+                    "new": pooled("cover_new", w), "old": pooled("cover_old", w),
+                    "new_pl": pooled("cover_new_plateau", w * pl), "old_pl": pooled("cover_old_plateau", w * pl),
+                    "plateau": float(np.sum(w * pl) / np.sum(w)), "reps": int(w.sum())})
+    return out
+
+
+def coverage_table(syn, rep):
+    lines = []
+    for s in summary_rows(syn):
+        lines.append([s["group"], "mu*" if s["quantity"] == "mu" else "Phi", s["model"].replace("_", " "),
+                      "%d" % s["configs"], "%.0f-%.0f" % s["ntau"], "%.2f" % s["plateau"],
+                      "%.2f" % s["old"], "%.2f" % s["new"],
+                      "%.2f / %.2f" % (s["old_pl"], s["new_pl"]) if math.isfinite(s["new_pl"]) else "-"])
+    from .campaign import _rst_table
+    text = ("Synthetic series (%d replicas per configuration; true coverage of +-1 sigma: %.2f):\n\n"
+            % (int(_f(syn[0], "reps")) if syn else 0, NOMINAL))
+    text += _rst_table(["points", "quantity", "model", "configurations", "n / tau_int", "plateau found",
+                        "covered, lee + lower bound", "covered, corrected", "with plateau: before / now"], lines)
+    if rep:
+        lines = []
+        for r in rep:
+            lines.append([r["point"], "mu*" if r["quantity"] == "mu" else "Phi", r["strain"], "%d" % int(_f(r, "replicas")),
+                          "%.2g" % _f(r, "spread"), "%.2g" % _f(r, "rms_old"), "%.2g" % _f(r, "rms_new"),
+                          "%.2f" % _f(r, "cover_old"), "%.2f" % _f(r, "cover_new"),
+                          "%.2f" % _f(r, "chi2_old"), "%.2f" % _f(r, "chi2_new"), "%.2f" % _f(r, "plateau_frac")])
+        text += ("\nReplicas (independent runs; each mean against the mean of the others, whose own error is "
+                 "added):\n\n")
+        text += _rst_table(["point", "quantity", "steady strain", "runs", "spread of means", "rms error before",
+                            "rms error now", "covered before", "covered now", "chi2/dof before", "chi2/dof now",
+                            "plateau found"], lines)
+    else:
+        text += "\nNo finished replica yet.\n"
+    return text
+
+
+def figure(syn, rep, path):
+    plt = plots._plt()
+    fig, axes = plt.subplots(1, 3 if rep else 2, figsize=(14 if rep else 10, 4.2))
+    for ax, model, title in ((axes[0], "ar1", "AR(1)"), (axes[1], "two_mode", "fast + slow mode")):
+        rs = [r for r in syn if r["model"] == model]
+        for q, mk in (("mu", "o"), ("phi", "s")):
+            sel = [r for r in rs if r["label"].split()[1] == q]
+            x = np.array([_f(r, "n") / _f(r, "tau") for r in sel])
+            main = np.array([r["group"] == "main job" for r in sel])
+            for col, rule, lab in (("C3", "cover_old", "before (lower bound without plateau)"),
+                                   ("C0", "cover_new", "corrected")):
+                y = np.array([_f(r, rule) for r in sel])
+                ax.semilogx(x[~main], y[~main], mk, color=col, ms=4, mfc="none" if q == "phi" else col,
+                            label="%s, %s" % (lab, r"$\mu^*$" if q == "mu" else r"$\Phi$"))
+                ax.semilogx(x[main], y[main], mk, color=col, ms=7, mfc="none", mew=1.5)
+        ax.axhline(NOMINAL, color="k", lw=0.8, ls="--")
+        ax.set_ylim(0, 1)
+        ax.set_xlabel(r"steady samples / $\tau_{int}$")
+        ax.set_ylabel(r"fraction with the true mean within $\pm$1 error bar")
+        ax.set_title("synthetic, %s (large marks: the main job's lengths)" % title, fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=7, loc="lower right")
+    if rep:
+        ax = axes[2]
+        for k, pt in enumerate(sorted({r["point"] for r in rep})):
+            for q, mk in (("mu", "o"), ("phi", "s")):
+                sel = [r for r in rep if r["point"] == pt and r["quantity"] == q]
+                x = np.array([_f(r, "strain") for r in sel])
+                sp = np.array([_f(r, "spread") for r in sel])
+                lab = "%s, %s" % (pt, r"$\mu^*$" if q == "mu" else r"$\Phi$")
+                ax.loglog(x, np.array([_f(r, "rms_new") for r in sel]) / sp, mk + "-", color="C%d" % k, ms=4,
+                          label=lab + ": corrected")
+                ax.loglog(x, np.array([_f(r, "rms_old") for r in sel]) / sp, mk + ":", color="C%d" % k, ms=4,
+                          mfc="none", label=lab + ": before")
+        ax.axhline(1.0, color="k", lw=0.8, ls="--")
+        ax.set_xlabel("steady strain of each run (prefix)")
+        ax.set_ylabel("rms reported error / spread of the means")
+        ax.set_title("independent runs (replicas)", fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=6)
+    fig.tight_layout()
+    return plots._save(fig, path)
+
+
+def report(root, syn_csv, doc, rep_csv=None, stream=sys.stdout):
+    syn = read_csv(syn_csv) if os.path.exists(syn_csv) else []
+    grid = os.path.join(root, "examples", "flow_curves", "replicas.json")
+    pts = os.path.join(root, "examples", "flow_curves", "results", "replicas")
+    rep = replica_rows(replica_groups(grid, pts)) if os.path.isdir(pts) else []
+    if rep_csv:
+        write_csv(rep_csv, rep, REP_COLUMNS)
+    inc = os.path.join(doc, "error_coverage.inc")
+    flowcurve.atomic_write_text(inc, ".. This file is generated by python3 -m granular_wet.coverage report; do not "
+                                "edit.\n\n" + coverage_table(syn, rep))
+    png = figure(syn, rep, os.path.join(doc, "error_coverage.png")) if syn else None
+    stream.write("%s\n%s\n" % (inc, png))
+    return 0
+
+
+def main(argv=None):
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    res = os.path.join(root, "examples", "flow_curves", "results")
+    ap = argparse.ArgumentParser(prog="python3 -m granular_wet.coverage", description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("synthetic", help="coverage on synthetic series of the campaign's lengths (minutes)")
+    p.add_argument("--reps", type=int, default=300)
+    p.add_argument("--seed", type=int, default=2026)
+    p.add_argument("--out", default=os.path.join(res, "coverage_synthetic.csv"))
+    p = sub.add_parser("report", help="table and figure from the synthetic CSV and the replicas")
+    p.add_argument("--csv", default=os.path.join(res, "coverage_synthetic.csv"))
+    p.add_argument("--replicas-csv", default=os.path.join(res, "coverage_replicas.csv"))
+    p.add_argument("--doc", default=os.path.join(root, "doc"))
+    a = ap.parse_args(argv)
+    if a.cmd == "synthetic":
+        write_csv(a.out, synthetic(root, a.reps, a.seed), SYN_COLUMNS)
+        sys.stdout.write("%s\n" % a.out)
+        return 0
+    return report(root, a.csv, a.doc, a.replicas_csv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
