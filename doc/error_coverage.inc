@@ -15,4 +15,8 @@ main job  Phi       ar1       6               2-5          0.00           0.23  
 main job  Phi       two mode  6               2-5          0.00           0.25                        0.59                -
 ========  ========  ========  ==============  ===========  =============  ==========================  ==================  ==========================
 
+Levels with 4-9 blocks, AR(1): at the 21 campaign points whose mu* had a plateau, their largest error is 0.54-1.98 times the reported one; the fraction of synthetic replicas (with a plateau) whose own excess is as large is 0.50 on average (0.5 if the excess is noise) and below 0.05 at 1 point: I0.03_P2 (1.98, p = 0.017) (1.1 expected).
+
+Levels with 4-9 blocks, two mode: at the 21 campaign points whose mu* had a plateau, their largest error is 0.54-1.98 times the reported one; the fraction of synthetic replicas (with a plateau) whose own excess is as large is 0.55 on average (0.5 if the excess is noise) and below 0.05 at 1 point: I0.03_P2 (1.98, p = 0.037) (1.1 expected).
+
 No finished replica yet.

@@ -989,6 +989,10 @@ def main(argv=None):
                 if os.path.exists(g):
                     write_error_cost(g, os.path.join(results, name), a.doc, stem, base=(a.grid, a.points),
                                      n_figure=(name == "errorcost"))
+            # the coverage of the error bars (synthetic series and replicas, doc/error_vs_cost.rst)
+            from . import coverage
+            coverage.report(root, os.path.join(results, "coverage_synthetic.csv"), a.doc,
+                            os.path.join(results, "coverage_replicas.csv"))
             # the campaign's report also regenerates the studies beside it
             for name in STUDIES:
                 g = os.path.join(root, "examples", "flow_curves", name + ".json")

@@ -312,6 +312,19 @@ def coverage_table(syn, rep):
             % (int(_f(syn[0], "reps")) if syn else 0, NOMINAL))
     text += _rst_table(["points", "quantity", "model", "configurations", "n / tau_int", "plateau found",
                         "covered, lee + lower bound", "covered, corrected", "with plateau: before / now"], lines)
+    for model in ("ar1", "two_mode"):
+        few = [(r["label"].split()[0], _f(r, "few_observed"), _f(r, "few_p")) for r in syn
+               if r["model"] == model and r.get("few_p") not in ("", None)]
+        if few:
+            low = [f for f in few if f[2] < 0.05]
+            text += ("\nLevels with %d-%d blocks, %s: at the %d campaign points whose mu* had a plateau, their largest "
+                     "error is %.2f-%.2f times the reported one; the fraction of synthetic replicas (with a plateau) "
+                     "whose own excess is as large is %.2f on average (0.5 if the excess is noise) and below 0.05 at "
+                     "%d point%s%s (%.1f expected).\n"
+                     % (FEW_BLOCKS[0], FEW_BLOCKS[1], model.replace("_", " ").replace("ar1", "AR(1)"), len(few),
+                        min(f[1] for f in few), max(f[1] for f in few), float(np.mean([f[2] for f in few])),
+                        len(low), "" if len(low) == 1 else "s",
+                        (": " + ", ".join("%s (%.2f, p = %.3f)" % f for f in low)) if low else "", 0.05 * len(few)))
     if rep:
         lines = []
         for r in rep:
