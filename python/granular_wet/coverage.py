@@ -239,6 +239,8 @@ def leave_one_out(means, errors):
 def replica_rows(groups, strains=PREFIX_STRAINS):
     rows = []
     for (i_val, pstar), sers in sorted(groups.items()):
+        if len(sers) < 3:  # a mean of the others, and their spread, need two others
+            continue
         for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
             full = [float(s["strain"][s["steady"]][-1] - s["strain"][s["steady"]][0]) for s in sers]
             for strain in list(strains) + [None]:
