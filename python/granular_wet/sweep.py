@@ -513,7 +513,8 @@ class Sweep:
             for name, key in list(self.opts["columns"].items())[:2]:
                 e = st.estimate(key)
                 if e is not None:
-                    msg += ", %s %.4f +- %.4f%s" % (name, e["mean"], e["error"], "" if e["plateau"] else " (no plateau)")
+                    note = "" if e["plateau"] else " (lower bound: drift)" if e.get("capped") else " (no plateau)"
+                    msg += ", %s %.4f +- %.4f%s" % (name, e["mean"], e["error"], note)
         left = self.time_left()
         if left is not None:
             msg += "; budget left %s" % _hms(left)
