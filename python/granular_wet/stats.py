@@ -11,7 +11,8 @@
 
 Convention: tau_int = 1 + 2 sum_{t>=1} rho(t), so that var(mean) = var(x) tau_int / n and
 n_eff = n / max(tau_int, 1) (an AR(1) series x_t = phi x_{t-1} + noise has tau_int = (1+phi)/(1-phi)).
-The rules shared with fix flow/stats (flow_stats.h) are n_eff, tau_too_short and samples_for_plateau;
+The rules shared with fix flow/stats (flow_stats.h) are the plateau level and its correction (block_transform,
+exp_corrected_error), n_eff, tau_too_short and samples_for_plateau;
 doc/fix_flow_stats.rst states them.
 """
 from dataclasses import dataclass, field, asdict
