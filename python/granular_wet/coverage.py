@@ -204,7 +204,7 @@ def read_csv(path):
 # ---------------------------------------------------------------- real replicas
 
 REP_COLUMNS = ["point", "quantity", "strain", "replicas", "spread", "rms_new", "rms_old", "cover_new", "cover_old",
-               "chi2_new", "chi2_old", "plateau_frac"]
+               "chi2_new", "chi2_old", "plateau_frac", "long_new", "long_old"]
 
 
 def replica_groups(grid, points_dir):
@@ -236,34 +236,89 @@ def leave_one_out(means, errors):
     return float(np.mean(cov)), float(np.mean(chi))
 
 
-def replica_rows(groups, strains=PREFIX_STRAINS):
+def _replica_stats(sers, key, strain):
+    """(means, corrected errors, uncorrected errors, plateau flags) of one quantity over the replicas,
+    each reduced over its first `strain` steady strains (all of it for None)."""
+    means, new, old, pl = [], [], [], []
+    for s in sers:
+        y = s[key][s["steady"]]
+        e = s["strain"][s["steady"]]
+        if strain is not None:
+            y = y[e - e[0] <= strain + 1e-9]
+        b = stats.block_transform(y)
+        means.append(float(y.mean()))
+        new.append(b.error)
+        old.append(old_rule_error(b))
+        pl.append(b.plateau)
+    return means, new, old, pl
+
+
+def long_runs(root, groups):
+    """{(I, P*): {quantity: (mean, error)}} of the campaign's own point at each replicas' (I, P*)
+    (its stats.txt, by the current rule from its series: a run 10 to 20 times longer)."""
+    out = {}
+    for (i_val, pstar) in groups:
+        d = os.path.join(root, "examples", "flow_curves", "results", "campaign",
+                         sweep.make_tag({"I": i_val, "Pstar": pstar}))
+        try:
+            ser = logs.read_flow_series(os.path.join(d, "series.txt"))
+        except (OSError, logs.InputError):
+            continue
+        out[(i_val, pstar)] = {}
+        for k in ser:
+            if k.startswith("v_"):
+                y = ser[k][ser["steady"]]
+                if np.ptp(y) > 0:
+                    out[(i_val, pstar)][k] = (float(y.mean()), stats.block_transform(y).error)
+    return out
+
+
+def _cover_long(means, errors, ref):
+    m, e = ref
+    return float(np.mean([(x - m) ** 2 <= err ** 2 + e ** 2 for x, err in zip(means, errors)]))
+
+
+def replica_rows(groups, strains=PREFIX_STRAINS, long=None):
+    """Rows of REP_COLUMNS for each point with at least 3 replicas, each prefix strain (and the whole
+    run), mu*, Phi and all the series' quantities pooled ("all N": coverage and chi^2 averaged over
+    the quantities, which are not independent of each other). long: long_runs(), the reference of
+    long_*: the fraction of the replicas within error (and the long run's error) of the long run's mean,
+    which a transient shared by the replicas would miss in their spread but not there."""
     rows = []
+    long = long or {}
     for (i_val, pstar), sers in sorted(groups.items()):
         if len(sers) < 3:  # a mean of the others, and their spread, need two others
             continue
-        for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
-            full = [float(s["strain"][s["steady"]][-1] - s["strain"][s["steady"]][0]) for s in sers]
-            for strain in list(strains) + [None]:
-                if strain is not None and strain > min(full) + 1e-9:
+        keys = [k for k in sers[0] if k.startswith("v_")]
+        full = min(float(s["strain"][s["steady"]][-1] - s["strain"][s["steady"]][0]) for s in sers)
+        for strain in [x for x in strains if x < 0.95 * full] + [None]:
+            per = {}
+            for key in keys:
+                means, new, old, pl = _replica_stats(sers, key, strain)
+                if np.ptp(means) == 0:
                     continue
-                means, new, old, pl = [], [], [], []
-                for s in sers:
-                    y = s[key][s["steady"]]
-                    e = s["strain"][s["steady"]]
-                    if strain is not None:
-                        y = y[e - e[0] <= strain + 1e-9]
-                    b = stats.block_transform(y)
-                    means.append(float(y.mean()))
-                    new.append(b.error)
-                    old.append(old_rule_error(b))
-                    pl.append(b.plateau)
                 cn, xn = leave_one_out(means, new)
                 co, xo = leave_one_out(means, old)
-                rows.append({"point": "I = %g, P* = %s" % (i_val, pstar), "quantity": name,
-                             "strain": "%g" % (strain if strain is not None else min(full)), "replicas": len(means),
-                             "spread": float(np.std(means, ddof=1)), "rms_new": float(np.sqrt(np.mean(np.square(new)))),
-                             "rms_old": float(np.sqrt(np.mean(np.square(old)))), "cover_new": cn, "cover_old": co,
-                             "chi2_new": xn, "chi2_old": xo, "plateau_frac": float(np.mean(pl))})
+                per[key] = {"spread": float(np.std(means, ddof=1)), "rms_new": float(np.sqrt(np.mean(np.square(new)))),
+                            "rms_old": float(np.sqrt(np.mean(np.square(old)))), "cover_new": cn, "cover_old": co,
+                            "chi2_new": xn, "chi2_old": xo, "plateau_frac": float(np.mean(pl)),
+                            "long_new": float("nan"), "long_old": float("nan")}
+                ref = long.get((i_val, pstar), {}).get(key)
+                if ref:
+                    per[key]["long_new"] = _cover_long(means, new, ref)
+                    per[key]["long_old"] = _cover_long(means, old, ref)
+            base = {"point": "I = %g, P* = %s" % (i_val, pstar), "strain": "%g" % (strain if strain is not None else full),
+                    "replicas": len(sers)}
+            for key, name in (("v_mu", "mu"), ("v_Phi", "phi")):
+                if key in per:
+                    rows.append(dict(base, quantity=name, **per[key]))
+            if per:
+                avg = {k: float(np.mean([v[k] for v in per.values()])) for k in ("cover_new", "cover_old", "chi2_new",
+                                                                               "chi2_old", "plateau_frac", "long_new",
+                                                                               "long_old")}
+                ratio_new = float(np.mean([v["rms_new"] / v["spread"] for v in per.values()]))
+                ratio_old = float(np.mean([v["rms_old"] / v["spread"] for v in per.values()]))
+                rows.append(dict(base, quantity="all %d" % len(per), spread=1.0, rms_new=ratio_new, rms_old=ratio_old, **avg))
     return rows
 
 
@@ -330,14 +385,23 @@ def coverage_table(syn, rep):
     if rep:
         lines = []
         for r in rep:
-            lines.append([r["point"], "mu*" if r["quantity"] == "mu" else "Phi", r["strain"], "%d" % int(_f(r, "replicas")),
-                          "%.2g" % _f(r, "spread"), "%.2g" % _f(r, "rms_old"), "%.2g" % _f(r, "rms_new"),
-                          "%.2f" % _f(r, "cover_old"), "%.2f" % _f(r, "cover_new"),
-                          "%.2f" % _f(r, "chi2_old"), "%.2f" % _f(r, "chi2_new"), "%.2f" % _f(r, "plateau_frac")])
+            pooled = r["quantity"].startswith("all")
+            q = {"mu": "mu*", "phi": "Phi"}.get(r["quantity"], r["quantity"] + " quantities")
+            sp = _f(r, "spread")
+            lines.append([r["point"], q, r["strain"], "%d" % int(_f(r, "replicas")),
+                          "-" if pooled else "%.2g" % sp, "-" if pooled else "%.2g" % _f(r, "rms_old"),
+                          "-" if pooled else "%.2g" % _f(r, "rms_new"),
+                          "%.2f / %.2f" % ((_f(r, "rms_old"), _f(r, "rms_new")) if pooled else
+                                           (_f(r, "rms_old") / sp, _f(r, "rms_new") / sp)),
+                          "%.2f / %.2f" % (_f(r, "cover_old"), _f(r, "cover_new")),
+                          "%.2f / %.2f" % (_f(r, "chi2_old"), _f(r, "chi2_new")),
+                          "%.2f / %.2f" % (_f(r, "long_old"), _f(r, "long_new")), "%.2f" % _f(r, "plateau_frac")])
         text += ("\nReplicas (independent runs; each mean against the mean of the others, whose own error is "
-                 "added):\n\n")
+                 "added; *long run*: against the campaign's point at the same I and P*, 10 to 20 times longer, "
+                 "its error added; before / now: the uncorrected and the corrected error; a pooled row averages "
+                 "over all the quantities of the series):\n\n")
         text += _rst_table(["point", "quantity", "steady strain", "runs", "spread of means", "rms error before",
-                            "rms error now", "covered before", "covered now", "chi2/dof before", "chi2/dof now",
+                            "rms error now", "rms error / spread", "covered", "chi2/dof", "covered, long run",
                             "plateau found"], lines)
     else:
         text += "\nNo finished replica yet.\n"
@@ -369,11 +433,13 @@ def figure(syn, rep, path):
     if rep:
         ax = axes[2]
         for k, pt in enumerate(sorted({r["point"] for r in rep})):
-            for q, mk in (("mu", "o"), ("phi", "s")):
-                sel = [r for r in rep if r["point"] == pt and r["quantity"] == q]
+            for q, mk in (("mu", "o"), ("phi", "s"), ("all", "^")):
+                sel = [r for r in rep if r["point"] == pt and r["quantity"].split()[0] == q]
+                if not sel:
+                    continue
                 x = np.array([_f(r, "strain") for r in sel])
                 sp = np.array([_f(r, "spread") for r in sel])
-                lab = "%s, %s" % (pt, r"$\mu^*$" if q == "mu" else r"$\Phi$")
+                lab = "%s, %s" % (pt, {"mu": r"$\mu^*$", "phi": r"$\Phi$"}.get(q, "all quantities"))
                 ax.loglog(x, np.array([_f(r, "rms_new") for r in sel]) / sp, mk + "-", color="C%d" % k, ms=4,
                           label=lab + ": corrected")
                 ax.loglog(x, np.array([_f(r, "rms_old") for r in sel]) / sp, mk + ":", color="C%d" % k, ms=4,
@@ -392,7 +458,8 @@ def report(root, syn_csv, doc, rep_csv=None, stream=sys.stdout):
     syn = read_csv(syn_csv) if os.path.exists(syn_csv) else []
     grid = os.path.join(root, "examples", "flow_curves", "replicas.json")
     pts = os.path.join(root, "examples", "flow_curves", "results", "replicas")
-    rep = replica_rows(replica_groups(grid, pts)) if os.path.isdir(pts) else []
+    groups = replica_groups(grid, pts) if os.path.isdir(pts) else {}
+    rep = replica_rows(groups, long=long_runs(root, groups)) if groups else []
     if rep_csv:
         write_csv(rep_csv, rep, REP_COLUMNS)
     inc = os.path.join(doc, "error_coverage.inc")

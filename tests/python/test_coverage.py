@@ -77,3 +77,10 @@ def test_cost_table_entry_by_hand():
     # Phi 0.001: K = 4e-6 0.01^0.2 = 1.59e-6 -> 1.59 strain, 5 tau = 5 x 0.4 x 0.01^0.1 = 1.26: 1.59 strain
     k = 4e-6 * 0.01 ** 0.2 / 1e-6
     assert line[11:13] == ["%.0f" % (120 * (k + 1)), "(%.3g)" % k]
+
+
+def test_cover_long_adds_the_long_runs_error():
+    # means 1 and 3 against a long run at 0 +- 0.5: with errors 1, the first is covered (1 <= 1.25), the
+    # second not (9 > 1.25)
+    assert coverage._cover_long([1.0, 3.0], [1.0, 1.0], (0.0, 0.5)) == 0.5
+    assert coverage._cover_long([1.0, 3.0], [3.0, 3.0], (0.0, 0.5)) == 1.0
