@@ -19,4 +19,55 @@ Levels with 4-9 blocks, AR(1): at the 21 campaign points whose mu* had a plateau
 
 Levels with 4-9 blocks, two mode: at the 21 campaign points whose mu* had a plateau, their largest error is 0.54-1.98 times the reported one; the fraction of synthetic replicas (with a plateau) whose own excess is as large is 0.55 on average (0.5 if the excess is noise) and below 0.05 at 1 point: I0.03_P2 (1.98, p = 0.037) (1.1 expected).
 
-No finished replica yet.
+Replicas (independent runs; each mean against the mean of the others, whose own error is added; *long run*: against the campaign's point at the same I and P*, 10 to 20 times longer, its error added; before / now: the uncorrected and the corrected error; a pooled row averages over all the quantities of the series):
+
+=================  =================  =============  ====  ===============  ================  =============  ==================  ===========  ===========  =================  =============
+point              quantity           steady strain  runs  spread of means  rms error before  rms error now  rms error / spread  covered      chi2/dof     covered, long run  plateau found
+=================  =================  =============  ====  ===============  ================  =============  ==================  ===========  ===========  =================  =============
+I = 0.1, P* = 2.0  mu*                1              4     0.0019           0.0037            0.0043         1.98 / 2.33         1.00 / 1.00  0.37 / 0.29  0.25 / 0.25        0.00
+I = 0.1, P* = 2.0  Phi                1              4     0.00039          0.00022           0.002          0.56 / 5.28         0.25 / 1.00  2.27 / 0.06  0.00 / 1.00        0.00
+I = 0.1, P* = 2.0  all 11 quantities  1              4     -                -                 -              0.65 / 1.62         0.48 / 0.66  3.84 / 1.58  0.27 / 0.50        0.00
+I = 0.1, P* = 2.0  mu*                1.5            4     0.0029           0.004             0.0045         1.36 / 1.53         0.75 / 0.75  0.71 / 0.59  0.50 / 0.50        0.00
+I = 0.1, P* = 2.0  Phi                1.5            4     0.00034          0.00025           0.0015         0.74 / 4.47         0.25 / 0.75  1.93 / 0.69  0.00 / 0.50        0.00
+I = 0.1, P* = 2.0  all 11 quantities  1.5            4     -                -                 -              0.93 / 2.27         0.59 / 0.73  1.60 / 0.75  0.36 / 0.50        0.00
+I = 0.1, P* = 2.0  mu*                3.07507        4     0.0022           0.0034            0.0036         1.55 / 1.67         0.75 / 0.75  0.53 / 0.47  0.50 / 0.50        0.00
+I = 0.1, P* = 2.0  Phi                3.07507        4     0.00051          0.0003            0.0015         0.59 / 2.99         0.50 / 1.00  3.34 / 0.30  0.50 / 0.75        0.00
+I = 0.1, P* = 2.0  all 11 quantities  3.07507        4     -                -                 -              1.16 / 1.71         0.57 / 0.75  1.54 / 0.73  0.39 / 0.50        0.00
+=================  =================  =============  ====  ===============  ================  =============  ==================  ===========  ===========  =================  =============
+
+Windows of the campaign's points (N = 1000, our model; each window of the steady series reduced as a short run, its mean against the whole series' mean, whose error is added; before / now: the uncorrected and the corrected error; rms error / rms deviation: 1 for error bars of the right size):
+
+=====  ========  ===============  =======  ======  ===========  =========================
+I      quantity  window (strain)  windows  points  covered      rms error / rms deviation
+=====  ========  ===============  =======  ======  ===========  =========================
+0.1    mu*       1                150      5       0.37 / 0.43  0.52 / 0.64
+0.1    mu*       1.5              100      5       0.48 / 0.54  0.76 / 0.88
+0.1    mu*       3                50       5       0.56 / 0.58  0.88 / 0.96
+0.03   mu*       1                100      5       0.51 / 0.68  0.73 / 1.18
+0.03   mu*       1.5              65       5       0.65 / 0.77  1.07 / 1.46
+0.03   mu*       3                30       5       0.67 / 0.83  1.23 / 1.46
+0.01   mu*       1                50       5       0.52 / 0.70  0.71 / 1.19
+0.01   mu*       1.5              30       5       0.87 / 0.87  0.99 / 1.36
+0.01   mu*       3                15       5       1.00 / 1.00  5.48 / 6.32
+0.003  mu*       1                25       5       0.64 / 0.84  0.92 / 1.60
+0.003  mu*       1.5              15       5       0.80 / 0.87  1.35 / 1.84
+0.003  mu*       3                5        5       1.00 / 1.00  nan / nan
+0.001  mu*       1                20       5       0.85 / 0.90  0.83 / 1.40
+0.001  mu*       1.5              10       5       0.50 / 0.70  0.87 / 1.18
+0.001  mu*       3                5        5       1.00 / 1.00  nan / nan
+0.1    Phi       1                150      5       0.24 / 0.87  0.21 / 1.94
+0.1    Phi       1.5              100      5       0.38 / 0.90  0.32 / 2.45
+0.1    Phi       3                50       5       0.40 / 0.88  0.41 / 2.66
+0.03   Phi       1                100      5       0.24 / 0.92  0.27 / 2.47
+0.03   Phi       1.5              65       5       0.40 / 0.91  0.38 / 2.96
+0.03   Phi       3                30       5       0.47 / 0.97  0.55 / 2.95
+0.01   Phi       1                50       5       0.30 / 0.92  0.24 / 2.27
+0.01   Phi       1.5              30       5       0.43 / 0.83  0.45 / 3.40
+0.01   Phi       3                15       5       0.73 / 1.00  1.04 / 6.65
+0.003  Phi       1                25       5       0.60 / 0.88  0.31 / 2.84
+0.003  Phi       1.5              15       5       0.47 / 1.00  0.41 / 3.12
+0.003  Phi       3                5        5       1.00 / 1.00  nan / nan
+0.001  Phi       1                20       5       0.65 / 0.95  0.32 / 2.90
+0.001  Phi       1.5              10       5       0.80 / 1.00  1.61 / 12.47
+0.001  Phi       3                5        5       1.00 / 1.00  nan / nan
+=====  ========  ===============  =======  ======  ===========  =========================
