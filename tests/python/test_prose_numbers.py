@@ -119,7 +119,7 @@ def test_flow_curves_quasistatic_points():
     check(FC, r"ours lies NUM above the first and NUM above the second, more than ten times its error bar",
           p3["mu"] - SIM[3.0]["mu"], p3["mu"] - EXP[3.0]["mu"])
     assert (p3["mu"] - EXP[3.0]["mu"]) > 10 * p3["mu_err"]
-    assert ("(a lower bound: the block transform found no plateau)" in FC) == (not p3["mu_plateau"])
+    assert ("(the block transform found no plateau: the corrected estimate" in FC) == (not p3["mu_plateau"])
     p3_01 = point("3", "0.01")
     check(FC, r"mu\* is the same at I = 0\.01 \(NUM \+- NUM\)", p3_01["mu"], p3_01["mu_err"])
     check(FC, r"\*\*P\* = 2\*\* \(final: NUM strains of steady shear, NUM s of CPU\)\. mu\* = NUM \+- NUM against "
@@ -184,8 +184,8 @@ def test_flow_curves_stock_comparison():
 def test_flow_curves_n4000_at_i001():
     a, b = point("2", "0.01", variant="N 4000"), point("2", "0.01")
     got = check(FC, r"\*\*The number of grains, P\* = 2, I = 0\.01\*\* \(N = 4000 against the default 1000, both final "
-                    r"over 10 steady strains; NUM s of CPU against NUM s\)\. Nothing moves: mu\* NUM \+- NUM (\(no plateau: "
-                    r"a lower bound\) )?against NUM \+- NUM", a["cpu_s"], b["cpu_s"], a["mu"], a["mu_err"], None,
+                    r"over 10 steady strains; NUM s of CPU against NUM s\)\. Nothing moves: mu\* NUM \+- NUM (\(no plateau\) "
+                    r")?against NUM \+- NUM", a["cpu_s"], b["cpu_s"], a["mu"], a["mu_err"], None,
                 b["mu"], b["mu_err"])
     assert bool(got[4]) == (not a["mu_plateau"])
 
