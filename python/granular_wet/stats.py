@@ -15,6 +15,7 @@ The rules shared with fix flow/stats (flow_stats.h) are the plateau level and it
 exp_corrected_error), n_eff, tau_too_short and samples_for_plateau;
 doc/fix_flow_stats.rst states them.
 """
+import math
 from dataclasses import dataclass, field, asdict
 
 import numpy as np
@@ -69,16 +70,24 @@ def tau_too_short(n, tau, window_reached):
     return (not window_reached) or n < TAU_MIN_RUN * max(float(tau), 1.0)
 
 
+NEVER_SAMPLES = 2**64 - 1  # a plateau no length of run reaches (SIZE_MAX of the fix)
+
+
 def samples_for_plateau(n, ratio, min_blocks=16):
     """Fewest samples n' > n for which the plateau criterion of Lee et al. can be met if the
     variance of the mean stays at ratio times the unblocked one (ratio: the largest v_k/v_0 of the
     judged levels, a lower bound while the estimate still rises): the smallest n' > n such that a
     block size B = 2^k has floor(n'/B) >= min_blocks blocks and B^3 > 2 n' ratio^2. A lower bound
     on the samples needed (a drifting series may need more, or never reach a plateau)."""
+    # no count of samples meets a ratio that is not finite (flow_stats.h: the largest size_t)
+    if not math.isfinite(float(ratio)):
+        return NEVER_SAMPLES
     r2 = max(float(ratio), 1.0) ** 2
     m = max(int(min_blocks), 2)
     b = 1
     while True:
+        if b > NEVER_SAMPLES // (2 * m):
+            return NEVER_SAMPLES
         need = max(m * b, int(n) + 1)
         if float(b) ** 3 > 2.0 * need * r2:
             return need

@@ -35,6 +35,8 @@ static constexpr double RESTART_MAGIC_1 = 20251213.0;
 static constexpr double RESTART_MAGIC = 20260520.0;
 // candidate cuts tried by the transient detection (each costs one FFT per quantity)
 static constexpr std::size_t NCAND = 40;
+// largest |value| sampled: its squared deviations summed over any run stay far below DBL_MAX
+static constexpr double MAX_VALUE = 1.0e100;
 
 /* ---------------------------------------------------------------------- */
 
@@ -439,6 +441,12 @@ void FixFlowStats::sample()
     if (!std::isfinite(x))
       error->all(FLERR, "Fix flow/stats {}: value {} is not finite at step {}", id, val.key,
                  ntimestep);
+    // the sums of squares of the block transform must not overflow to inf (and NaN estimates)
+    if (std::fabs(x) > MAX_VALUE)
+      error->all(FLERR,
+                 "Fix flow/stats {}: value {} = {:.6g} at step {} is too large for the statistics: "
+                 "|value| must be below {:g} (rescale it)",
+                 id, val.key, x, ntimestep, MAX_VALUE);
     v[i] = x;
   }
 

@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace GranularWet::FlowStats {
@@ -199,9 +200,13 @@ struct BlockResult {
 // samples a plateau needs (same rule as granular_wet.stats.samples_for_plateau).
 inline std::size_t samples_for_plateau(std::size_t n, double ratio, std::size_t min_blocks = 16)
 {
+  // no count of samples meets a ratio that is not finite or needs blocks beyond size_t
+  constexpr std::size_t NEVER = std::numeric_limits<std::size_t>::max();
+  if (!std::isfinite(ratio)) return NEVER;
   const double r2 = std::max(ratio, 1.0) * std::max(ratio, 1.0);
   const std::size_t m = std::max<std::size_t>(min_blocks, 2);
   for (std::size_t b = 1;; b *= 2) {
+    if (b > NEVER / (2 * m)) return NEVER;
     const std::size_t need = std::max(m * b, n + 1);
     const double bd = static_cast<double>(b);
     if (bd * bd * bd > 2.0 * static_cast<double>(need) * r2) return need;

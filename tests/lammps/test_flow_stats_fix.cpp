@@ -378,6 +378,12 @@ TEST(FixFlowStats, Errors)
   // an overflow gives inf, which the fix refuses where it appears
   s.cmd("variable inf equal 1.0e300*1.0e300+0.0*step");
   EXPECT_LMP_ERROR(s, "fix st all flow/stats 1 10 v_inf\nrun 10\n", "is not finite");
+  s.cmd("unfix st");
+  // finite samples whose squares overflow the block transform's sums (the estimate hung on them)
+  s.cmd("variable big equal 1.0e300*(step%7)");
+  EXPECT_LMP_ERROR(s, "fix st all flow/stats 1 10 v_big\nrun 10\n",
+                   "value v_big = [0-9.e+]+ at step [0-9]+ is too large for the statistics: "
+                   "\\|value\\| must be below 1e\\+100");
 }
 
 // in a sheared wet packing: the fix schedules the virial of compute pressure on its own sample steps

@@ -183,6 +183,9 @@ def test_samples_for_plateau_by_hand():
     assert stats.samples_for_plateau(20, 1.0) == 128   # B = 8, 16 blocks: 512 > 2*128, B = 4: 64 < 128
     assert stats.samples_for_plateau(20, 10.0) == 1024  # B = 64: 64^3 > 2*1024*100, B = 32 fails
     assert stats.samples_for_plateau(200, 1.0) == 201 and stats.samples_for_plateau(20, 0.1) == 128
+    # a ratio no block size meets ends with "never" (the fix's largest size_t), not a hang
+    for r in (float("inf"), float("nan"), 1.0e30):
+        assert stats.samples_for_plateau(20, r) == stats.NEVER_SAMPLES == 2**64 - 1
 
 
 def test_samples_needed_is_where_the_plateau_appears():

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -268,6 +269,11 @@ TEST(FlowStats, SamplesForPlateauByHand)
   // never at or below the samples there are; a ratio below 1 counts as 1
   EXPECT_EQ(samples_for_plateau(200, 1.0), 201u);
   EXPECT_EQ(samples_for_plateau(20, 0.1), 128u);
+  // a ratio no block size meets (overflowed moments, or beyond size_t) ends with "never", not a hang
+  const std::size_t never = std::numeric_limits<std::size_t>::max();
+  EXPECT_EQ(samples_for_plateau(20, std::numeric_limits<double>::infinity()), never);
+  EXPECT_EQ(samples_for_plateau(20, std::numeric_limits<double>::quiet_NaN()), never);
+  EXPECT_EQ(samples_for_plateau(20, 1.0e30), never);
 }
 
 TEST(FlowStats, SamplesNeededIsWhereThePlateauAppears)
