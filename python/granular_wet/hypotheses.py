@@ -144,7 +144,7 @@ def cell_inc(recs, fits):
         bands = pr.get("bands", [])
         band = "; ".join("%.1f-%.1f" % (b[0] - r["ybot"], b[1] - r["ybot"]) for b in bands) if bands else "none"
         lines.append((
-            r["tag"] + ("" if r["done"] else " (running)"), "%.4g" % r["Iapp"], "%.2f" % r["H"],
+            r["tag"] + ("" if r["done"] else " (unfinished)"), "%.4g" % r["Iapp"], "%.2f" % r["H"],
             "%.2f" % (r.get("strain") or 0.0),
             campaign._pm(r["mu"], r["mu_err"], 3) + ("" if r.get("mu_plateau") else " (x)"),
             "%+.1f +- %.1f %%" % (100 * ex, 100 * exe) if ex is not None else "--",

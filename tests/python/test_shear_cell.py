@@ -87,7 +87,7 @@ def test_cell_walls_load_velocity_and_containment(tmp_path, pstar):
     ex, exe = hypotheses.cell_excess(rec, fits)
     ref = float(fits["dry" if pstar == "dry" else 2.0][0](rec["Iapp"]))
     assert ex == pytest.approx(rec["mu"] / ref - 1.0) and exe == pytest.approx(rec["mu_err"] / ref)
-    assert "cell (running)" in hypotheses.cell_inc([rec], fits)
+    assert "cell (unfinished)" in hypotheses.cell_inc([rec], fits)
 
 
 @needs_lammps
