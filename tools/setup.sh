@@ -108,13 +108,15 @@ LMP_OPTS=(-D CMAKE_BUILD_TYPE=Release -D BUILD_MPI=on -D BUILD_OMP=off -D BUILD_
 stamp_of() { printf '%s\n' "$LMP_TARBALL" "${LMP_OPTS[@]}" | sha256sum | cut -c1-16; }
 
 build_lammps() {
-  # one build of a version at a time (two set-ups started together wait for each other)
+  # one build of a version at a time (two set-ups started together wait for each other); the
+  # lock is released on return, so the plugin builds that follow run in parallel
   mkdir -p "$CACHE"
   exec 9>"$CACHE/lammps-$LAMMPS_VERSION.lock"
   flock 9
   local stamp; stamp=$(stamp_of)
   if [ -f "$LMP_HOME/stamp" ] && [ "$(cat "$LMP_HOME/stamp")" = "$stamp" ] && [ -x "$LMP_HOME/install/bin/lmp" ]; then
     say "LAMMPS $LMP_DATE cached in $LMP_HOME"
+    exec 9>&-
     return 0
   fi
   fetch_tarball
@@ -132,6 +134,7 @@ build_lammps() {
   cmake --build "$LMP_HOME/build" -j "$JOBS" >"$LMP_HOME/build.log" 2>&1 || die "LAMMPS build failed: see $LMP_HOME/build.log" 4
   cmake --install "$LMP_HOME/build" >"$LMP_HOME/install.log" 2>&1 || die "LAMMPS install failed: see $LMP_HOME/install.log" 4
   echo "$stamp" >"$LMP_HOME/stamp"
+  exec 9>&-
 }
 
 # ---------------------------------------------------------------- 4. the plugin and build/env.sh
