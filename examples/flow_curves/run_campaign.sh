@@ -8,10 +8,4 @@
 # running points, budget left. Then: python3 -m granular_wet.campaign report (tables and figures).
 set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-ROOT=$(cd "$HERE/../.." && pwd)
-[ -f "$ROOT/build/env.sh" ] || bash "$ROOT/tools/setup.sh"
-. "$ROOT/build/env.sh"
-exec /usr/bin/python3 -m granular_wet.sweep --grid "${GRID:-$HERE/campaign.json}" --input "$HERE/in.flow_point" \
-  --out "${OUT:-$HERE/results/campaign}" --np 0 --jobs "${2:-2}" --nice "${NICE:-19}" \
-  --plugin "$ROOT/build/granularwetplugin.so" --budget "${1:-2h}" --progress-interval "${PROGRESS:-60}" \
-  ${ONLY:+--only "$ONLY"}
+exec bash "$HERE/../../tools/run_sweep.sh" "${GRID:-$HERE/campaign.json}" "$HERE/in.flow_point" "${OUT:-$HERE/results/campaign}" 2 "$@"

@@ -7,10 +7,4 @@
 #   /usr/bin/python3 -m granular_wet.hypotheses report      (tables and figures of doc/hypotheses.rst)
 set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-ROOT=$(cd "$HERE/../.." && pwd)
-[ -f "$ROOT/build/env.sh" ] || bash "$ROOT/tools/setup.sh"
-. "$ROOT/build/env.sh"
-exec /usr/bin/python3 -m granular_wet.sweep --grid "${GRID:-$HERE/cell.json}" --input "$HERE/in.shear_cell" \
-  --out "${OUT:-$HERE/results}" --np 0 --jobs "${2:-1}" --nice "${NICE:-19}" \
-  --plugin "$ROOT/build/granularwetplugin.so" --budget "${1:-2h}" --progress-interval "${PROGRESS:-60}" \
-  ${ONLY:+--only "$ONLY"}
+exec bash "$HERE/../../tools/run_sweep.sh" "${GRID:-$HERE/cell.json}" "$HERE/in.shear_cell" "${OUT:-$HERE/results}" 1 "$@"
