@@ -74,6 +74,7 @@ list(TRANSFORM MPI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 foreach(src ${MPI_SOURCES})
   gw_lammps_test(${src})
   get_filename_component(name ${src} NAME_WE)
+  target_compile_definitions(${name} PRIVATE GW_TEST_RANKS=4)
   add_test(NAME mpi.${name}
     COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 $<TARGET_FILE:${name}>)
   set_tests_properties(mpi.${name} PROPERTIES ENVIRONMENT "${GW_TEST_ENV}" TIMEOUT 1200)

@@ -7,6 +7,7 @@
 #include "modify.h"
 #include "variable.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <dlfcn.h>
 #include <gmock/gmock.h>
@@ -114,6 +115,18 @@ int main(int argc, char **argv)
   ::testing::InitGoogleMock(&argc, argv);
   int rank;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+#ifdef GW_TEST_RANKS
+  // the MPI tests compare 1, 2 and GW_TEST_RANKS ranks inside: on another world size they would
+  // compare less than they claim
+  int nranks;
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  if (nranks != GW_TEST_RANKS) {
+    if (rank == 0)
+      fprintf(stderr, "%s: run with mpirun -np %d (not %d)\n", argv[0], GW_TEST_RANKS, nranks);
+    MPI_Finalize();
+    return 1;
+  }
+#endif
   // only rank 0 reports, the others still run every test
   if (rank != 0) {
     auto &listeners = ::testing::UnitTest::GetInstance()->listeners();

@@ -88,13 +88,6 @@ void expect_same(const std::array<double, NQ> &a, const std::array<double, NQ> &
 
 }    // namespace
 
-TEST(PairMPI, WorldHasFourRanks)
-{
-  int n;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  ASSERT_EQ(n, 4) << "run this test with mpirun -np 4";
-}
-
 TEST(PairMPI, SameTotalsOn1_2_4RanksNewtonOnAndOff)
 {
   const int nsteps = 150;

@@ -109,13 +109,6 @@ int world_rank()
 
 }    // namespace
 
-TEST(WorkflowsMPI, WorldHasFourRanks)
-{
-  int n;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  ASSERT_EQ(n, 4) << "run this test with mpirun -np 4";
-}
-
 // the flow-curve point's packing (create_atoms random, diameters) and its first 1000 steps of
 // preparation (fix sigma22/ly compresses the loose packing under shear): the same on any grid
 TEST(WorkflowsMPI, FlowPointIsTheSameOnAnyProcessorGrid)

@@ -17,13 +17,6 @@ Case dense(const std::string &newton, const std::string &coeffs)
 }
 }    // namespace
 
-TEST(WriteRestartHistoryMPI, WorldHasFourRanks)
-{
-  int n;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  ASSERT_EQ(n, 4) << "run this test with mpirun -np 4";
-}
-
 TEST(WriteRestartHistoryMPI, DenseWet)
 {
   for (const char *newton : {"on", "off"})
