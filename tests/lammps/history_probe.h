@@ -192,9 +192,10 @@ struct Case {
   std::vector<std::string> before;    // commands run in A and B before A writes
 };
 
-// a dense sheared packing of n^3 fcc cells, shaken so that bridges outlive their contacts
-inline Case dense_case(const std::string &newton, const std::string &coeffs, int n)
+// a dense sheared packing of 500 grains (5^3 fcc cells), shaken so that bridges outlive their contacts
+inline Case dense(const std::string &newton, const std::string &coeffs)
 {
+  const int n = 5;
   return {newton,
           "newton " + newton + "\n" + dense_box(n, n, n) + coeffs,
           SHEAR,
@@ -296,6 +297,19 @@ inline void expect_write_changes_nothing(const Case &k, const std::string &what,
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Barrier(MPI_COMM_WORLD);
   if (me == 0) std::remove(file.c_str());
+}
+
+// the scenes both the one- and the four-rank tests check, newton on and off
+inline const char *const VISCOUS = "viscosity 0.05 hmin 2e-3 visc_t yes";
+inline void expect_write_changes_nothing_newton_on_off(const std::string &scene)
+{
+  for (const std::string newton : {"on", "off"}) {
+    const Case k = scene == "dense wet" ? dense(newton, wet_coeffs())
+        : scene == "dense viscous"      ? dense(newton, wet_coeffs(VISCOUS))
+        : scene == "dense dry"          ? dense(newton, dry_coeffs())
+                                        : loose(newton, wet_coeffs());
+    expect_write_changes_nothing(k, scene + ", newton " + newton);
+  }
 }
 
 }    // namespace gwtest

@@ -14,44 +14,24 @@
 
 using namespace gwtest;
 
-namespace {
-
-const std::string VISCOUS = "viscosity 0.05 hmin 2e-3 visc_t yes";
-
-// a dense sheared packing of 500 grains, shaken so that bridges outlive their contacts
-Case dense(const std::string &newton, const std::string &coeffs)
-{
-  return dense_case(newton, coeffs, 5);
-}
-
-}    // namespace
-
 TEST(WriteRestartHistory, DenseWet)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(dense(newton, wet_coeffs()),
-                                 fmt::format("dense wet, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("dense wet");
 }
 
 TEST(WriteRestartHistory, DenseWetWithViscosity)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(dense(newton, wet_coeffs(VISCOUS)),
-                                 fmt::format("dense viscous, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("dense viscous");
 }
 
 TEST(WriteRestartHistory, DenseDry)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(dense(newton, dry_coeffs()),
-                                 fmt::format("dense dry, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("dense dry");
 }
 
 TEST(WriteRestartHistory, LooseWet)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(loose(newton, wet_coeffs()),
-                                 fmt::format("loose wet, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("loose wet");
 }
 
 TEST(WriteRestartHistory, LooseDry)

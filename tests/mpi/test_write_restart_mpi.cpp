@@ -7,42 +7,24 @@
 
 using namespace gwtest;
 
-namespace {
-const std::string VISCOUS = "viscosity 0.05 hmin 2e-3 visc_t yes";
-
-// 500 grains on 4 ranks
-Case dense(const std::string &newton, const std::string &coeffs)
-{
-  return dense_case(newton, coeffs, 5);
-}
-}    // namespace
-
 TEST(WriteRestartHistoryMPI, DenseWet)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(dense(newton, wet_coeffs()),
-                                 fmt::format("dense wet, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("dense wet");
 }
 
 TEST(WriteRestartHistoryMPI, DenseWetWithViscosity)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(dense(newton, wet_coeffs(VISCOUS)),
-                                 fmt::format("dense viscous, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("dense viscous");
 }
 
 TEST(WriteRestartHistoryMPI, DenseDry)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(dense(newton, dry_coeffs()),
-                                 fmt::format("dense dry, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("dense dry");
 }
 
 TEST(WriteRestartHistoryMPI, LooseWet)
 {
-  for (const char *newton : {"on", "off"})
-    expect_write_changes_nothing(loose(newton, wet_coeffs()),
-                                 fmt::format("loose wet, newton {}", newton));
+  expect_write_changes_nothing_newton_on_off("loose wet");
 }
 
 // the last run without set-up and end, then two files in a row
