@@ -63,6 +63,9 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   param = nullptr;
   onerad = maxrad = nullptr;
   wet_level = friction = damping = 0;
+  rolling = 0;
+  nhist = NHIST;
+  restart_format = 0;
   dt = 0.0;
   dissipation = 0;
   for (double &d : dissip) d = 0.0;
@@ -136,6 +139,14 @@ void PairWetHertzMindlin::each_coeff_array(Double &&dbl, Integer &&integer)
   integer(visc_t, "visc_t");
   integer(coulomb, "coulomb");
   integer(overlap, "overlap");
+  dbl(k_roll, "k_roll");
+  dbl(gamma_roll, "gamma_roll");
+  dbl(mu_roll, "mu_roll");
+  dbl(k_twist, "k_twist");
+  dbl(gamma_twist, "gamma_twist");
+  dbl(mu_twist, "mu_twist");
+  integer(roll_model, "roll_model");
+  integer(twist_model, "twist_model");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -235,6 +246,8 @@ struct PairWetHertzMindlin::CoeffLine {
   double damp_t = 0.0, gamma = 0.0, volume = 0.0, theta = 0.0, eta = 0.0, hmin = 0.0;
   int vratio = 0, visc_t = 0, coulomb = COULOMB_CONTACT, overlap = OVERLAP_F0;
   int at_damp_t = 0, at_gamma = 0, at_volume = 0, at_theta = 0, at_eta = 0, at_hmin = 0;
+  GranularWet::RollingParam roll;    // rolling, twisting (pair_wet_hertz_mindlin_rolling.cpp)
+  int at_roll = 0, at_twist = 0;
 };
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
@@ -261,6 +274,7 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       visc_t[i][j] = c.visc_t;
       coulomb[i][j] = c.coulomb;
       overlap[i][j] = c.overlap;
+      set_rolling(i, j, c.roll);
       setflag[i][j] = 1;
       count++;
     }
@@ -332,10 +346,13 @@ void PairWetHertzMindlin::parse_coeff(int narg, char **arg, CoeffLine &c)
       c.coulomb = choice(at, "coulomb", "contact", "total") ? COULOMB_TOTAL : COULOMB_CONTACT;
     } else if (key == "overlap_cap") {
       c.overlap = choice(at, "overlap_cap", "F0", "zero") ? OVERLAP_ZERO : OVERLAP_F0;
+    } else if (key == "rolling" || key == "twisting") {
+      iarg = parse_rolling(narg, arg, iarg, c.roll, c.at_roll, c.at_twist) -
+          2;    // the loop's step adds 2
     } else
       error->all(FLERR, iarg,
                  "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, "
-                 "theta, viscosity, hmin, visc_t, coulomb, overlap_cap)",
+                 "theta, viscosity, hmin, visc_t, coulomb, overlap_cap, rolling, twisting)",
                  STYLE, key);
   }
 }
@@ -391,6 +408,7 @@ void PairWetHertzMindlin::check_coeff(const CoeffLine &c)
                "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: "
                "add gamma G > 0 and volume V (or vratio r)",
                STYLE, c.coulomb != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
+  check_rolling(c.roll, c.at_roll, c.at_twist, c.mu);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -419,6 +437,7 @@ void PairWetHertzMindlin::init_style()
   dt_run_warned = 0;
   dt_next_check = 0;
   check_physics();
+  nhist = rolling ? NHIST_ROLL : NHIST;
   set_history_fix();
 
   auto fixlist = modify->get_fix_by_style("^freeze");
@@ -475,13 +494,14 @@ void PairWetHertzMindlin::check_style_requirements()
 void PairWetHertzMindlin::set_scene_flags()
 {
   int wet = 0, viscous = 0, viscous_t = 0;
-  friction = damping = 0;
+  friction = damping = rolling = 0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (!setflag[i][j]) continue;
       if (gamma[i][j] > 0.0) wet = 1;
       if (mu[i][j] > 0.0) friction = 1;
       if (zeta[i][j] > 0.0) damping = 1;
+      if (roll_model[i][j] != ROLL_NONE || twist_model[i][j] != TWIST_NONE) rolling = 1;
       if (gamma[i][j] > 0.0 && eta[i][j] > 0.0) {
         viscous = 1;
         if (visc_t[i][j]) viscous_t = 1;
@@ -501,12 +521,19 @@ void PairWetHertzMindlin::set_history_fix()
 {
   if (!fix_history) {
     fix_history = dynamic_cast<FixNeighHistoryWet *>(modify->replace_fix(
-        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY/WET {}", history_id, NHIST), 0));
+        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY/WET {}", history_id, nhist), 0));
     fix_history->pair = this;
   } else {
     fix_history = dynamic_cast<FixNeighHistoryWet *>(modify->get_fix_by_id(history_id));
     if (!fix_history)
       error->all(FLERR, "Pair {} could not find its history fix {}", STYLE, history_id);
+    // its per-contact values were laid out for the scene of its first run (or restart file)
+    if (fix_history->get_dnum() != nhist)
+      error->all(FLERR,
+                 "Pair {}: rolling or twisting resistance was {} after the contact history was "
+                 "created (by an earlier run or a restart file), whose contacts have no room "
+                 "for it: give the rolling and twisting keywords before the first run",
+                 STYLE, nhist > fix_history->get_dnum() ? "added" : "removed");
   }
 }
 
@@ -555,6 +582,7 @@ void PairWetHertzMindlin::set_param(int i, int j)
                "before the run so that bridges are tracked",
                STYLE, i, j);
   param[i][j] = param[j][i] = p;
+  set_rolling_param(i, j);
 }
 
 // the coefficients of an unlike pair without its own line from those of its two types: geometric
@@ -590,6 +618,7 @@ void PairWetHertzMindlin::mix_coeff(int i, int j)
     explicitly("give different bridge forces in overlap (overlap_cap F0 vs zero)");
   coulomb[i][j] = gamma[i][j] > 0.0 ? coulomb[i][i] : COULOMB_CONTACT;
   overlap[i][j] = gamma[i][j] > 0.0 ? overlap[i][i] : OVERLAP_F0;
+  mix_rolling(i, j);
 }
 
 // the kernel's values from the coefficients of type pair i j (as given or mixed)
@@ -736,6 +765,8 @@ void PairWetHertzMindlin::transfer_history(double *source, double *target, int, 
   target[1] = -source[1];
   target[2] = -source[2];
   target[3] = source[3];
+  // rolling displacement and twist angle are the same seen from j (rolling_law.h)
+  for (int k = NHIST; k < nhist; k++) target[k] = source[k];
 }
 
 /* ---------------------------------------------------------------------- */

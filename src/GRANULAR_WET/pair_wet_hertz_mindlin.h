@@ -13,6 +13,8 @@ PairStyle(wet/hertz/mindlin,PairWetHertzMindlin);
 
 #include "pair.h"
 
+#include "rolling_law.h"
+
 #include <vector>
 
 namespace GranularWet {
@@ -60,17 +62,20 @@ class PairWetHertzMindlin : public Pair {
 
   // per-contact history: tangential displacement (3), contact radius of the last step
   static constexpr int NHIST = 4;
+  // with rolling or twisting resistance in the scene: theirs after it (rolling_law.h)
+  static constexpr int NHIST_ROLL = NHIST + GranularWet::ROLL_NHIST;
 
   // single() extras (svector), see doc/pair_wet_hertz_mindlin.rst
   // the svector layout, one row as the doc lists it
   // clang-format off
   enum { SV_FN, SV_FCAP, SV_FT, SV_GAP, SV_BRIDGE, SV_FTX, SV_FTY, SV_FTZ, SV_CONTACT, SV_F0,
-         SV_FVN, SV_FVX, SV_FVY, SV_FVZ, NSV };
+         SV_FVN, SV_FVX, SV_FVY, SV_FVZ,
+         SV_MRX, SV_MRY, SV_MRZ, SV_MT, NSV };
   // clang-format on
 
   // the energy dissipated since the pair style was defined (pair_style dissipation yes), per kind;
   // compute pair's vector, summed over the ranks
-  enum { DISS_NORMAL, DISS_TANGENTIAL, DISS_CAPILLARY, DISS_LUBRICATION, NDISS };
+  enum { DISS_NORMAL, DISS_TANGENTIAL, DISS_CAPILLARY, DISS_LUBRICATION, DISS_ROLLING, NDISS };
 
   // derived per type-pair parameters used in the kernel (contact_batch.h)
   using Param = GranularWet::TypePairParam;
@@ -83,6 +88,14 @@ class PairWetHertzMindlin : public Pair {
   int **visc_t;                // tangential lubrication on
   int **coulomb, **overlap;    // the model's choices (Param::coulomb, Param::overlap)
   Param **param;
+  // rolling and twisting resistance (pair_wet_hertz_mindlin_rolling.cpp): as given or mixed, and
+  // per type pair for the kernel (rparam[i * (ntypes + 1) + j])
+  double **k_roll, **gamma_roll, **mu_roll, **k_twist, **gamma_twist, **mu_twist;
+  int **roll_model, **twist_model;
+  std::vector<GranularWet::RollingParam> rparam;
+  int rolling;    // any type pair with rolling or twisting: the rolling kernel runs, history NHIST_ROLL
+  int nhist;             // history values per neighbour (NHIST or NHIST_ROLL)
+  int restart_format;    // of the restart file being read
 
   int wet_level;    // the kernel's WET level (contact_batch.h) of the scene: 0 dry, 1 bridges, 2 and 3
                     // with lubrication of the bridges (normal, and normal + tangential)
@@ -151,6 +164,17 @@ class PairWetHertzMindlin : public Pair {
   int find_history(int, int, double, double *) const;
   double single_bridge_apart(int, int, const Param &, double, double &);
   double single_contact(int, int, const Param &, const double *, double, double &);
+
+  // rolling and twisting resistance, pair_wet_hertz_mindlin_rolling.cpp
+  int parse_rolling(int, char **, int, GranularWet::RollingParam &, int &, int &);
+  void check_rolling(const GranularWet::RollingParam &, int, int, double);
+  void set_rolling(int, int, const GranularWet::RollingParam &);
+  void mix_rolling(int, int);
+  void set_rolling_param(int, int);
+  std::string rolling_words(int, int) const;
+  template <int EVFLAG, int NEWTON> void eval_rolling();
+  bool rolling_contact(int, int, const double *, GranularWet::RollingContact &) const;
+  double single_rolling(int, int, int, int, double *);
 
   void allocate();
   template <class Double, class Integer> void each_coeff_array(Double &&, Integer &&);

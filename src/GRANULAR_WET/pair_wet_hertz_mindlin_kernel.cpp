@@ -48,6 +48,14 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   // clang-format on
   // the dissipation is tallied on the energy path, taken every step when asked for
   const int evpath = evflag || dissipation ? 1 : 0;
+  // rolling and twisting resistance, its own kernel: before the contact kernel, which moves the
+  // contact radius of the history on (twisting marshall's stiffness of the last step)
+  if (rolling) {
+    static constexpr Kernel rolling_table[4] = {
+        &PairWetHertzMindlin::eval_rolling<0, 0>, &PairWetHertzMindlin::eval_rolling<0, 1>,
+        &PairWetHertzMindlin::eval_rolling<1, 0>, &PairWetHertzMindlin::eval_rolling<1, 1>};
+    (this->*rolling_table[(evpath << 1) | (force->newton_pair ? 1 : 0)])();
+  }
   const int index = (wet_level << 4) | (friction << 3) | (damping << 2) | (evpath << 1) |
       (force->newton_pair ? 1 : 0);
   (this->*table[index])();
@@ -175,10 +183,11 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
   const int nc = sort_neighbours(s, a, na);
   const int *const in_contact = scan.data();
   const int *const apart = scan.data() + list->numneigh[i];
+  const int hstride = nhist;    // history values per neighbour
 
   for (int m = 0; m < na; m++) {
     const int jj = apart[m];
-    separate<FRICTION, WET, EVFLAG, NEWTON>(s, a, jlist[jj] & NEIGHMASK, &allhist[NHIST * jj],
+    separate<FRICTION, WET, EVFLAG, NEWTON>(s, a, jlist[jj] & NEIGHMASK, &allhist[hstride * jj],
                                             touch[jj]);
   }
 
@@ -188,7 +197,7 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
     if (WET && EVFLAG) s.bnew[s.nb] = touch[jj] == 0;
     touch[jj] = 1;
     gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN>(s, a, jlist[jj] & NEIGHMASK,
-                                                        &allhist[NHIST * jj]);
+                                                        &allhist[hstride * jj]);
     if (++s.nb == BATCH) flush_batch<WET, FRICTION, EVFLAG, NEWTON>(s);
   }
 }

@@ -36,6 +36,12 @@ void PairWetHertzMindlin::write_restart(FILE *fp)
         fwrite(&visc_t[i][j], sizeof(int), 1, fp);
         const int choice[2] = {coulomb[i][j], overlap[i][j]};
         fwrite(choice, sizeof(int), 2, fp);
+        // format 4: rolling and twisting models and coefficients
+        const int models[2] = {roll_model[i][j], twist_model[i][j]};
+        fwrite(models, sizeof(int), 2, fp);
+        const double rt[6] = {k_roll[i][j],  gamma_roll[i][j],  mu_roll[i][j],
+                              k_twist[i][j], gamma_twist[i][j], mu_twist[i][j]};
+        fwrite(rt, sizeof(double), 6, fp);
       }
     }
 }
@@ -83,12 +89,37 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       visc_t[i][j] = ints[1];
       coulomb[i][j] = ints[2];
       overlap[i][j] = ints[3];
+      // format 3 (written before rolling and twisting existed): none
+      int models[2] = {ROLL_NONE, TWIST_NONE};
+      double rt[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      if (restart_format >= 4) {
+        if (me == 0) {
+          utils::sfread(FLERR, models, sizeof(int), 2, fp, nullptr, error);
+          utils::sfread(FLERR, rt, sizeof(double), 6, fp, nullptr, error);
+        }
+        MPI_Bcast(models, 2, MPI_INT, 0, world);
+        MPI_Bcast(rt, 6, MPI_DOUBLE, 0, world);
+        if ((models[0] != ROLL_NONE && models[0] != ROLL_SDS) ||
+            (models[1] != TWIST_NONE && models[1] != TWIST_SDS && models[1] != TWIST_MARSHALL))
+          error->all(FLERR,
+                     "Pair {}: restart file has unknown rolling/twisting models {} {} for types {} "
+                     "{}: the file is corrupt",
+                     STYLE, models[0], models[1], i, j);
+      }
+      roll_model[i][j] = models[0];
+      twist_model[i][j] = models[1];
+      k_roll[i][j] = rt[0];
+      gamma_roll[i][j] = rt[1];
+      mu_roll[i][j] = rt[2];
+      k_twist[i][j] = rt[3];
+      gamma_twist[i][j] = rt[4];
+      mu_twist[i][j] = rt[5];
     }
 }
 
-// The settings start with the tag -format (a negative whole number), then dt_fraction. Format 3: the
-// coefficients of write_restart per type pair
-static constexpr double RESTART_FORMAT = 3.0;
+// The settings start with the tag -format (a negative whole number), then dt_fraction. Format 4: the
+// coefficients of write_restart per type pair; format 3 (still read) has no rolling and twisting
+static constexpr double RESTART_FORMAT = 4.0;
 
 void PairWetHertzMindlin::write_restart_settings(FILE *fp)
 {
@@ -104,11 +135,12 @@ void PairWetHertzMindlin::read_restart_settings(FILE *fp)
   MPI_Bcast(vals, 2, MPI_DOUBLE, 0, world);
   const double tag = vals[0];
   dt_fraction = vals[1];
-  if (tag != -RESTART_FORMAT)
+  if (tag != -RESTART_FORMAT && tag != -3.0)
     error->all(FLERR,
                "Pair {}: restart file starts with {} where the format tag {} belongs: the file is "
                "corrupt, of another format or not written by this pair style",
                STYLE, tag, -RESTART_FORMAT);
+  restart_format = static_cast<int>(-tag);
   if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
     error->all(
         FLERR,
@@ -120,7 +152,8 @@ void PairWetHertzMindlin::read_restart_settings(FILE *fp)
 
 static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double damp_t,
                              double gamma, double volume, double theta, int ratio, double eta,
-                             double hmin, int visc_t, int coulomb, int overlap)
+                             double hmin, int visc_t, int coulomb, int overlap,
+                             const std::string &more)
 {
   fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g} damp_t {:.17g}", E, nu, mu, zeta, damp_t);
   if (gamma > 0.0)
@@ -133,7 +166,7 @@ static void write_coeff_line(FILE *fp, double E, double nu, double mu, double ze
   if (gamma > 0.0)
     fmt::print(fp, " coulomb {} overlap_cap {}", coulomb == COULOMB_TOTAL ? "total" : "contact",
                overlap == OVERLAP_ZERO ? "zero" : "F0");
-  fputc('\n', fp);
+  fmt::print(fp, "{}\n", more);
 }
 
 void PairWetHertzMindlin::write_data(FILE *fp)
@@ -142,7 +175,7 @@ void PairWetHertzMindlin::write_data(FILE *fp)
     fmt::print(fp, "{}", i);
     write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], damp_t[i][i], gamma[i][i],
                      volume[i][i], theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i],
-                     coulomb[i][i], overlap[i][i]);
+                     coulomb[i][i], overlap[i][i], rolling_words(i, i));
   }
 }
 
@@ -160,6 +193,6 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
       fmt::print(fp, "{} {}", i, j);
       write_coeff_line(fp, Ej, nuj, mu[i][j], zeta[i][j], damp_t[i][j], gamma[i][j], volume[i][j],
                        theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j],
-                       coulomb[i][j], overlap[i][j]);
+                       coulomb[i][j], overlap[i][j], rolling_words(i, j));
     }
 }

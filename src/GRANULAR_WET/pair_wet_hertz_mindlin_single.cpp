@@ -36,9 +36,12 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   svector[SV_GAP] = r - radsum;
   svector[SV_F0] = bridge_of(p).f0(2.0 * rstar);
 
-  double hist[NHIST] = {0.0, 0.0, 0.0, 0.0};
+  double hist[NHIST_ROLL] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const int flag = find_history(i, j, rsq, hist);
-  if (r < radsum) return single_contact(i, j, p, hist, r, fforce);
+  if (r < radsum) {
+    const double e = single_contact(i, j, p, hist, r, fforce);
+    return rolling ? e + single_rolling(i, j, itype, jtype, hist) : e;
+  }
   if (wet_level && flag && p.fcap > 0.0) return single_bridge_apart(i, j, p, r, fforce);
   return 0.0;
 }
@@ -51,9 +54,10 @@ int PairWetHertzMindlin::find_history(int i, int j, double rsq, double *hist) co
   int flag = 0;
   // copy one stored history, seen from i (sign -1 when stored from the partner's side)
   auto take = [&](int a, int jj, double sign) {
-    const double *hv = &fix_history->firstvalue[a][NHIST * jj];
+    const double *hv = &fix_history->firstvalue[a][nhist * jj];
     for (int k = 0; k < 3; k++) hist[k] = sign * hv[k];
     hist[3] = hv[3];
+    for (int k = NHIST; k < nhist; k++) hist[k] = hv[k];    // the same from either side
     flag = fix_history->firstflag[a][jj];
   };
   auto lookup = [&](int a, int b, double sign) {

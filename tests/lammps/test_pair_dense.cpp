@@ -173,6 +173,52 @@ TEST(Dense, DryLimitMatchesStockGranular)
   EXPECT_GT(sliding, 10) << "no sliding contact: the Coulomb limit was not exercised";
 }
 
+// rolling sds and twisting sds (the sub-models of stock pair granular of the same names) with the
+// dry contact law: forces and torques equal stock's, newton on and off. The cap of both is reached
+// (mu_roll N, mu_twist N) within the run: see RollingAndTwistingSlide
+static const char *ROLL_TWIST = " rolling sds 2e4 5.0 0.05 twisting sds 200 0.5 0.05";
+// within one neighbour list: at a rebuild stock pair granular flips the sign of the rolling and
+// twisting histories of a pair whose storage moves to the other grain (its default transfer
+// factor -1), which ours keeps (they are the same seen from either grain: rolling_law.h,
+// test_rolling_law.cpp). Ours across rebuilds, migration and restarts: the newton, MPI and restart
+// tests of rolling
+static const char *NO_REBUILD = "neighbor 0.4 bin\nneigh_modify delay 0 every 1000 check no\n";
+
+static void rolling_twisting_match_stock(const std::string &newton)
+{
+  const double e = 0.5, xt = 0.5;
+  Session stock, ours;
+  expect_same_forces(
+      stock, ours, "newton " + newton + "\n" + dense_box(6, 6, 6),
+      fmt::format("pair_style granular\npair_coeff * * hertz/material 1e5 {} 0.3 tangential "
+                  "mindlin_rescale NULL {} 0.3 damping tsuji limit_damping{}",
+                  e, xt, ROLL_TWIST),
+      fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g} damp_t {}{}\n",
+                  tsuji(e) / std::sqrt(6.0), xt, ROLL_TWIST),
+      400, NO_REBUILD);
+  // the rolling and twisting torques act: without them the torques differ
+  Session plain;
+  plain.cmds("newton " + newton + "\n" + dense_box(6, 6, 6));
+  plain.cmds(fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g} damp_t "
+                         "{}\n",
+                         tsuji(e) / std::sqrt(6.0), xt));
+  plain.cmds(std::string(NO_REBUILD) + SHEAR);
+  sync(ours, plain);
+  plain.cmd("run 0 post no");
+  ours.cmd("run 0 post no");
+  EXPECT_GT(compare(ours, plain).torque, 1e-3);
+}
+
+TEST(Dense, RollingTwistingMatchStockGranular)
+{
+  rolling_twisting_match_stock("on");
+}
+
+TEST(Dense, RollingTwistingMatchStockGranularNewtonOff)
+{
+  rolling_twisting_match_stock("off");
+}
+
 // two materials (per-type E, nu, mu): the kernel's per-contact parameters instead of the one-type
 // fast path. Stock granular mixes the Mindlin stiffness of unlike grains from the mixed E* and a
 // geometric-mean nu, ours with the exact two-material G*: stock gets the 1-2 pair explicitly, with
