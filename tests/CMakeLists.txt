@@ -18,6 +18,7 @@ set(UNIT_SOURCES
   unit/test_flow_stats.cpp
   unit/test_liquid_migration.cpp
   unit/test_lees_edwards.cpp
+  unit/test_rolling_law.cpp
   unit/test_stress_control.cpp
   unit/test_style_blocks.cpp)
 list(TRANSFORM UNIT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -4,6 +4,7 @@
 
 #include "atom.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <gmock/gmock.h>
@@ -268,8 +269,9 @@ TEST(PairErrors, ChoiceKeywords)
           "overlap_cap zero concerns the capillary bridge and has no effect on a dry pair"));
   EXPECT_EQ(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 coulomb contact overlap_cap F0"), "");
   EXPECT_EQ(error_for_coeff(wet + "coulomb total overlap_cap zero"), "");
-  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 colour 3"),
-              ::testing::ContainsRegex("allowed: .*visc_t, coulomb, overlap_cap\\)"));
+  EXPECT_THAT(
+      error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 colour 3"),
+      ::testing::ContainsRegex("allowed: .*visc_t, coulomb, overlap_cap, rolling, twisting\\)"));
 }
 
 // two wet types with different choices: no mixing (refused until the 1 2 pair is given); a dry type
@@ -315,5 +317,86 @@ TEST(PairErrors, MixingChoices)
     auto *a = s.lmp->atom;
     // in overlap: Hertz alone (F_N > 0 pushes grain 1 to -x), no -F0
     EXPECT_LT(a->f[a->map(1)][0], 0.0);
+  }
+}
+
+// rolling and twisting resistance: stock pair granular's keywords, each value in its range, the
+// friction they need, the mixing of unlike types, and no change of the history layout between runs
+TEST(PairErrors, RollingTwistingValues)
+{
+  const std::string c = "pair_coeff * * 1e5 0.3 0.3 0.1 ";
+  const std::pair<const char *, const char *> cases[] = {
+      {"rolling sds -1 1 0.1", "rolling sds k_roll must be > 0, got -1"},
+      {"rolling sds 0 1 0.1", "rolling sds k_roll must be > 0, got 0"},
+      {"rolling sds 1e3 -1 0.1", "rolling sds gamma_roll must be >= 0, got -1"},
+      {"rolling sds 1e3 1 -0.1", "rolling sds mu_roll must be >= 0, got -0.1"},
+      {"twisting sds -1 1 0.1", "twisting sds k_twist must be > 0, got -1"},
+      {"twisting sds 10 -1 0.1", "twisting sds gamma_twist must be >= 0, got -1"},
+      {"twisting sds 10 1 -0.1", "twisting sds mu_twist must be >= 0, got -0.1"},
+      {"rolling epsd 1 1 1", "rolling must be sds or none, got epsd"},
+      {"twisting spring", "twisting must be sds, marshall or none, got spring"},
+      {"rolling sds 1e3 1", "[Mm]issing argument"},
+      {"twisting sds 1e3", "[Mm]issing argument"},
+      {"rolling sds 1e3 x 0.1", "[Ee]xpected floating point"},
+      {"rolling", "[Mm]issing argument"}};
+  for (const auto &[words, message] : cases)
+    EXPECT_THAT(error_for_coeff(c + words), ::testing::ContainsRegex(message)) << words;
+  // resistance to rolling or twisting on frictionless grains
+  EXPECT_THAT(
+      error_for_coeff("pair_coeff * * 1e5 0.3 0 0.1 rolling sds 1e3 1 0.1"),
+      ::testing::ContainsRegex("rolling resistance needs Coulomb friction: mu must be > 0"));
+  EXPECT_THAT(
+      error_for_coeff("pair_coeff * * 1e5 0.3 0 0.1 twisting marshall"),
+      ::testing::ContainsRegex("twisting resistance needs Coulomb friction: mu must be > 0"));
+  // stock pair granular does not require rolling with twisting marshall: neither does this style
+  EXPECT_EQ(error_for_coeff(c + "twisting marshall"), "");
+  EXPECT_EQ(error_for_coeff(c + "rolling sds 1e3 1 0.1 twisting sds 10 0 0.1 damp_t 0.5"), "");
+  EXPECT_EQ(error_for_coeff(c + "rolling none twisting none"), "");
+}
+
+TEST(PairErrors, RollingMixingAndHistoryLayout)
+{
+  const std::string two_types = "units lj\natom_style sphere\natom_modify map array\ncomm_modify "
+                                "vel yes\nregion b block -3 3 -3 3 -3 3\n"
+                                "create_box 2 b\ncreate_atoms 1 single 0 0 0\ncreate_atoms 2 "
+                                "single 0.999 0 0\nset atom * diameter 1 density 1\n";
+  {
+    // one type with rolling, one without: refused until the 1 2 pair is given, as stock's
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1\n" +
+           "pair_coeff 2 2 1e5 0.3 0.3 0.1\n");
+    EXPECT_LMP_ERROR(s, "run 0",
+                     "types 1 and 2 have different rolling or twisting models: set pair_coeff 1 "
+                     "2 explicitly");
+    s.cmd("pair_coeff 1 2 1e5 0.3 0.3 0.1");
+    EXPECT_EQ(error_of(s, "run 0 post no"), "");
+  }
+  {
+    // the same models mix as geometric means (stock's rule): the mixed pair's rolling spring
+    // equals that of an explicit line with the mixed values
+    Session a, b;
+    a.cmds(two_types + PS + "pair_coeff 1 1 1e5 0.3 0.3 0.1 rolling sds 1e3 4 0.1\n" +
+           "pair_coeff 2 2 1e5 0.3 0.3 0.1 rolling sds 4e3 1 0.4\n");
+    b.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 2e3 2 0.2\n");
+    for (Session *s : {&a, &b}) {
+      s->cmd("timestep 1e-5");
+      s->cmd("velocity all set 0 0 0");
+      s->cmd("set atom 1 omega 0 0 5");
+      s->cmd("fix 1 all nve/sphere");
+      s->cmd("run 20 post no");
+    }
+    const double ta = a.lmp->atom->torque[a.lmp->atom->map(1)][2];
+    const double tb = b.lmp->atom->torque[b.lmp->atom->map(1)][2];
+    EXPECT_LT(tb, 0.0);
+    EXPECT_NEAR(ta, tb, 1e-12 * std::fabs(tb));
+  }
+  {
+    // rolling given after the history was made without it: its contacts have no room for it
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\nrun 0 post no\n");
+    s.cmd("pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1");
+    EXPECT_LMP_ERROR(s, "run 0",
+                     "rolling or twisting resistance was added after the contact history was "
+                     "created");
   }
 }
