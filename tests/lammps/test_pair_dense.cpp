@@ -174,8 +174,8 @@ TEST(Dense, DryLimitMatchesStockGranular)
 }
 
 // rolling sds and twisting sds (the sub-models of stock pair granular of the same names) with the
-// dry contact law: forces and torques equal stock's, newton on and off. The cap of both is reached
-// (mu_roll N, mu_twist N) within the run: see RollingAndTwistingSlide
+// dry contact law: forces and torques equal stock's, newton on and off; twisting contacts reach their
+// slider (mu_twist N) within the run
 static const char *ROLL_TWIST = " rolling sds 2e4 5.0 0.05 twisting sds 200 0.5 0.05";
 // within one neighbour list: at a rebuild stock pair granular flips the sign of the rolling and
 // twisting histories of a pair whose storage moves to the other grain (its default transfer
@@ -207,6 +207,13 @@ static void rolling_twisting_match_stock(const std::string &newton)
   plain.cmd("run 0 post no");
   ours.cmd("run 0 post no");
   EXPECT_GT(compare(ours, plain).torque, 1e-3);
+  // single(): normal force and twisting torque of each contact
+  ours.cmd("compute pl all pair/local p1 p18");
+  ours.cmd("run 0 post no");
+  int sliding = 0;
+  for (const auto &row : local_rows(ours, "pl"))
+    if (row[0] > 0.0 && std::fabs(row[1]) >= 0.05 * row[0] * (1 - 1e-9)) sliding++;
+  EXPECT_GT(sliding, 10) << "no twisting contact at its slider";
 }
 
 TEST(Dense, RollingTwistingMatchStockGranular)
@@ -310,6 +317,12 @@ TEST(Dense, NewtonOnOffIdenticalViscous)
 {
   newton_on_off_identical(wet_coeffs("viscosity 0.05"));
 }
+// rolling and twisting with the bridges, across neighbour list rebuilds
+TEST(Dense, NewtonOnOffIdenticalRolling)
+{
+  newton_on_off_identical(wet_coeffs("rolling sds 2e4 5.0 0.05 twisting marshall damp_t 0.5"));
+}
+
 TEST(Dense, NewtonOnOffIdenticalViscousTangential)
 {
   newton_on_off_identical(wet_coeffs("viscosity 0.05 visc_t yes"));

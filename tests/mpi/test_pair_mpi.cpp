@@ -38,8 +38,10 @@ std::array<double, NQ> totals(Session &s)
   const char *ex[6] = {"c_sf[1]", "c_sf[2]", "c_p[1]", "c_p[2]", "c_p[4]", "ke"};
   for (int k = 0; k < 6; k++) q[k] = s.eval(ex[k]);
   int dim;
+  // (stock pair granular has no counts: zeros)
+  double none[3] = {0.0, 0.0, 0.0};
   auto *c = (double *) s.lmp->force->pair->extract("bridge_counts", dim);
-  MPI_Allreduce(c, &q[6], 3, MPI_DOUBLE, MPI_SUM, s.lmp->world);
+  MPI_Allreduce(c ? c : none, &q[6], 3, MPI_DOUBLE, MPI_SUM, s.lmp->world);
   return q;
 }
 
@@ -156,7 +158,68 @@ TEST(PairMPI, SameDissipationOn1_2_4RanksNewtonOnAndOff)
     }
 }
 
+// rolling sds and twisting marshall with the bridges: their histories move with the grains between
+// ranks (migration, flips, newton on and off) as the tangential one
+const std::string ROLLING = wet_coeffs("rolling sds 2e4 5.0 0.05 twisting marshall damp_t 0.5");
+
+TEST(PairMPI, SameTotalsOn1_2_4RanksNewtonOnAndOffWithRolling)
+{
+  const int nsteps = 150;
+  const auto ref = run_on(1, "on", nsteps, ROLLING);
+  EXPECT_GT(ref[8], 0.0) << "no bridge beyond contact in the scene";
+  // the rolling and twisting torques change the totals: the comparison sees them
+  EXPECT_GT(std::fabs(ref[1] - run_on(1, "on", nsteps)[1]), 1e-3 * std::fabs(ref[1]));
+  for (int n : {2, 4})
+    expect_same(ref, run_on(n, "on", nsteps, ROLLING), fmt::format("{} ranks, newton on", n));
+  for (int n : {1, 2, 4})
+    expect_same(ref, run_on(n, "off", nsteps, ROLLING), fmt::format("{} ranks, newton off", n));
+}
+
+// the dry limit with rolling sds and twisting sds equals stock pair granular's on 4 ranks, newton
+// on and off, within one neighbour list (test_pair_dense.cpp: at a rebuild stock flips the sign of
+// a pair's rolling and twisting history when its storage moves to the other grain)
+TEST(PairMPI, RollingTwistingMatchStockGranularOn4Ranks)
+{
+  const std::string rt = " rolling sds 2e4 5.0 0.05 twisting sds 200 0.5 0.05";
+  const std::string once = "neighbor 0.4 bin\nneigh_modify delay 0 every 1000 check no\n";
+  const std::string stock = "pair_style granular\npair_coeff * * hertz/material 1e5 0.5 0.3 "
+                            "tangential mindlin_rescale NULL 0.5 0.3 damping tsuji limit_damping" +
+      rt + "\n" + once;
+  // tsuji damping of e = 0.5 is zeta = 0.2264 / sqrt(6) of ours (test_pair_dense.cpp)
+  const double zeta = (1.2728 - 4.2783 * 0.5 + 11.087 * 0.25 - 22.348 * 0.125 + 27.467 * 0.0625 -
+                       18.022 * 0.03125 + 4.8218 * 0.015625) /
+      std::sqrt(6.0);
+  const std::string ours =
+      fmt::format("pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 {:.17g} damp_t 0.5{}\n",
+                  zeta, rt) +
+      once;
+  // the totals at the run's last step (its thermo output), without the set-up of another run (a
+  // rebuild)
+  auto last_step = [](const std::string &newton, const std::string &coeffs) {
+    std::array<double, 5> q{};
+    Session s(MPI_COMM_WORLD);
+    s.cmds("newton " + newton + "\n" + dense_box(6, 6, 6) + coeffs +
+           "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 0.5 remap v\n" + OBSERVE);
+    s.cmd("run 100 post no");
+    const char *ex[5] = {"c_sf[1]", "c_sf[2]", "c_p[1]", "c_p[2]", "c_p[4]"};
+    for (int k = 0; k < 5; k++) q[k] = s.eval(ex[k]);
+    return q;
+  };
+  for (const char *newton : {"on", "off"}) {
+    const auto a = last_step(newton, stock), b = last_step(newton, ours);
+    EXPECT_GT(a[1], 0.0);
+    for (int k = 0; k < 5; k++)
+      EXPECT_NEAR(a[k], b[k], 1e-8 * std::fabs(a[k])) << "newton " << newton << ": " << NAMES[k];
+  }
+}
+
 void restart_4_to_1(const std::string &coeffs);
+
+// the rolling and twisting coefficients and histories are in the restart file
+TEST(PairMPI, RestartWrittenOn4ContinuesOn1WithRolling)
+{
+  restart_4_to_1(ROLLING);
+}
 
 TEST(PairMPI, RestartWrittenOn4ContinuesOn1)
 {
