@@ -112,6 +112,32 @@ TEST(PairRestart, RunAfterReadRestartContinuesWithViscosity)
   run_after_read_restart_continues(wet_coeffs("viscosity 0.05 hmin 2e-3 visc_t yes"));
 }
 
+// the rolling and twisting coefficients and histories come back from a restart file (format 4)
+TEST(PairRestart, RunAfterReadRestartContinuesWithRolling)
+{
+  run_after_read_restart_continues(
+      wet_coeffs("rolling sds 2e4 5.0 0.05 twisting sds 200 0.5 0.05 damp_t 0.5"));
+  run_after_read_restart_continues(wet_coeffs("rolling sds 2e4 5.0 0.05 twisting marshall"));
+}
+
+// write_data writes the rolling and twisting keywords; the data file read back runs
+TEST(PairRestart, WriteDataKeepsRolling)
+{
+  const std::string file = fmt::format("/tmp/gw_data_rolling_{}.data", getpid());
+  Session a;
+  a.cmds(dense_box(3, 3, 3) + wet_coeffs("rolling sds 2e4 5 0.5 twisting marshall"));
+  a.cmd("run 0 post no");
+  a.cmd("write_data " + file);
+  EXPECT_THAT(file_bytes(file),
+              ::testing::HasSubstr("overlap_cap F0 rolling sds 20000 5 0.5 twisting marshall\n"));
+  Session b;
+  b.cmds("units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n"
+         "pair_style wet/hertz/mindlin\nread_data " +
+         file + "\ntimestep 1e-4\n");
+  EXPECT_EQ(error_of(b, "run 0 post no"), "");
+  std::remove(file.c_str());
+}
+
 // write_data writes the keywords `extra` as `expect` says; read back, the forces of a run 0 are those of the
 // original, and the same data with the default coefficients instead give other forces (the test can fail)
 void write_data_keeps(const std::string &extra, const std::string &expect)
@@ -205,11 +231,23 @@ TEST(PairRestart, RefusesOlderFormats)
   a.cmds(dense_box(3, 3, 3) + wet_coeffs("") + "velocity all set 0 0 0\n");
   a.cmd("run 0 post no");
   a.cmd("write_restart " + file);
-  const std::string v3 = file_bytes(file);
+  const std::string v4 = file_bytes(file);
   const std::string lub = dbl(0.0) + dbl(0.0) + int_bytes(0);
   const std::string choices = int_bytes(0) + int_bytes(0);
   const std::string head = dbl(-3.0) + dbl(0.05);
   const std::string coeffs = dbl(1e-3) + dbl(0.0) + int_bytes(0);    // volume theta vratio
+  // format 3 (before rolling and twisting: no models and coefficients after the choices) is read
+  std::string rolling = int_bytes(0) + int_bytes(0);
+  for (int k = 0; k < 6; k++) rolling += dbl(0.0);
+  std::string v3 = v4;
+  ASSERT_TRUE(replace_once(v3, dbl(-4.0) + dbl(0.05), head));
+  ASSERT_TRUE(replace_once(v3, coeffs + lub + choices + rolling, coeffs + lub + choices));
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << v3;
+  {
+    Session b;
+    EXPECT_EQ(error_of(b, "read_restart " + file), "");
+    EXPECT_EQ(error_of(b, "run 0 post no"), "");
+  }
   std::vector<std::pair<std::string, std::string>> olds;
   std::string v2 = v3, v1 = v3;
   ASSERT_TRUE(replace_once(v2, head, dbl(-2.0) + dbl(0.05)));
@@ -226,7 +264,7 @@ TEST(PairRestart, RefusesOlderFormats)
     Session b;
     EXPECT_THAT(error_of(b, "read_restart " + file),
                 ::testing::HasSubstr("Pair wet/hertz/mindlin: restart file starts with " + first +
-                                     " where the format tag -3 belongs"))
+                                     " where the format tag -4 belongs"))
         << "first value " << first;
   }
   std::remove(file.c_str());
