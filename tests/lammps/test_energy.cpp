@@ -315,7 +315,7 @@ TEST(Energy, BridgeCycleDissipatesTheCapillaryWork)
 // capillary hysteresis (24 %).
 namespace {
 struct Balance {
-  double work = 0.0, stored = 0.0, dissipated = 0.0, parts[4] = {0.0, 0.0, 0.0, 0.0};
+  double work = 0.0, stored = 0.0, dissipated = 0.0, parts[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   double residual() const { return work - stored - dissipated; }
 };
 
@@ -335,7 +335,7 @@ compute dis all pair wet/hertz/mindlin
 variable pw equal -0.2*vol*c_p[4]
 compute pe all pe
 variable E equal 1.5*atoms*c_tdef+c_erot+c_pe
-variable D equal c_dis[1]+c_dis[2]+c_dis[3]+c_dis[4]
+variable D equal c_dis[1]+c_dis[2]+c_dis[3]+c_dis[4]+c_dis[5]
 thermo_style custom step v_pw v_E v_D
 thermo 1000
 )");
@@ -343,8 +343,8 @@ thermo 1000
   // temp/deform would then not subtract)
   s.cmd("run 1000 post no");
   const double e0 = s.eval("v_E"), d0 = s.eval("v_D"), p0 = s.eval("v_pw");
-  double parts0[4];
-  for (int k = 0; k < 4; k++) parts0[k] = s.eval(fmt::format("c_dis[{}]", k + 1));
+  double parts0[5];
+  for (int k = 0; k < 5; k++) parts0[k] = s.eval(fmt::format("c_dis[{}]", k + 1));
   const int n = static_cast<int>(std::lround(1.0 / dt));
   s.cmd("fix wb all ave/time 1 1 1 v_pw ave running");
   s.cmd(fmt::format("run {} post no", n));
@@ -353,7 +353,7 @@ thermo 1000
   b.work = (s.eval("f_wb") * (n + 1) - 0.5 * (p0 + s.eval("v_pw"))) * dt;
   b.stored = s.eval("v_E") - e0;
   b.dissipated = s.eval("v_D") - d0;
-  for (int k = 0; k < 4; k++) b.parts[k] = s.eval(fmt::format("c_dis[{}]", k + 1)) - parts0[k];
+  for (int k = 0; k < 5; k++) b.parts[k] = s.eval(fmt::format("c_dis[{}]", k + 1)) - parts0[k];
   return b;
 }
 }    // namespace
@@ -399,6 +399,30 @@ TEST(Energy, ShearedPackingBoundaryWorkIsStoredPlusDissipated)
                   what.c_str(), b.work, b.stored, b.dissipated, b.parts[0], b.parts[1], b.parts[2],
                   b.parts[3], b.residual() / b.work);
     }
+  }
+}
+
+// rolling and twisting resistance: their springs' energy is in pe (the pair's energy), their
+// dissipation in compute pair's fifth value; the balance closes as without them
+TEST(Energy, ShearedPackingBalanceWithRollingAndTwisting)
+{
+  const struct {
+    const char *name, *coeffs, *newton;
+  } cases[] = {
+      {"dry, rolling sds, twisting sds", "rolling sds 2e4 5 0.05 twisting sds 200 0.5 0.05", "on"},
+      {"wet, rolling sds, twisting marshall, tangential damping",
+       "gamma 20 volume 1e-3 damp_t 0.5 rolling sds 2e4 5 0.05 twisting marshall", "off"},
+  };
+  for (const auto &c : cases) {
+    const Balance b = sheared_packing(c.coeffs, c.newton, 5e-5);
+    const std::string what = std::string(c.name) + ", newton " + c.newton;
+    EXPECT_GT(b.work, 1e3) << what;
+    EXPECT_GT(b.parts[4], 1e-2 * b.dissipated) << what << ": rolling and twisting dissipation";
+    EXPECT_LT(std::fabs(b.residual()), 1e-3 * b.dissipated)
+        << what << ": work " << b.work << " stored " << b.stored << " dissipated " << b.dissipated;
+    std::printf("[energy] sheared packing, %s: work %.2f = stored %.2f + dissipated %.2f (rolling "
+                "and twisting %.2f); residual %.3g of the work\n",
+                what.c_str(), b.work, b.stored, b.dissipated, b.parts[4], b.residual() / b.work);
   }
 }
 

@@ -1,6 +1,8 @@
 // Two grains with pair wet/hertz/mindlin against analytic results.
 #include "lmp_session.h"
+
 #include "scenes.h"
+#include <array>
 
 #include "atom.h"
 #include "compute.h"
@@ -642,4 +644,41 @@ TEST(TwoGrains, ExcludedPairsGetNoForce)
     fs->compute_vector();
     EXPECT_EQ(fs->vector[4], 1.0);
   }
+}
+
+// rolling and twisting resistance are contact laws: a bridge between grains apart transmits none.
+// Grain 1 spins (rolling and twisting relative to grain 2) in contact, then the pair is pulled apart
+// within the rupture distance: the bridge holds, the torques vanish and the springs are cleared (back
+// in contact they start again from zero, as a fresh contact does)
+TEST(TwoGrains, RollingAndTwistingOnlyInContact)
+{
+  auto torque = [](Session &s, int id) {
+    auto *a = s.lmp->atom;
+    const int i = a->map(id);
+    return std::array<double, 3>{a->torque[i][0], a->torque[i][1], a->torque[i][2]};
+  };
+  const std::string coeff = "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.1 gamma 1 "
+                            "volume 1e-3 rolling sds 1e3 0 0.5 twisting sds 10 0 0.5\n";
+  Session s, fresh;
+  for (Session *t : {&s, &fresh}) {
+    t->cmds(two_grains(0.999) + coeff);
+    t->cmd("set atom 1 omega 1 0 2");    // twist about x (the normal), roll about z
+  }
+  s.cmd("run 50 post no");
+  const auto in_contact = torque(s, 1);
+  EXPECT_LT(in_contact[0], 0.0);    // twisting resists the spin about the normal
+  EXPECT_GT(std::fabs(in_contact[2]), 0.0);
+  s.cmd("set atom 2 x 1.02");    // a gap of 0.02 < D_rupt = 0.1
+  s.cmd("run 1 post no");
+  int dim;
+  double *counts = (double *) s.lmp->force->pair->extract("bridge_counts", dim);
+  EXPECT_EQ(counts[2], 1.0) << "the bridge beyond contact";
+  for (double t : torque(s, 1)) EXPECT_EQ(t, 0.0);
+  // back in contact: the torques of a fresh contact (with its first step's spring)
+  s.cmd("set atom 2 x 0.999");
+  s.cmd("set atom 1 x 0 y 0 z 0");
+  s.cmd("run 1 post no");
+  fresh.cmd("run 1 post no");
+  const auto again = torque(s, 1), first = torque(fresh, 1);
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(again[k], first[k], 1e-9 * std::fabs(first[2])) << k;
 }
