@@ -150,6 +150,21 @@ void FixNeighHistoryWet::write_restart(FILE *fp)
 
 void FixNeighHistoryWet::unpack_restart(int nlocal, int nth)
 {
+  // the record (size, partner count, per partner its ID and dnum values) must have this scene's
+  // number of values per contact: a file written without rolling or twisting has 4, a scene with them
+  // 8 (pair_coeff rolling/twisting given after read_restart)
+  {
+    const double *extra = atom->extra[nlocal];
+    int m = 0;
+    for (int k = 0; k < nth; k++) m += static_cast<int>(extra[m]);
+    const int size = static_cast<int>(extra[m]), np = static_cast<int>(extra[m + 1]);
+    if (np < 0 || size != 2 + np * (dnum + 1))
+      error->one(FLERR,
+                 "Fix {}: the restart file's contact histories do not have {} values per contact: "
+                 "the pair's rolling or twisting keywords differ from those of the file (add them "
+                 "before the first run of a scene, not after read_restart)",
+                 style, dnum);
+  }
   FixNeighHistory::unpack_restart(nlocal, nth);
   owner[nlocal] = atom->tag[nlocal];
   is_packed = true;

@@ -399,4 +399,17 @@ TEST(PairErrors, RollingMixingAndHistoryLayout)
                      "rolling or twisting resistance was added after the contact history was "
                      "created");
   }
+  {
+    // ... or by a restart file written without it: its contacts' records are refused, not misread
+    const std::string file = fmt::format("/tmp/gw_roll_layout_{}.bin", getpid());
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\ntimestep 1e-5\nrun 1 post no\n");
+    s.cmd("write_restart " + file);
+    Session r;
+    r.cmd("read_restart " + file);
+    r.cmd("pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1");
+    EXPECT_LMP_ERROR(r, "run 0",
+                     "the restart file's contact histories do not have 8 values per contact");
+    std::remove(file.c_str());
+  }
 }
