@@ -24,6 +24,7 @@
 #include "comm.h"
 #include "error.h"
 #include "memory.h"
+#include "my_page.h"
 
 using namespace LAMMPS_NS;
 
@@ -150,22 +151,38 @@ void FixNeighHistoryWet::write_restart(FILE *fp)
 
 void FixNeighHistoryWet::unpack_restart(int nlocal, int nth)
 {
-  // the record (size, partner count, per partner its ID and dnum values) must have this scene's
-  // number of values per contact: a file written without rolling or twisting has 4, a scene with them
-  // 8 (pair_coeff rolling/twisting given after read_restart)
-  {
-    const double *extra = atom->extra[nlocal];
-    int m = 0;
-    for (int k = 0; k < nth; k++) m += static_cast<int>(extra[m]);
-    const int size = static_cast<int>(extra[m]), np = static_cast<int>(extra[m + 1]);
-    if (np < 0 || size != 2 + np * (dnum + 1))
-      error->one(FLERR,
-                 "Fix {}: the restart file's contact histories do not have {} values per contact: "
-                 "the pair's rolling or twisting keywords differ from those of the file (add them "
-                 "before the first run of a scene, not after read_restart)",
-                 style, dnum);
+  // the record: its size, the partner count, per partner its ID and its values. A file written
+  // without rolling or twisting has NHIST (4) values per contact; a scene with them (pair_coeff
+  // rolling/twisting given after read_restart) reads those and starts the rolling and twisting
+  // springs of the contacts from zero (their values follow the tangential ones). Fewer values of
+  // this scene than of the file: refused, not misread
+  const double *extra = atom->extra[nlocal];
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[m]);
+  const int size = static_cast<int>(extra[m]), np = static_cast<int>(extra[m + 1]);
+  const int dfile = np > 0 ? (size - 2) / np - 1 : dnum;
+  if (np < 0 || (np > 0 && (size - 2) % np != 0) || dfile > dnum || dfile < 1)
+    error->one(FLERR,
+               "Fix {}: the restart file's contact histories have {} values per contact, this "
+               "scene {}: the pair's rolling or twisting keywords were removed after the file was "
+               "written, or the file is corrupt",
+               style, dfile, dnum);
+  if (dfile == dnum) {
+    FixNeighHistory::unpack_restart(nlocal, nth);
+  } else {
+    if (ipage_atom == nullptr) allocate_pages();
+    m += 2;
+    npartner[nlocal] = np;
+    maxpartner = MAX(maxpartner, np);
+    partner[nlocal] = ipage_atom->get(np);
+    valuepartner[nlocal] = dpage_atom->get(dnum * np);
+    for (int n = 0; n < np; n++) {
+      partner[nlocal][n] = static_cast<tagint>(ubuf(extra[m++]).i);
+      double *v = &valuepartner[nlocal][dnum * n];
+      for (int k = 0; k < dnum; k++) v[k] = k < dfile ? extra[m + k] : 0.0;
+      m += dfile;
+    }
   }
-  FixNeighHistory::unpack_restart(nlocal, nth);
   owner[nlocal] = atom->tag[nlocal];
   is_packed = true;
 }

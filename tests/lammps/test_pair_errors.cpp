@@ -400,16 +400,26 @@ TEST(PairErrors, RollingMixingAndHistoryLayout)
                      "created");
   }
   {
-    // ... or by a restart file written without it: its contacts' records are refused, not misread
+    // a restart file written without it: its contacts keep their tangential springs, and their
+    // rolling and twisting springs start from zero (the forces are those without, the torques not)
     const std::string file = fmt::format("/tmp/gw_roll_layout_{}.bin", getpid());
     Session s;
-    s.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\ntimestep 1e-5\nrun 1 post no\n");
+    s.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\ntimestep 1e-5\n" +
+           "set atom 1 omega 0 0 5\nfix 1 all nve/sphere\nrun 20 post no\n");
     s.cmd("write_restart " + file);
-    Session r;
-    r.cmd("read_restart " + file);
-    r.cmd("pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1");
-    EXPECT_LMP_ERROR(r, "run 0",
-                     "the restart file's contact histories do not have 8 values per contact");
+    Session with, without;
+    for (Session *r : {&with, &without}) {
+      r->cmd("read_restart " + file);
+      r->cmd("fix 1 all nve/sphere");
+    }
+    with.cmd("pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1");
+    EXPECT_EQ(error_of(with, "run 0 post no"), "");
+    without.cmd("run 0 post no");
+    auto *a = with.lmp->atom, *b = without.lmp->atom;
+    const int ia = a->map(1), ib = b->map(1);
+    EXPECT_NE(b->f[ib][0], 0.0);
+    EXPECT_EQ(a->f[ia][1], b->f[ib][1]);    // the tangential spring read back
+    EXPECT_LT(a->torque[ia][2], b->torque[ib][2] - 1e-6 * std::fabs(b->torque[ib][2]));
     std::remove(file.c_str());
   }
 }
