@@ -401,7 +401,7 @@ TEST(PairErrors, RollingMixingAndHistoryLayout)
   }
   {
     // a restart file written without it: its contacts keep their tangential springs, and their
-    // rolling and twisting springs start from zero (the forces are those without, the torques not)
+    // rolling and twisting springs start from zero (the forces are those without)
     const std::string file = fmt::format("/tmp/gw_roll_layout_{}.bin", getpid());
     Session s;
     s.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\ntimestep 1e-5\n" +
@@ -419,7 +419,11 @@ TEST(PairErrors, RollingMixingAndHistoryLayout)
     const int ia = a->map(1), ib = b->map(1);
     EXPECT_NE(b->f[ib][0], 0.0);
     EXPECT_EQ(a->f[ia][1], b->f[ib][1]);    // the tangential spring read back
-    EXPECT_LT(a->torque[ia][2], b->torque[ib][2] - 1e-6 * std::fabs(b->torque[ib][2]));
+    // a step on: the rolling spring loads and resists the spin
+    with.cmd("run 1 post no");
+    without.cmd("run 1 post no");
+    EXPECT_LT(a->torque[a->map(1)][2],
+              b->torque[b->map(1)][2] - 1e-3 * std::fabs(b->torque[b->map(1)][2]));
     std::remove(file.c_str());
   }
 }
