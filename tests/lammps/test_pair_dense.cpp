@@ -214,6 +214,14 @@ static void rolling_twisting_match_stock(const std::string &newton)
   for (const auto &row : local_rows(ours, "pl"))
     if (row[0] > 0.0 && std::fabs(row[1]) >= 0.05 * row[0] * (1 - 1e-9)) sliding++;
   EXPECT_GT(sliding, 10) << "no twisting contact at its slider";
+  // single()'s energy (with the rolling and twisting springs) summed over the pairs is the pair's
+  // energy of the same step (the kernel's; the energy balance test shows that it holds the springs)
+  ours.cmd("compute pe all pair/local eng");
+  ours.cmd("compute spe all reduce sum c_pe inputs local");
+  ours.cmd("compute ppe all pe pair");
+  ours.cmd("thermo_style custom step c_spe c_ppe");
+  ours.cmd("run 0 post no");
+  EXPECT_NEAR(ours.eval("c_spe"), ours.eval("c_ppe"), 1e-10 * std::fabs(ours.eval("c_ppe")));
 }
 
 TEST(Dense, RollingTwistingMatchStockGranular)
