@@ -240,6 +240,12 @@ template <int EVFLAG, int NEWTON> void PairWetHertzMindlin::eval_rolling()
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       RollingContact c;
       if ((rp.roll == ROLL_NONE && rp.twist == TWIST_NONE) || !rolling_contact(i, j, del, c)) {
+        // apart: the springs are cleared and their energy is lost (as the tangential spring's)
+        if (dissip_on && (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0 || h[3] != 0.0)) {
+          const double a_last = allhist[nhist * jj + 3];
+          dissip[DISS_ROLLING] += (NEWTON || j < nlocal ? 1.0 : 0.5) *
+              rolling_spring_energy(rp, h, param[type[i]][type[j]].kt, a_last);
+        }
         for (int k = 0; k < ROLL_NHIST; k++) h[k] = 0.0;
         continue;
       }

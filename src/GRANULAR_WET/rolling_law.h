@@ -103,6 +103,17 @@ inline TwistCoeff marshall_twisting(double kt8g, double ct, double mu, double a)
   return TwistCoeff{0.5 * kt8g * a * a * a, 0.5 * ct * a * a, 2.0 / 3.0 * mu * a};
 }
 
+// the energy held by the rolling and twisting springs of a contact (history h) of contact radius a:
+// what is lost when the grains separate and the springs are cleared
+inline double rolling_spring_energy(const RollingParam &p, const double *h, double kt8g, double a)
+{
+  double e = 0.0;
+  if (p.roll == ROLL_SDS) e += mindlin_energy(p.k_roll, h);
+  if (p.twist == TWIST_SDS) e += 0.5 * p.k_twist * h[3] * h[3];
+  if (p.twist == TWIST_MARSHALL) e += 0.5 * marshall_twisting(kt8g, 0.0, 0.0, a).k * h[3] * h[3];
+  return e;
+}
+
 // a contact as the rolling and twisting laws see it: unit normal n (from j to i), w_i - w_j, R*,
 // contact radius a now and at the last step (a_prev), the normal force N of the Coulomb bound, the
 // tangential law's 8 G*, damping c_t and friction mu (for twisting marshall)
