@@ -49,6 +49,7 @@ set(LMP_SOURCES
   lammps/test_flow_linearity.cpp
   lammps/test_flow_stats_fix.cpp
   lammps/test_flow_stress.cpp
+  lammps/test_pair_capillary_laws.cpp
   lammps/test_pair_dense.cpp
   lammps/test_pair_errors.cpp
   lammps/test_pair_restart.cpp

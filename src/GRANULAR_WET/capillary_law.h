@@ -269,6 +269,53 @@ struct SoulieLaw {
   }
 };
 
+/* ---------------- one bridge of a pair, by the law chosen (the pair's per-contact kernels) ---------------- */
+
+// the law of each CapillaryLawKind, for a kernel templated on the kind
+template <int KIND> struct CapillaryLawOf;
+template <> struct CapillaryLawOf<LAW_MAUGIS> {
+  using type = MaugisLaw;
+};
+template <> struct CapillaryLawOf<LAW_WILLETT> {
+  using type = WillettLaw;
+};
+template <> struct CapillaryLawOf<LAW_RABINOVICH> {
+  using type = RabinovichLaw;
+};
+template <> struct CapillaryLawOf<LAW_SOULIE> {
+  using type = SoulieLaw;
+};
+template <int KIND> using CapillaryLaw = typename CapillaryLawOf<KIND>::type;
+
+// the volume of a bridge: V as given, or with a ratio r (pair_coeff vratio) V = r a_h^3, a_h = 2 R_h
+inline double bridge_volume(double volume, bool ratio, double rh)
+{
+  return ratio ? volume * 8.0 * rh * rh * rh : volume;
+}
+
+// A bridge of volume V between grains of radii ri, rj: the law's constants and (drupt) its rupture
+// distance by the criterion rule
+template <class Law>
+inline Law bridge_of_volume(double gamma, double volume, double theta, int rule, double ri,
+                            double rj, double &drupt)
+{
+  drupt = capillary_rupture_distance(rule, volume, theta, ri, rj);
+  return Law::make(gamma, volume, theta, ri, rj);
+}
+
+// The pair's overlap choice (contact_law.h, OVERLAP_F0 or OVERLAP_ZERO) on top of any law: with
+// OVERLAP_ZERO no force at d < 0 and a flat potential U(0) there
+template <class Law> inline double bridge_force(const Law &law, double d, int overlap)
+{
+  return d < 0.0 && overlap == OVERLAP_ZERO ? 0.0 : law.force(d);
+}
+
+template <class Law>
+inline double bridge_energy(const Law &law, double d, double drupt, int overlap)
+{
+  return law.energy(d < 0.0 && overlap == OVERLAP_ZERO ? 0.0 : d, drupt);
+}
+
 }    // namespace GranularWet
 
 #endif

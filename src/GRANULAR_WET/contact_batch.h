@@ -44,6 +44,11 @@ struct TypePairParam {
   double hrel;
   int coulomb;    // COULOMB_CONTACT or COULOMB_TOTAL: the N of |F_T| <= mu N
   int overlap;    // OVERLAP_F0 or OVERLAP_ZERO: the bridge force in overlap
+  // the capillary law (capillary_law.h's CapillaryLawKind) and rupture criterion (RuptureRule), and
+  // what the laws other than the type pair's Maugis constants make each bridge from: gamma, the
+  // volume as given (V, or V/a_h^3 with ratio) and theta in radians
+  int law, rupture;
+  double gamma, volume, theta;
 };
 
 // one contact given by plain values (for single() and the tests; the kernel fills its arrays)
@@ -87,6 +92,9 @@ struct alignas(64) ContactBatch {
   double fn[BATCH], f0[BATCH], ftx[BATCH], fty[BATCH], ftz[BATCH], eng[BATCH];
   double fvn[BATCH], fvx[BATCH], fvy[BATCH], fvz[BATCH];
   double dnorm[BATCH], dtan[BATCH], dlub[BATCH], ecap[BATCH];    // ecap: the bridge's potential
+  // in, with LANE_LAW (a law of capillary_law.h made per contact by the pair): the bridge force at
+  // contact F(0) and, with EVFLAG, its potential U(0)
+  double f0law[BATCH], e0law[BATCH];
 
   // the parameters of a type pair into lane k: only those the kernel of a scene (contact_lane with
   // the same WET, FRICTION, DAMP, EVFLAG) reads; by default all of them
@@ -156,6 +164,7 @@ struct alignas(64) ContactBatch {
     c.p.coulomb = COULOMB_CONTACT;
     c.p.overlap = OVERLAP_F0;
     for (int k = 0; k < BATCH; k++) set(k, c);
+    for (int k = 0; k < BATCH; k++) f0law[k] = e0law[k] = 0.0;
   }
 };
 
@@ -218,7 +227,7 @@ struct LaneNormal {
   double vn, fel, fn, cdamp, f0, fvn, hlub, fntot;
 };
 
-template <int WET, int DAMP>
+template <int WET, int DAMP, int LANE_LAW = 0>
 GW_ALWAYS_INLINE LaneNormal lane_normal(const ContactBatch &b, int k, const LaneGeometry &g)
 {
   LaneNormal q;
@@ -239,7 +248,8 @@ GW_ALWAYS_INLINE LaneNormal lane_normal(const ContactBatch &b, int k, const Lane
   q.hlub = 1.0;
   if (WET) {
     // the bridge force in overlap: F0 = 2 pi Gamma cos(theta) R_h, or 0 (overlap_cap zero)
-    q.f0 = capillary_overlap_force(bridge_law(b, k).f0(2.0 * g.rstar), b.overlap_zero[k] != 0.0);
+    const double f0 = LANE_LAW ? b.f0law[k] : bridge_law(b, k).f0(2.0 * g.rstar);
+    q.f0 = capillary_overlap_force(f0, b.overlap_zero[k] != 0.0);
     q.fntot -= q.f0;
   }
   if (WET >= WET_VISC) {
@@ -321,7 +331,7 @@ GW_ALWAYS_INLINE void lane_tangential(ContactBatch &b, int k, const LaneGeometry
 
 // with EVFLAG: the parts of the force, the energy dissipated in the step (not the tangential part:
 // lane_tangential_energy) and the conservative energy
-template <int WET, int DAMP>
+template <int WET, int DAMP, int LANE_LAW = 0>
 GW_ALWAYS_INLINE void lane_parts(ContactBatch &b, int k, const LaneGeometry &g, const LaneNormal &q,
                                  const double *ft, const double *fvt, double etan, double dtan,
                                  double dlub_t, double dt)
@@ -346,8 +356,11 @@ GW_ALWAYS_INLINE void lane_parts(ContactBatch &b, int k, const LaneGeometry &g, 
     const double rh = 2.0 * g.rstar;
     // F0 itself (f0 is the force in overlap): the potential at d >= 0 is that of any
     // overlap_cap choice
-    const double ecap = capillary_energy(law.f0(rh), law.c(rh), -g.h, law.drupt(rh),
-                                         b.overlap_zero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0);
+    const int overlap = b.overlap_zero[k] != 0.0 ? OVERLAP_ZERO : OVERLAP_F0;
+    // a law's own: U(0) + F(0) d in overlap (capillary_law.h), flat with overlap_cap zero
+    const double ecap = LANE_LAW
+        ? b.e0law[k] - capillary_overlap_force(b.f0law[k], overlap == OVERLAP_ZERO) * g.h
+        : capillary_energy(law.f0(rh), law.c(rh), -g.h, law.drupt(rh), overlap);
     b.ecap[k] = ecap;
     e += ecap;
   }
@@ -359,14 +372,16 @@ GW_ALWAYS_INLINE void lane_parts(ContactBatch &b, int k, const LaneGeometry &g, 
 // and capped, as for the force evaluations of a run's set-up and for single().
 // EXACT = 0 may be used when no contact of the batch turns its spring by (u.n)^2/|u|^2 >= 1e-4
 // in this step (then the series of the rotation is exact to round-off); TDAMP = 0 when no
-// contact has tangential damping. Both save square roots and divisions of every lane.
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT = 1, int TDAMP = 1>
+// contact has tangential damping. Both save square roots and divisions of every lane. LANE_LAW = 1:
+// the bridge's F(0) and U(0) are the lane's f0law, e0law (a law other than the type pair's Maugis)
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT = 1, int TDAMP = 1,
+          int LANE_LAW = 0>
 GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
 {
   static_assert(WET < WET_VISC_T || FRICTION,
                 "tangential lubrication is computed with the friction terms");
   const LaneGeometry g = lane_geometry<FRICTION, DAMP>(b, k);
-  const LaneNormal q = lane_normal<WET, DAMP>(b, k, g);
+  const LaneNormal q = lane_normal<WET, DAMP, LANE_LAW>(b, k, g);
   const double nx = g.nx, ny = g.ny, nz = g.nz;
   double fx = q.fntot * nx, fy = q.fntot * ny, fz = q.fntot * nz;
   double ft[3] = {0.0, 0.0, 0.0}, fvt[3] = {0.0, 0.0, 0.0};
@@ -415,7 +430,7 @@ GW_ALWAYS_INLINE void contact_lane(ContactBatch &b, int k, double dt)
   b.fx[k] = fx;
   b.fy[k] = fy;
   b.fz[k] = fz;
-  if (EVFLAG) lane_parts<WET, DAMP>(b, k, g, q, ft, fvt, etan, dtan, dlub_t, dt);
+  if (EVFLAG) lane_parts<WET, DAMP, LANE_LAW>(b, k, g, q, ft, fvt, etan, dtan, dlub_t, dt);
 }
 
 // The lubrication of a bridge between grains apart at gap d (rij = del, rinv = 1/r) for the relative
@@ -445,20 +460,21 @@ GW_ALWAYS_INLINE BridgeLubrication bridge_lubrication(const TypePairParam &p, do
   return l;
 }
 
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT, int TDAMP>
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int EXACT, int TDAMP,
+          int LANE_LAW>
 GW_ALWAYS_INLINE void contact_loop(ContactBatch &b, double dt)
 {
   for (int k = 0; k < BATCH; k++)
-    contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE, EXACT, TDAMP>(b, k, dt);
+    contact_lane<WET, FRICTION, DAMP, EVFLAG, UPDATE, EXACT, TDAMP, LANE_LAW>(b, k, dt);
 }
 
 // the whole batch (all BATCH lanes) in one SIMD loop, the one without exact rotation or tangential
 // damping when no lane needs them (checked first: a few multiplications per lane)
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int LANE_LAW>
 GW_ALWAYS_INLINE void contact_batch_body(ContactBatch &b, double dt)
 {
   if (!(FRICTION && UPDATE && DAMP)) {
-    contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1>(b, dt);
+    contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1, LANE_LAW>(b, dt);
     return;
   }
   int exact = 0, tdamp = 0;
@@ -471,37 +487,37 @@ GW_ALWAYS_INLINE void contact_batch_body(ContactBatch &b, double dt)
   }
   if (exact) {
     if (tdamp)
-      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1>(b, dt);
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 1, LANE_LAW>(b, dt);
     else
-      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 0>(b, dt);
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 1, 0, LANE_LAW>(b, dt);
   } else {
     if (tdamp)
-      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 1>(b, dt);
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 1, LANE_LAW>(b, dt);
     else
-      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 0>(b, dt);
+      contact_loop<WET, FRICTION, DAMP, EVFLAG, UPDATE, 0, 0, LANE_LAW>(b, dt);
   }
 }
 
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int LANE_LAW = 0>
 void contact_batch(ContactBatch &b, double dt)
 {
-  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
+  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE, LANE_LAW>(b, dt);
 }
 
 #ifdef GRANULAR_WET_X86_SIMD
 // the same loop compiled for AVX2 + FMA (4 contacts per instruction) and for AVX-512 (8, with mask
 // registers for the selects); the pair picks one at run time (cpu_has), so that the plugin itself
 // stays generic x86-64
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int LANE_LAW = 0>
 GW_TARGET_AVX2 void contact_batch_avx2(ContactBatch &b, double dt)
 {
-  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
+  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE, LANE_LAW>(b, dt);
 }
 
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE>
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int UPDATE, int LANE_LAW = 0>
 GW_TARGET_AVX512 void contact_batch_avx512(ContactBatch &b, double dt)
 {
-  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE>(b, dt);
+  contact_batch_body<WET, FRICTION, DAMP, EVFLAG, UPDATE, LANE_LAW>(b, dt);
 }
 #endif
 

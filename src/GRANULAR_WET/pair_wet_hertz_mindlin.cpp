@@ -62,7 +62,7 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
       });
   param = nullptr;
   onerad = maxrad = nullptr;
-  wet_level = friction = damping = 0;
+  wet_level = friction = damping = law_kernel = 0;
   dt = 0.0;
   dissipation = 0;
   for (double &d : dissip) d = 0.0;
@@ -136,6 +136,8 @@ void PairWetHertzMindlin::each_coeff_array(Double &&dbl, Integer &&integer)
   integer(visc_t, "visc_t");
   integer(coulomb, "coulomb");
   integer(overlap, "overlap");
+  integer(caplaw, "law");
+  integer(rupture_rule, "rupture");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -159,9 +161,11 @@ void PairWetHertzMindlin::allocate()
           for (int j = 0; j < n; j++) a[i][j] = 0;
       });
   static_assert(COULOMB_CONTACT == 0 && OVERLAP_F0 == 0, "the defaults are zero");
+  static_assert(LAW_MAUGIS == 0, "the default law is zero");
   memory->create(param, n, n, "pair:param");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
+      rupture_rule[i][j] = RUPTURE_LIAN;
       setflag[i][j] = 0;
       param[i][j] = Param{};
     }
@@ -226,6 +230,7 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
 /* ----------------------------------------------------------------------
    pair_coeff I J E nu mu zeta [damp_t x] [gamma G] [volume V | vratio r] [theta deg]
               [viscosity eta] [hmin h] [visc_t yes|no] [coulomb contact|total] [overlap_cap F0|zero]
+              [law maugis|willett|rabinovich|soulie] [rupture cbrt|lian|willett]
 ------------------------------------------------------------------------- */
 
 // one pair_coeff line as given, with where each optional number stands on it (0: not given)
@@ -234,7 +239,9 @@ struct PairWetHertzMindlin::CoeffLine {
   double E, nu, mu, zeta;
   double damp_t = 0.0, gamma = 0.0, volume = 0.0, theta = 0.0, eta = 0.0, hmin = 0.0;
   int vratio = 0, visc_t = 0, coulomb = COULOMB_CONTACT, overlap = OVERLAP_F0;
+  int law = LAW_MAUGIS, rupture = RUPTURE_LIAN;
   int at_damp_t = 0, at_gamma = 0, at_volume = 0, at_theta = 0, at_eta = 0, at_hmin = 0;
+  int at_law = 0, at_rupture = 0;
 };
 
 void PairWetHertzMindlin::coeff(int narg, char **arg)
@@ -261,6 +268,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       visc_t[i][j] = c.visc_t;
       coulomb[i][j] = c.coulomb;
       overlap[i][j] = c.overlap;
+      caplaw[i][j] = c.law;
+      rupture_rule[i][j] = c.rupture;
       setflag[i][j] = 1;
       count++;
     }
@@ -292,6 +301,14 @@ void PairWetHertzMindlin::parse_coeff(int narg, char **arg, CoeffLine &c)
     if (val != a && val != b)
       error->all(FLERR, iarg, "Pair_coeff {}: {} must be {} or {}, got {}", STYLE, key, a, b, val);
     return val == b;
+  };
+  // a keyword's value from a list of names (their index: the enum of capillary_law.h)
+  auto named_choice = [&](int iarg, const char *key, const std::vector<std::string> &names) {
+    for (std::size_t k = 0; k < names.size(); k++)
+      if (names[k] == arg[iarg]) return static_cast<int>(k);
+    error->all(FLERR, iarg, "Pair_coeff {}: {} must be one of {}, got {}", STYLE, key,
+               utils::join_words(names, ", "), arg[iarg]);
+    return 0;
   };
   c.E = number(2, "E");
   c.nu = number(3, "nu");
@@ -332,10 +349,16 @@ void PairWetHertzMindlin::parse_coeff(int narg, char **arg, CoeffLine &c)
       c.coulomb = choice(at, "coulomb", "contact", "total") ? COULOMB_TOTAL : COULOMB_CONTACT;
     } else if (key == "overlap_cap") {
       c.overlap = choice(at, "overlap_cap", "F0", "zero") ? OVERLAP_ZERO : OVERLAP_F0;
+    } else if (key == "law") {
+      c.law = named_choice(at, "law", LAW_NAMES);
+      c.at_law = at;
+    } else if (key == "rupture") {
+      c.rupture = named_choice(at, "rupture", RUPTURE_NAMES);
+      c.at_rupture = at;
     } else
       error->all(FLERR, iarg,
                  "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, "
-                 "theta, viscosity, hmin, visc_t, coulomb, overlap_cap)",
+                 "theta, viscosity, hmin, visc_t, coulomb, overlap_cap, law, rupture)",
                  STYLE, key);
   }
 }
@@ -391,6 +414,17 @@ void PairWetHertzMindlin::check_coeff(const CoeffLine &c)
                "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: "
                "add gamma G > 0 and volume V (or vratio r)",
                STYLE, c.coulomb != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
+  if ((c.at_law || c.at_rupture) && c.gamma == 0.0)
+    error->all(FLERR, c.at_law ? c.at_law : c.at_rupture,
+               "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: "
+               "add gamma G > 0 and volume V (or vratio r)",
+               STYLE, c.at_law ? "law" : "rupture");
+  // Willett's fit holds (and has its limit at contact, the force in overlap) up to 50 degrees
+  if (c.law == LAW_WILLETT && c.theta > 50.0)
+    error->all(FLERR, c.at_theta,
+               "Pair_coeff {}: law willett is fitted for contact angles up to 50 degrees, got "
+               "theta {}: use another law",
+               STYLE, c.theta);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -475,11 +509,23 @@ void PairWetHertzMindlin::check_style_requirements()
 void PairWetHertzMindlin::set_scene_flags()
 {
   int wet = 0, viscous = 0, viscous_t = 0;
+  int wet_law = -1,
+      percontact = 0;    // the law of the wet type pairs, and whether one needs it per contact
   friction = damping = 0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (!setflag[i][j]) continue;
-      if (gamma[i][j] > 0.0) wet = 1;
+      if (gamma[i][j] > 0.0) {
+        wet = 1;
+        // one kernel per law: every wet type pair of the scene has the same one
+        if (wet_law >= 0 && caplaw[i][j] != wet_law)
+          error->all(FLERR,
+                     "Pair {}: type pair {} {} has law {}, another wet type pair law {}: all wet "
+                     "type pairs of a scene must use the same capillary law",
+                     STYLE, i, j, LAW_NAMES[caplaw[i][j]], LAW_NAMES[wet_law]);
+        wet_law = caplaw[i][j];
+        if (kernel_law(caplaw[i][j], rupture_rule[i][j]) != LAW_TYPEPAIR) percontact = 1;
+      }
       if (mu[i][j] > 0.0) friction = 1;
       if (zeta[i][j] > 0.0) damping = 1;
       if (gamma[i][j] > 0.0 && eta[i][j] > 0.0) {
@@ -489,6 +535,7 @@ void PairWetHertzMindlin::set_scene_flags()
     }
   // lubrication only in the scenes that have it
   wet_level = viscous_t ? WET_VISC_T : viscous ? WET_VISC : wet ? WET_BRIDGE : WET_DRY;
+  law_kernel = percontact ? 1 + wet_law : LAW_TYPEPAIR;
   // the tangential lubrication is computed with the friction terms (tangential velocity, torques):
   // visc_t switches them on, also when mu = 0
   if (viscous_t) friction = 1;
@@ -588,8 +635,13 @@ void PairWetHertzMindlin::mix_coeff(int i, int j)
     explicitly("bound friction by different normal forces (coulomb contact vs total)");
   if (both_wet && overlap[i][i] != overlap[j][j])
     explicitly("give different bridge forces in overlap (overlap_cap F0 vs zero)");
+  if (both_wet && caplaw[i][i] != caplaw[j][j]) explicitly("use different capillary laws");
+  if (both_wet && rupture_rule[i][i] != rupture_rule[j][j])
+    explicitly("use different rupture criteria");
   coulomb[i][j] = gamma[i][j] > 0.0 ? coulomb[i][i] : COULOMB_CONTACT;
   overlap[i][j] = gamma[i][j] > 0.0 ? overlap[i][i] : OVERLAP_F0;
+  caplaw[i][j] = gamma[i][j] > 0.0 ? caplaw[i][i] : LAW_MAUGIS;
+  rupture_rule[i][j] = gamma[i][j] > 0.0 ? rupture_rule[i][i] : RUPTURE_LIAN;
 }
 
 // the kernel's values from the coefficients of type pair i j (as given or mixed)
@@ -613,6 +665,9 @@ PairWetHertzMindlin::Param PairWetHertzMindlin::derive_param(int i, int j) const
     p.fcap = law.fcap;
     p.cvol = law.cvol;
     p.dvol = law.dvol;
+    // bridge_law's D is Lian's (the default); rupture cbrt drops its (1 + theta/2)
+    if (rupture_rule[i][j] == RUPTURE_CBRT)
+      p.dvol = (p.ratio ? 2.0 : 1.0) * std::cbrt(volume[i][j]);
   } else {
     p.fcap = 0.0;
     p.cvol = 1.0;
@@ -625,14 +680,22 @@ PairWetHertzMindlin::Param PairWetHertzMindlin::derive_param(int i, int j) const
   p.hrel = hmin[i][j] > 0.0 ? 0.0 : 0.01;
   p.coulomb = p.fcap > 0.0 ? coulomb[i][j] : COULOMB_CONTACT;
   p.overlap = p.fcap > 0.0 ? overlap[i][j] : OVERLAP_F0;
+  p.law = p.fcap > 0.0 ? caplaw[i][j] : LAW_MAUGIS;
+  p.rupture = p.fcap > 0.0 ? rupture_rule[i][j] : RUPTURE_LIAN;
+  p.gamma = p.fcap > 0.0 ? gamma[i][j] : 0.0;
+  p.volume = p.fcap > 0.0 ? volume[i][j] : 0.0;
+  p.theta = contact_angle(theta[i][j]);
   return p;
 }
 
-// largest rupture distance of a type pair (largest grains: R_h grows with both radii)
+// largest rupture distance of a type pair, by its criterion: that of its largest grains (R_h grows
+// with both radii; with Willett's criterion and a volume V, D shrinks as R_h grows, but contact plus D
+// still grows with either radius for grains above 0.05 (1 + theta/2) V^(2/3)/R_max)
 double PairWetHertzMindlin::max_rupture(int i, int j) const
 {
-  const double rh = 2.0 * maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
-  return bridge_of(param[i][j]).drupt(rh);
+  if (!(param[i][j].fcap > 0.0)) return 0.0;
+  double vol;
+  return contact_rupture(param[i][j], maxrad[i], maxrad[j], vol);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -705,12 +768,11 @@ double PairWetHertzMindlin::atom2cut(int i)
 
 double PairWetHertzMindlin::radii2cut(double r1, double r2)
 {
-  double drupt = 0.0;
+  double drupt = 0.0, vol;
   if (wet_level && r1 > 0.0 && r2 > 0.0) {
-    const double rh = 2.0 * r1 * r2 / (r1 + r2);
     for (int i = 1; i <= atom->ntypes; i++)
       for (int j = i; j <= atom->ntypes; j++)
-        if (param[i][j].fcap > 0.0) drupt = MAX(drupt, bridge_of(param[i][j]).drupt(rh));
+        if (param[i][j].fcap > 0.0) drupt = MAX(drupt, contact_rupture(param[i][j], r1, r2, vol));
   }
   return r1 + r2 + drupt;
 }
@@ -762,5 +824,5 @@ void *PairWetHertzMindlin::extract(const char *str, int &dim)
 double PairWetHertzMindlin::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return n * n * (11.0 * sizeof(double) + 5.0 * sizeof(int) + sizeof(Param));
+  return n * n * (11.0 * sizeof(double) + 7.0 * sizeof(int) + sizeof(Param));
 }

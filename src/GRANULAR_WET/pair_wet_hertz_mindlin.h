@@ -79,15 +79,18 @@ class PairWetHertzMindlin : public Pair {
   // input coefficients per type pair (as given or mixed)
   double **E, **nu, **mu, **zeta, **damp_t, **gamma, **volume, **theta;
   int **vratio;
-  double **eta, **hmin;        // meniscus viscosity; h_min as given (0: the default 0.01 R*)
-  int **visc_t;                // tangential lubrication on
-  int **coulomb, **overlap;    // the model's choices (Param::coulomb, Param::overlap)
+  double **eta, **hmin;            // meniscus viscosity; h_min as given (0: the default 0.01 R*)
+  int **visc_t;                    // tangential lubrication on
+  int **coulomb, **overlap;        // the model's choices (Param::coulomb, Param::overlap)
+  int **caplaw, **rupture_rule;    // capillary law and rupture criterion (Param::law, ::rupture)
   Param **param;
 
   int wet_level;    // the kernel's WET level (contact_batch.h) of the scene: 0 dry, 1 bridges, 2 and 3
                     // with lubrication of the bridges (normal, and normal + tangential)
-  int friction;    // the friction terms run: any type pair with mu > 0, or with visc_t yes
-  int damping;     // any type pair with zeta > 0
+  int friction;      // the friction terms run: any type pair with mu > 0, or with visc_t yes
+  int damping;       // any type pair with zeta > 0
+  int law_kernel;    // the kernel's LAW: 0 the type pairs' Maugis constants, or 1 + the law of every
+                     // wet type pair made per contact (pair_wet_hertz_mindlin_common.h)
   double dt;
   int dissipation;         // tally the energy dissipated, every step (pair_style dissipation)
   double dissip[NDISS];    // this rank's part of it
@@ -112,22 +115,23 @@ class PairWetHertzMindlin : public Pair {
   using BatchLoop = void (*)(GranularWet::ContactBatch &, double);
   struct KernelState;
   struct KernelAtom;
-  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
-  template <int WET, int FRICTION, int DAMP, int EVFLAG> BatchLoop batch_loop(bool) const;
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, int LAW = 0> void eval();
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int LAW = 0>
+  BatchLoop batch_loop(bool) const;
   void set_uniform_lanes();
-  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN>
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN, int LAW = 0>
   void scan_atom(KernelState &, int);
   template <bool FROZEN> void load_atom(const KernelState &, int, KernelAtom &) const;
   int sort_neighbours(const KernelState &, const KernelAtom &, int &);
-  template <int FRICTION, int WET, int EVFLAG, int NEWTON>
+  template <int FRICTION, int WET, int EVFLAG, int NEWTON, int LAW = 0>
   void separate(KernelState &, const KernelAtom &, int, double *, int &);
-  template <int WET, int EVFLAG, int NEWTON>
+  template <int WET, int EVFLAG, int NEWTON, int LAW = 0>
   bool bridge_apart(KernelState &, const KernelAtom &, int);
   template <int EVFLAG>
   double bridge_apart_torques(KernelState &, const KernelAtom &, int,
                               const GranularWet::BridgeLubrication &, const double *, double,
                               double, bool);
-  template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN, int LAW = 0>
   void gather_contact(KernelState &, const KernelAtom &, int, double *);
   template <int WET, int FRICTION, int EVFLAG, int NEWTON> void flush_batch(KernelState &);
 
@@ -151,7 +155,10 @@ class PairWetHertzMindlin : public Pair {
   int find_history(int, int, double, double *) const;
   double single_bridge_apart(int, int, const Param &, double, double &);
   double single_contact(int, int, const Param &, const double *, double, double &);
+  double law_at_contact(const Param &, double, double, double *) const;
+  double law_force_energy(const Param &, double, double, double, double &) const;
 
+  int read_restart_format(FILE *);
   void allocate();
   template <class Double, class Integer> void each_coeff_array(Double &&, Integer &&);
   void set_param(int, int);

@@ -10,21 +10,66 @@
 #ifndef LMP_PAIR_WET_HERTZ_MINDLIN_COMMON_H
 #define LMP_PAIR_WET_HERTZ_MINDLIN_COMMON_H
 
+#include "capillary_law.h"
 #include "contact_batch.h"
 #include "contact_law.h"
 
 #include "lmptype.h"
 #include "neigh_list.h"
 
+#include <string>
+#include <vector>
+
 namespace LAMMPS_NS {
 namespace PairWetHertzMindlinCommon {
 
   static const char *const STYLE = "wet/hertz/mindlin";
 
+  // the names of pair_coeff law and rupture, in the order of capillary_law.h's CapillaryLawKind and
+  // RuptureRule
+  static const std::vector<std::string> LAW_NAMES = {"maugis", "willett", "rabinovich", "soulie"};
+  static const std::vector<std::string> RUPTURE_NAMES = {"cbrt", "lian", "willett"};
+
   // the bridge law of a type pair (F0, c, D of a contact from its R_h)
   inline GranularWet::BridgeLaw bridge_of(const GranularWet::TypePairParam &p)
   {
     return GranularWet::BridgeLaw{p.fcap, p.cvol, p.dvol, p.ratio != 0};
+  }
+
+  // The kernel's LAW (its template parameter): LAW_TYPEPAIR runs today's Maugis law from the type
+  // pair's constants scaled by R_h (bridge_of); 1 + a CapillaryLawKind makes that law of
+  // capillary_law.h for each contact, as do Maugis's with Willett's rupture distance, which does not
+  // scale with R_h
+  constexpr int LAW_TYPEPAIR = 0;
+
+  inline int kernel_law(int law, int rupture)
+  {
+    return law == GranularWet::LAW_MAUGIS && rupture != GranularWet::RUPTURE_WILLETT ? LAW_TYPEPAIR
+                                                                                     : 1 + law;
+  }
+
+  // the law struct of a kernel's LAW (Maugis's for LAW_TYPEPAIR, where it is not used)
+  template <int LAW>
+  using KernelCapillaryLaw = GranularWet::CapillaryLaw<LAW == LAW_TYPEPAIR ? 0 : LAW - 1>;
+
+  // the rupture distance of a bridge of type pair p between grains of radii ri, rj in the kernel
+  // of its law, and (v) the bridge's volume
+  inline double contact_rupture(const GranularWet::TypePairParam &p, double ri, double rj,
+                                double &v)
+  {
+    const double rh = GranularWet::harmonic_radius(ri, rj);
+    v = GranularWet::bridge_volume(p.volume, p.ratio != 0, rh);
+    if (kernel_law(p.law, p.rupture) == LAW_TYPEPAIR) return bridge_of(p).drupt(rh);
+    return GranularWet::capillary_rupture_distance(p.rupture, v, p.theta, ri, rj);
+  }
+
+  // the law of a per-contact kernel for a bridge of volume v (LAW_TYPEPAIR: unused, empty)
+  template <int LAW>
+  inline KernelCapillaryLaw<LAW> contact_capillary_law(const GranularWet::TypePairParam &p,
+                                                       double v, double ri, double rj)
+  {
+    return LAW == LAW_TYPEPAIR ? KernelCapillaryLaw<LAW>{}
+                               : KernelCapillaryLaw<LAW>::make(p.gamma, v, p.theta, ri, rj);
   }
 
   // the special-bond levels (1-2, 1-3, 1-4) with special_lj = 0 as bits: their pairs get no force,

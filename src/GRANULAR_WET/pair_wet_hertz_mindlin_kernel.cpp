@@ -45,12 +45,28 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
 #undef GW_K4
 #undef GW_K
   };
+  // the laws made per contact (law_kernel 1-4: maugis with rupture willett, willett, rabinovich,
+  // soulie), each its own kernels for the wet levels 1-3
+#define GW_L(l, w, f, d, e, n) &PairWetHertzMindlin::eval<w, f, d, e, n, l>
+#define GW_L4(l, w, f, d) \
+  GW_L(l, w, f, d, 0, 0), GW_L(l, w, f, d, 0, 1), GW_L(l, w, f, d, 1, 0), GW_L(l, w, f, d, 1, 1)
+#define GW_LAW(l) \
+  { GW_L4(l, 1, 0, 0), GW_L4(l, 1, 0, 1), GW_L4(l, 1, 1, 0), GW_L4(l, 1, 1, 1), \
+    GW_L4(l, 2, 0, 0), GW_L4(l, 2, 0, 1), GW_L4(l, 2, 1, 0), GW_L4(l, 2, 1, 1), \
+    GW_L4(l, 3, 1, 0), GW_L4(l, 3, 1, 1), GW_L4(l, 3, 1, 0), GW_L4(l, 3, 1, 1) }
+  static constexpr Kernel law_table[4][48] = {GW_LAW(1), GW_LAW(2), GW_LAW(3), GW_LAW(4)};
+#undef GW_LAW
+#undef GW_L4
+#undef GW_L
   // clang-format on
   // the dissipation is tallied on the energy path, taken every step when asked for
   const int evpath = evflag || dissipation ? 1 : 0;
   const int index = (wet_level << 4) | (friction << 3) | (damping << 2) | (evpath << 1) |
       (force->newton_pair ? 1 : 0);
-  (this->*table[index])();
+  if (law_kernel && wet_level)
+    (this->*law_table[law_kernel - 1][index - 16])();
+  else
+    (this->*table[index])();
   if (dissipation)
     for (int k = 0; k < NDISS; k++) pvector[k] = dissip[k];
 
@@ -101,7 +117,8 @@ struct PairWetHertzMindlin::KernelAtom {
   const Param *prow;    // param[type[i]]
 };
 
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetHertzMindlin::eval()
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, int LAW>
+void PairWetHertzMindlin::eval()
 {
   if (list->inum == 0) return;
   KernelState s;
@@ -121,7 +138,7 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
   // not in a minimization (whichflag 2): its iterations have no time step
   s.dissip = EVFLAG && dissipation && s.update && update->whichflag == 1;
   s.uniform = atom->ntypes == 1;
-  s.run = batch_loop<WET, FRICTION, DAMP, EVFLAG>(s.update);
+  s.run = batch_loop<WET, FRICTION, DAMP, EVFLAG, LAW>(s.update);
   s.nb = 0;
   if (s.uniform) set_uniform_lanes();
   // contacts with frozen grains (fix freeze) take m* from the moving grain: a scene without them
@@ -131,27 +148,29 @@ template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void PairWetH
 
   if (DAMP && s.fbit)
     for (int ii = 0; ii < list->inum; ii++)
-      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, true>(s, list->ilist[ii]);
+      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, true, LAW>(s, list->ilist[ii]);
   else
     for (int ii = 0; ii < list->inum; ii++)
-      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, false>(s, list->ilist[ii]);
+      scan_atom<WET, FRICTION, DAMP, EVFLAG, NEWTON, false, LAW>(s, list->ilist[ii]);
   if (s.nb) flush_batch<WET, FRICTION, EVFLAG, NEWTON>(s);
 }
 
-// the batch loop of this scene for the instruction set chosen (pair_style simd)
-template <int WET, int FRICTION, int DAMP, int EVFLAG>
+// the batch loop of this scene for the instruction set chosen (pair_style simd); a per-contact law
+// (LAW) gives each lane its bridge's F(0) and U(0)
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int LAW>
 PairWetHertzMindlin::BatchLoop PairWetHertzMindlin::batch_loop(bool history_update) const
 {
+  constexpr int L = LAW != LAW_TYPEPAIR;
 #ifdef GRANULAR_WET_X86_SIMD
   if (simd == static_cast<int>(Simd::AVX2))
-    return history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1>
-                          : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0>;
+    return history_update ? &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 1, L>
+                          : &contact_batch_avx2<WET, FRICTION, DAMP, EVFLAG, 0, L>;
   if (simd == static_cast<int>(Simd::AVX512))
-    return history_update ? &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 1>
-                          : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0>;
+    return history_update ? &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 1, L>
+                          : &contact_batch_avx512<WET, FRICTION, DAMP, EVFLAG, 0, L>;
 #endif
-  return history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1>
-                        : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0>;
+  return history_update ? &contact_batch<WET, FRICTION, DAMP, EVFLAG, 1, L>
+                        : &contact_batch<WET, FRICTION, DAMP, EVFLAG, 0, L>;
 }
 
 // one atom type (the usual scene: polydispersity through the diameters): the parameters are the
@@ -163,7 +182,7 @@ void PairWetHertzMindlin::set_uniform_lanes()
 
 // the neighbours of atom i: sorted into contacts and pairs apart that were touching (or bridged);
 // the bridges of the pairs apart are computed here, the contacts go into the batch
-template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN>
+template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN, int LAW>
 GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
 {
   KernelAtom a;
@@ -178,8 +197,8 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
 
   for (int m = 0; m < na; m++) {
     const int jj = apart[m];
-    separate<FRICTION, WET, EVFLAG, NEWTON>(s, a, jlist[jj] & NEIGHMASK, &allhist[NHIST * jj],
-                                            touch[jj]);
+    separate<FRICTION, WET, EVFLAG, NEWTON, LAW>(s, a, jlist[jj] & NEIGHMASK, &allhist[NHIST * jj],
+                                                 touch[jj]);
   }
 
   // in contact (a bridge forms, or stays, at contact): into the batch
@@ -187,8 +206,8 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
     const int jj = in_contact[m];
     if (WET && EVFLAG) s.bnew[s.nb] = touch[jj] == 0;
     touch[jj] = 1;
-    gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN>(s, a, jlist[jj] & NEIGHMASK,
-                                                        &allhist[NHIST * jj]);
+    gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN, LAW>(s, a, jlist[jj] & NEIGHMASK,
+                                                             &allhist[NHIST * jj]);
     if (++s.nb == BATCH) flush_batch<WET, FRICTION, EVFLAG, NEWTON>(s);
   }
 }
@@ -252,7 +271,7 @@ GW_ALWAYS_INLINE int PairWetHertzMindlin::sort_neighbours(const KernelState &s, 
 
 // neighbour j of atom a, apart now and touching or bridged before (its history and flag): its
 // tangential spring is gone (and its energy with it); its bridge holds (force) or ruptures
-template <int FRICTION, int WET, int EVFLAG, int NEWTON>
+template <int FRICTION, int WET, int EVFLAG, int NEWTON, int LAW>
 GW_ALWAYS_INLINE void PairWetHertzMindlin::separate(KernelState &s, const KernelAtom &a, int j,
                                                     double *hist, int &touch)
 {
@@ -261,7 +280,7 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::separate(KernelState &s, const Kernel
     dissip[DISS_TANGENTIAL] += w * mindlin_energy(a.prow[s.type[j]].kt * hist[3], hist);
   }
   hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
-  if (!WET || !bridge_apart<WET, EVFLAG, NEWTON>(s, a, j))
+  if (!WET || !bridge_apart<WET, EVFLAG, NEWTON, LAW>(s, a, j))
     touch = 0;    // bridge ruptured (or dry pair separated)
 }
 
@@ -305,8 +324,9 @@ PairWetHertzMindlin::bridge_apart_torques(KernelState &s, const KernelAtom &a, i
 }
 
 // the bridge of a pair apart (not in contact) that was bridged: its force if it holds (true), or
-// false when it ruptures
-template <int WET, int EVFLAG, int NEWTON>
+// false when it ruptures. A per-contact law (LAW) gives the force, energy and rupture distance; the
+// lubrication is the meniscus's of the same volume (c of the type pair)
+template <int WET, int EVFLAG, int NEWTON, int LAW>
 GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const KernelAtom &a, int j)
 {
   const double *const x = s.x, *const v = s.v, *const omega = s.omega;
@@ -323,11 +343,15 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
   const double d = r - radsum;
   const double rh = 2.0 * a.rad * radj / radsum;
   const BridgeLaw law = bridge_of(p);
-  const double drupt = law.drupt(rh);
-  if (!(d < drupt)) return false;
+  double vol = 0.0;
+  const double drupt = LAW ? contact_rupture(p, a.rad, radj, vol) : law.drupt(rh);
+  // (a per-contact law has no bridge of a dry pair to compute)
+  if (!(d < drupt) || (LAW && !(p.fcap > 0.0))) return false;
   const double f0 = law.f0(rh), c = law.c(rh);
+  const KernelCapillaryLaw<LAW> claw = contact_capillary_law<LAW>(p, vol, a.rad, radj);
   // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
-  double fpair = -capillary_force(f0, c, d, p.overlap) / r;
+  double fpair =
+      -(LAW ? bridge_force(claw, d, p.overlap) : capillary_force(f0, c, d, p.overlap)) / r;
   const bool jown = NEWTON || j < s.nlocal;
   double fxp = 0.0, fyp = 0.0, fzp = 0.0;    // the non-central part (tangential lubrication)
   if (WET >= WET_VISC) {
@@ -371,7 +395,9 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
   }
   if (EVFLAG) {
     // the energy is the conservative bridge potential: the lubrication only dissipates
-    const double e = eflag_either ? capillary_energy(f0, c, d, drupt, p.overlap) : 0.0;
+    const double e = !eflag_either ? 0.0
+        : LAW                      ? bridge_energy(claw, d, drupt, p.overlap)
+                                   : capillary_energy(f0, c, d, drupt, p.overlap);
     if (WET >= WET_VISC_T)
       ev_tally_xyz(i, j, s.nlocal, NEWTON, e, 0.0, fxp, fyp, fzp, delx, dely, delz);
     else
@@ -382,7 +408,7 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
 
 // a contact into lane s.nb of the batch. rij is computed again here rather than stored for every
 // neighbour by the sort (most are not contacts)
-template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
+template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN, int LAW>
 GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const KernelAtom &a,
                                                           int j, double *hist)
 {
@@ -430,6 +456,21 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const 
     b.a_last[k] = hist[3];
   }
   if (!s.uniform) b.set_lane_param<WET, FRICTION, DAMP, EVFLAG>(k, a.prow[s.type[j]]);
+  if (WET && LAW) {
+    // the law's force at contact, and its potential there when the energy is tallied (or the
+    // bridge forms with the dissipation tallied: its cost, flush_batch); none for a dry pair
+    const Param &p = a.prow[s.type[j]];
+    double f0 = 0.0, e0 = 0.0;
+    if (p.fcap > 0.0) {
+      double vol;
+      const double drupt = contact_rupture(p, a.rad, radj, vol);
+      const KernelCapillaryLaw<LAW> claw = contact_capillary_law<LAW>(p, vol, a.rad, radj);
+      f0 = claw.force(0.0);
+      if (EVFLAG && (eflag_either || (s.dissip && s.bnew[k]))) e0 = claw.energy(0.0, drupt);
+    }
+    b.f0law[k] = f0;
+    b.e0law[k] = e0;
+  }
 }
 
 // compute the batch and add its forces, torques (and energy, virial) to the atoms

@@ -34,15 +34,15 @@ void PairWetHertzMindlin::write_restart(FILE *fp)
         const double lub[2] = {eta[i][j], hmin[i][j]};
         fwrite(lub, sizeof(double), 2, fp);
         fwrite(&visc_t[i][j], sizeof(int), 1, fp);
-        const int choice[2] = {coulomb[i][j], overlap[i][j]};
-        fwrite(choice, sizeof(int), 2, fp);
+        const int choice[4] = {coulomb[i][j], overlap[i][j], caplaw[i][j], rupture_rule[i][j]};
+        fwrite(choice, sizeof(int), 4, fp);
       }
     }
 }
 
 void PairWetHertzMindlin::read_restart(FILE *fp)
 {
-  read_restart_settings(fp);
+  const int format = read_restart_format(fp);
   allocate();
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++)
@@ -50,18 +50,26 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
-      // as write_restart writes them: 8 doubles, vratio, eta and hmin, visc_t, coulomb and overlap
+      // as write_restart writes them: 8 doubles, vratio, eta and hmin, visc_t, coulomb and overlap,
+      // and (format 4) law and rupture; a format 3 file has today's defaults for those
       double vals[8], lub[2];
-      int ints[4];
+      int ints[6] = {0, 0, 0, 0, LAW_MAUGIS, RUPTURE_LIAN};
+      const int nchoice = format >= 4 ? 5 : 3;
       if (me == 0) {
         utils::sfread(FLERR, vals, sizeof(double), 8, fp, nullptr, error);
         utils::sfread(FLERR, &ints[0], sizeof(int), 1, fp, nullptr, error);
         utils::sfread(FLERR, lub, sizeof(double), 2, fp, nullptr, error);
-        utils::sfread(FLERR, &ints[1], sizeof(int), 3, fp, nullptr, error);
+        utils::sfread(FLERR, &ints[1], sizeof(int), nchoice, fp, nullptr, error);
       }
       MPI_Bcast(vals, 8, MPI_DOUBLE, 0, world);
       MPI_Bcast(lub, 2, MPI_DOUBLE, 0, world);
-      MPI_Bcast(ints, 4, MPI_INT, 0, world);
+      MPI_Bcast(ints, 6, MPI_INT, 0, world);
+      if (ints[4] < 0 || ints[4] >= (int) LAW_NAMES.size() || ints[5] < 0 ||
+          ints[5] >= (int) RUPTURE_NAMES.size())
+        error->all(FLERR,
+                   "Pair {}: restart file has unknown law/rupture values {} {} for types {} {}: "
+                   "the file is corrupt",
+                   STYLE, ints[4], ints[5], i, j);
       if ((ints[2] != COULOMB_CONTACT && ints[2] != COULOMB_TOTAL) ||
           (ints[3] != OVERLAP_F0 && ints[3] != OVERLAP_ZERO))
         error->all(
@@ -83,12 +91,14 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       visc_t[i][j] = ints[1];
       coulomb[i][j] = ints[2];
       overlap[i][j] = ints[3];
+      caplaw[i][j] = ints[4];
+      rupture_rule[i][j] = ints[5];
     }
 }
 
-// The settings start with the tag -format (a negative whole number), then dt_fraction. Format 3: the
-// coefficients of write_restart per type pair
-static constexpr double RESTART_FORMAT = 3.0;
+// The settings start with the tag -format (a negative whole number), then dt_fraction. Format 4: the
+// coefficients of write_restart per type pair; format 3 (still read) lacks law and rupture
+static constexpr double RESTART_FORMAT = 4.0, RESTART_FORMAT_OLDEST = 3.0;
 
 void PairWetHertzMindlin::write_restart_settings(FILE *fp)
 {
@@ -99,28 +109,36 @@ void PairWetHertzMindlin::write_restart_settings(FILE *fp)
 
 void PairWetHertzMindlin::read_restart_settings(FILE *fp)
 {
+  read_restart_format(fp);
+}
+
+// the settings; returns the file's format
+int PairWetHertzMindlin::read_restart_format(FILE *fp)
+{
   double vals[2] = {0.0, 0.0};
   if (comm->me == 0) utils::sfread(FLERR, vals, sizeof(double), 2, fp, nullptr, error);
   MPI_Bcast(vals, 2, MPI_DOUBLE, 0, world);
   const double tag = vals[0];
   dt_fraction = vals[1];
-  if (tag != -RESTART_FORMAT)
+  if (tag != -RESTART_FORMAT && tag != -RESTART_FORMAT_OLDEST)
     error->all(FLERR,
-               "Pair {}: restart file starts with {} where the format tag {} belongs: the file is "
-               "corrupt, of another format or not written by this pair style",
-               STYLE, tag, -RESTART_FORMAT);
+               "Pair {}: restart file starts with {} where the format tag {} (or {}) belongs: the "
+               "file is corrupt, of another format or not written by this pair style",
+               STYLE, tag, -RESTART_FORMAT, -RESTART_FORMAT_OLDEST);
   if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
     error->all(
         FLERR,
         "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
         STYLE, dt_fraction);
+  return static_cast<int>(-tag);
 }
 
 /* ---------------------------------------------------------------------- */
 
 static void write_coeff_line(FILE *fp, double E, double nu, double mu, double zeta, double damp_t,
                              double gamma, double volume, double theta, int ratio, double eta,
-                             double hmin, int visc_t, int coulomb, int overlap)
+                             double hmin, int visc_t, int coulomb, int overlap, int law,
+                             int rupture)
 {
   fmt::print(fp, " {:.17g} {:.17g} {:.17g} {:.17g} damp_t {:.17g}", E, nu, mu, zeta, damp_t);
   if (gamma > 0.0)
@@ -133,6 +151,8 @@ static void write_coeff_line(FILE *fp, double E, double nu, double mu, double ze
   if (gamma > 0.0)
     fmt::print(fp, " coulomb {} overlap_cap {}", coulomb == COULOMB_TOTAL ? "total" : "contact",
                overlap == OVERLAP_ZERO ? "zero" : "F0");
+  if (gamma > 0.0 && (law != LAW_MAUGIS || rupture != RUPTURE_LIAN))
+    fmt::print(fp, " law {} rupture {}", LAW_NAMES[law], RUPTURE_NAMES[rupture]);
   fputc('\n', fp);
 }
 
@@ -142,7 +162,7 @@ void PairWetHertzMindlin::write_data(FILE *fp)
     fmt::print(fp, "{}", i);
     write_coeff_line(fp, E[i][i], nu[i][i], mu[i][i], zeta[i][i], damp_t[i][i], gamma[i][i],
                      volume[i][i], theta[i][i], vratio[i][i], eta[i][i], hmin[i][i], visc_t[i][i],
-                     coulomb[i][i], overlap[i][i]);
+                     coulomb[i][i], overlap[i][i], caplaw[i][i], rupture_rule[i][i]);
   }
 }
 
@@ -160,6 +180,6 @@ void PairWetHertzMindlin::write_data_all(FILE *fp)
       fmt::print(fp, "{} {}", i, j);
       write_coeff_line(fp, Ej, nuj, mu[i][j], zeta[i][j], damp_t[i][j], gamma[i][j], volume[i][j],
                        theta[i][j], vratio[i][j], eta[i][j], hmin[i][j], visc_t[i][j],
-                       coulomb[i][j], overlap[i][j]);
+                       coulomb[i][j], overlap[i][j], caplaw[i][j], rupture_rule[i][j]);
     }
 }

@@ -34,7 +34,8 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   const double r = sqrt(rsq);
   const double rstar = radi * radj / radsum;
   svector[SV_GAP] = r - radsum;
-  svector[SV_F0] = bridge_of(p).f0(2.0 * rstar);
+  svector[SV_F0] = law_kernel && p.fcap > 0.0 ? law_at_contact(p, radi, radj, nullptr)
+                                              : bridge_of(p).f0(2.0 * rstar);
 
   double hist[NHIST] = {0.0, 0.0, 0.0, 0.0};
   const int flag = find_history(i, j, rsq, hist);
@@ -102,11 +103,18 @@ double PairWetHertzMindlin::single_bridge_apart(int i, int j, const Param &p, do
   const double rstar = radi * radj / radsum;
   const BridgeLaw law = bridge_of(p);
   const double rh = 2.0 * rstar;
-  const double f0 = law.f0(rh), c = law.c(rh), drupt = law.drupt(rh);
+  const double f0 = law.f0(rh), c = law.c(rh);
+  double vol, energy;
+  const double drupt = law_kernel ? contact_rupture(p, radi, radj, vol) : law.drupt(rh);
   const double d = r - radsum;
   if (!(d < drupt)) return 0.0;
   svector[SV_BRIDGE] = 1.0;
-  svector[SV_FCAP] = capillary_force(f0, c, d, p.overlap);
+  if (law_kernel) {
+    svector[SV_FCAP] = law_force_energy(p, radi, radj, d, energy);
+  } else {
+    svector[SV_FCAP] = capillary_force(f0, c, d, p.overlap);
+    energy = capillary_energy(f0, c, d, drupt, p.overlap);
+  }
   if (p.visc > 0.0) {
     double **x = atom->x, **v = atom->v, **omega = atom->omega;
     double del[3], dv[3], w[3];
@@ -122,7 +130,41 @@ double PairWetHertzMindlin::single_bridge_apart(int i, int j, const Param &p, do
     svector[SV_FVZ] = l.fvt[2];
   }
   fforce = (svector[SV_FVN] - svector[SV_FCAP]) / r;
-  return capillary_energy(f0, c, d, drupt, p.overlap);
+  return energy;
+}
+
+// the scene's per-contact law (law_kernel) for a bridge of type pair p: its force F(0) at contact and
+// (e0, unless null) its potential U(0) there
+double PairWetHertzMindlin::law_at_contact(const Param &p, double radi, double radj,
+                                           double *e0) const
+{
+  double energy;
+  const double f0 = law_force_energy(p, radi, radj, 0.0, energy);
+  if (e0) *e0 = energy;
+  return f0;
+}
+
+// the scene's per-contact law for a bridge of type pair p at gap d: its force (returned) and energy,
+// with the overlap choice
+double PairWetHertzMindlin::law_force_energy(const Param &p, double radi, double radj, double d,
+                                             double &energy) const
+{
+  double vol;
+  const double drupt = contact_rupture(p, radi, radj, vol);
+  auto eval = [&](auto law) {
+    energy = bridge_energy(law, d, drupt, p.overlap);
+    return bridge_force(law, d, p.overlap);
+  };
+  switch (law_kernel) {
+    case 1 + LAW_WILLETT:
+      return eval(contact_capillary_law<1 + LAW_WILLETT>(p, vol, radi, radj));
+    case 1 + LAW_RABINOVICH:
+      return eval(contact_capillary_law<1 + LAW_RABINOVICH>(p, vol, radi, radj));
+    case 1 + LAW_SOULIE:
+      return eval(contact_capillary_law<1 + LAW_SOULIE>(p, vol, radi, radj));
+    default:
+      return eval(contact_capillary_law<1 + LAW_MAUGIS>(p, vol, radi, radj));
+  }
 }
 
 // a contact: the kernel's own contact law (contact_lane), with the history as stored (rescaled and
@@ -152,7 +194,13 @@ double PairWetHertzMindlin::single_contact(int i, int j, const Param &p, const d
   in.p = p;
   ContactBatch &cb = *batch;
   cb.set(0, in);
-  contact_lane<WET_VISC_T, 1, 1, 1, 0>(cb, 0, 0.0);
+  if (law_kernel) {
+    // the bridge's F(0) and U(0) by its law, as the kernel gathers them
+    cb.f0law[0] = cb.e0law[0] = 0.0;
+    if (p.fcap > 0.0) cb.f0law[0] = law_at_contact(p, radi, radj, &cb.e0law[0]);
+    contact_lane<WET_VISC_T, 1, 1, 1, 0, 1, 1, 1>(cb, 0, 0.0);
+  } else
+    contact_lane<WET_VISC_T, 1, 1, 1, 0>(cb, 0, 0.0);
 
   svector[SV_CONTACT] = 1.0;
   svector[SV_FN] = cb.fn[0];

@@ -269,7 +269,63 @@ TEST(PairErrors, ChoiceKeywords)
   EXPECT_EQ(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 coulomb contact overlap_cap F0"), "");
   EXPECT_EQ(error_for_coeff(wet + "coulomb total overlap_cap zero"), "");
   EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 colour 3"),
-              ::testing::ContainsRegex("allowed: .*visc_t, coulomb, overlap_cap\\)"));
+              ::testing::ContainsRegex("allowed: .*visc_t, coulomb, overlap_cap, law, rupture\\)"));
+}
+
+// law and rupture: the names allowed, only on a wet pair, Willett's fit range, one law per scene, and
+// two wet types of different laws or criteria do not mix
+TEST(PairErrors, CapillaryLawKeywords)
+{
+  const std::string wet = "pair_coeff * * 1e5 0.3 0.3 0.1 gamma 1 volume 1e-3 ";
+  EXPECT_THAT(error_for_coeff(wet + "law laplace"),
+              ::testing::ContainsRegex("Pair_coeff wet/hertz/mindlin: law must be one of maugis, "
+                                       "willett, rabinovich, soulie, got laplace"));
+  EXPECT_THAT(
+      error_for_coeff(wet + "rupture V"),
+      ::testing::ContainsRegex(
+          "Pair_coeff wet/hertz/mindlin: rupture must be one of cbrt, lian, willett, got V"));
+  EXPECT_THAT(error_for_coeff(wet + "law"), ::testing::ContainsRegex("[Mm]issing argument"));
+  EXPECT_THAT(error_for_coeff(wet + "rupture"), ::testing::ContainsRegex("[Mm]issing argument"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 law soulie"),
+              ::testing::ContainsRegex(
+                  "law concerns the capillary bridge and has no effect on a dry pair"));
+  EXPECT_THAT(error_for_coeff("pair_coeff * * 1e5 0.3 0.3 0.1 rupture cbrt"),
+              ::testing::ContainsRegex(
+                  "rupture concerns the capillary bridge and has no effect on a dry pair"));
+  EXPECT_THAT(error_for_coeff(wet + "law willett theta 55"),
+              ::testing::ContainsRegex(
+                  "law willett is fitted for contact angles up to 50 degrees, got theta 55"));
+  EXPECT_EQ(error_for_coeff(wet + "law willett theta 50 rupture willett"), "");
+  EXPECT_EQ(error_for_coeff(wet + "law rabinovich theta 80 rupture cbrt"), "");
+
+  const std::string two_types = "units lj\natom_style sphere\natom_modify map array\ncomm_modify "
+                                "vel yes\nregion b block -3 3 -3 3 -3 3\n"
+                                "create_box 2 b\ncreate_atoms 1 single 0 0 0\ncreate_atoms 2 "
+                                "single 1 0 0\nset atom * diameter 1 density 1\n";
+  const std::string w = "1e5 0.3 0.3 0.1 gamma 1 volume 1e-3";
+  {
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " law soulie\npair_coeff 2 2 " + w + "\n");
+    // the scene has two laws (whether pair 1 2 is given or mixed)
+    EXPECT_LMP_ERROR(s, "run 0",
+                     "type pair 2 2 has law maugis, another wet type pair law soulie: all wet "
+                     "type pairs of a scene must use the same capillary law");
+  }
+  {
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " rupture cbrt\npair_coeff 2 2 " + w + "\n");
+    EXPECT_LMP_ERROR(s, "run 0",
+                     "types 1 and 2 use different rupture criteria: set pair_coeff 1 2 explicitly");
+    s.cmd("pair_coeff 1 2 " + w + " rupture willett");
+    EXPECT_EQ(error_of(s, "run 0 post no"), "");
+  }
+  {
+    // a dry type mixes with a wet one of any law (the mixed pair is dry)
+    Session s;
+    s.cmds(two_types + PS + "pair_coeff 1 1 " + w +
+           " law willett rupture willett\npair_coeff 2 2 1e5 0.3 0.3 0.1\n");
+    EXPECT_EQ(error_of(s, "run 0 post no"), "");
+  }
 }
 
 // two wet types with different choices: no mixing (refused until the 1 2 pair is given); a dry type

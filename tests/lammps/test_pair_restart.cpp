@@ -170,7 +170,7 @@ TEST(PairRestart, LosingBridgesWouldShow)
   std::remove(file.c_str());
 }
 
-// the model's choices come back from a restart file (format 3) and from write_data
+// the model's choices come back from a restart file and from write_data
 TEST(PairRestart, RunAfterReadRestartContinuesWithChoices)
 {
   run_after_read_restart_continues(wet_coeffs("coulomb total overlap_cap zero"));
@@ -179,6 +179,18 @@ TEST(PairRestart, RunAfterReadRestartContinuesWithChoices)
 TEST(PairRestart, WriteDataKeepsChoices)
 {
   write_data_keeps("overlap_cap zero", "volume 0.001 theta 0 coulomb contact overlap_cap zero\n");
+}
+
+// the capillary law and rupture criterion come back from a restart file (format 4) and from
+// write_data
+TEST(PairRestart, RunAfterReadRestartContinuesWithLaw)
+{
+  run_after_read_restart_continues(wet_coeffs("theta 20 law willett rupture willett"));
+}
+
+TEST(PairRestart, WriteDataKeepsLaw)
+{
+  write_data_keeps("law soulie rupture cbrt", "overlap_cap F0 law soulie rupture cbrt\n");
 }
 
 // Restart files of the layouts before format 3 (no released version wrote them): format 2 (tag -2,
@@ -205,11 +217,29 @@ TEST(PairRestart, RefusesOlderFormats)
   a.cmds(dense_box(3, 3, 3) + wet_coeffs("") + "velocity all set 0 0 0\n");
   a.cmd("run 0 post no");
   a.cmd("write_restart " + file);
-  const std::string v3 = file_bytes(file);
+  const std::string v4 = file_bytes(file);
   const std::string lub = dbl(0.0) + dbl(0.0) + int_bytes(0);
   const std::string choices = int_bytes(0) + int_bytes(0);
   const std::string head = dbl(-3.0) + dbl(0.05);
+  // format 3 (no law and rupture) is read, with the defaults: the same forces as format 4
+  std::string v3 = v4;
   const std::string coeffs = dbl(1e-3) + dbl(0.0) + int_bytes(0);    // volume theta vratio
+  ASSERT_TRUE(replace_once(v3, dbl(-4.0) + dbl(0.05), head));
+  ASSERT_TRUE(replace_once(v3, coeffs + lub + choices + int_bytes(0) + int_bytes(1),
+                           coeffs + lub + choices));
+  {
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << v3;
+    Session b, c;
+    b.cmd("read_restart " + file);
+    b.cmd("run 0 post no");
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << v4;
+    c.cmd("read_restart " + file);
+    c.cmd("run 0 post no");
+    const auto got = state(b), ref = state(c);
+    ASSERT_EQ(got.size(), ref.size());
+    for (const auto &[tag, r] : ref)
+      for (int k = 0; k < 6; k++) EXPECT_EQ(got.at(tag)[k], r[k]) << "atom " << tag;
+  }
   std::vector<std::pair<std::string, std::string>> olds;
   std::string v2 = v3, v1 = v3;
   ASSERT_TRUE(replace_once(v2, head, dbl(-2.0) + dbl(0.05)));
@@ -226,7 +256,7 @@ TEST(PairRestart, RefusesOlderFormats)
     Session b;
     EXPECT_THAT(error_of(b, "read_restart " + file),
                 ::testing::HasSubstr("Pair wet/hertz/mindlin: restart file starts with " + first +
-                                     " where the format tag -3 belongs"))
+                                     " where the format tag -4 (or -3) belongs"))
         << "first value " << first;
   }
   std::remove(file.c_str());
