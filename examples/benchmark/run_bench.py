@@ -78,7 +78,11 @@ def main():
              "granular": "granular hertz/material+mindlin_rescale+tsuji", "granhertz": "gran/hertz/history",
              "generic": "wet/hertz/mindlin, dry, simd no (SSE2 loop)",
              "wetvisc": "wet/hertz/mindlin, wet P*=1, viscosity 0.1",
-             "wetvisct": "wet/hertz/mindlin, wet P*=1, viscosity 0.1 visc_t"}
+             "wetvisct": "wet/hertz/mindlin, wet P*=1, viscosity 0.1 visc_t",
+             "wetmaugisw": "wet/hertz/mindlin, wet P*=1, maugis rupture willett",
+             "wetwillett": "wet/hertz/mindlin, wet P*=1, law willett",
+             "wetrabinovich": "wet/hertz/mindlin, wet P*=1, law rabinovich",
+             "wetsoulie": "wet/hertz/mindlin, wet P*=1, law soulie"}
     # per style the fastest of the repetitions (least disturbed by other load), per atom-step
     print(f"\n{'style':50s} {'pair cpu s':>12s} {'us/atom-step':>13s}")
     for k in [k for k in names if k in runs[0]]:
@@ -95,7 +99,12 @@ def main():
               # comparisons across builds do not depend on the machine's load; and the cost of the viscosity
               ("wet / granular", "wetwet", "granular", None),
               ("wet+viscosity / wet", "wetvisc", "wetwet", None),
-              ("wet+viscosity+visc_t / wet", "wetvisct", "wetwet", None)]
+              ("wet+viscosity+visc_t / wet", "wetvisct", "wetwet", None),
+              # each capillary law's kernel against the default (Maugis from the type pair's constants)
+              ("maugis rupture willett / maugis", "wetmaugisw", "wetwet", None),
+              ("willett / maugis", "wetwillett", "wetwet", None),
+              ("rabinovich / maugis", "wetrabinovich", "wetwet", None),
+              ("soulie / maugis", "wetsoulie", "wetwet", None)]
     ratios = [q for q in ratios if q[1] in runs[0] and q[2] in runs[0]]
     print("\nper repetition: " + ", ".join(name for name, *_ in ratios))
     for r in runs:
