@@ -85,6 +85,7 @@ set(GW_SOURCES
   pair_wet_hertz_mindlin.cpp
   pair_wet_hertz_mindlin_checks.cpp
   pair_wet_hertz_mindlin_kernel.cpp
+  pair_wet_hertz_mindlin_migration.cpp
   pair_wet_hertz_mindlin_restart.cpp
   pair_wet_hertz_mindlin_single.cpp)
 list(TRANSFORM GW_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/GRANULAR_WET/)

@@ -52,6 +52,7 @@ set(LMP_SOURCES
   lammps/test_pair_capillary_laws.cpp
   lammps/test_pair_dense.cpp
   lammps/test_pair_errors.cpp
+  lammps/test_pair_migration.cpp
   lammps/test_pair_restart.cpp
   lammps/test_pair_two_grains.cpp
   lammps/test_pair_workflows.cpp

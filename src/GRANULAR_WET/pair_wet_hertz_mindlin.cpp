@@ -63,6 +63,17 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   param = nullptr;
   onerad = maxrad = nullptr;
   wet_level = friction = damping = law_kernel = 0;
+  migration = 0;
+  film_index = -1;
+  mig_vmin = 0.0;
+  mig_draw = 1.0;
+  mig_spread = 0.0;
+  quantum = 0.0;
+  nhist = NHIST;
+  mig_comm = 0;
+  mig_moved = 0.0;
+  restart_nhist = 0;
+  for (double &l : liquid) l = 0.0;
   dt = 0.0;
   dissipation = 0;
   for (double &d : dissip) d = 0.0;
@@ -175,6 +186,7 @@ void PairWetHertzMindlin::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style wet/hertz/mindlin [dt_fraction f] [simd yes|no|avx2|avx512] [dissipation yes|no]
+                                [migration d_name] [vmin V] [draw f] [spread b]
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::settings(int narg, char **arg)
@@ -184,6 +196,11 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
   simd = static_cast<int>(default_simd());
   dissipation = 0;
   for (int k = 0; k < NDISS; k++) dissip[k] = pvector[k] = 0.0;
+  migration = 0;
+  mig_vmin = 0.0;
+  mig_draw = 1.0;
+  mig_spread = 0.0;
+  int at_migration_only = 0;    // a migration parameter given without migration
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
@@ -218,11 +235,46 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
         utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dissipation", error);
       dissipation = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "migration") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin migration", error);
+      // the films: a per-atom double vector of fix property/atom, named as set and dump name it
+      if (!utils::strmatch(arg[iarg + 1], "^d_\\w+$"))
+        error->all(FLERR, iarg + 2,
+                   "Pair_style {} migration needs the film vector of a fix property/atom, d_name "
+                   "(e.g. fix liquid all property/atom d_film), got {}",
+                   STYLE, arg[iarg + 1]);
+      migration = 1;
+      film_name = arg[iarg + 1] + 2;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "vmin") == 0 || strcmp(arg[iarg], "draw") == 0 ||
+               strcmp(arg[iarg], "spread") == 0) {
+      const std::string key = arg[iarg];
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin " + key, error);
+      const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      const bool ok = key == "vmin" ? val >= 0.0
+          : key == "draw"           ? val > 0.0 && val <= 1.0
+                                    : val >= 0.0 && val <= 1.0;
+      if (!ok || !std::isfinite(val))
+        error->all(FLERR, iarg + 2, "Pair_style {} {} must be {}, got {}", STYLE, key,
+                   key == "vmin"       ? "a volume >= 0"
+                       : key == "draw" ? "a fraction in (0, 1]"
+                                       : "a fraction in [0, 1]",
+                   arg[iarg + 1]);
+      (key == "vmin" ? mig_vmin : key == "draw" ? mig_draw : mig_spread) = val;
+      at_migration_only = iarg + 1;
+      iarg += 2;
     } else
       error->all(FLERR, iarg + 1,
-                 "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd, dissipation)",
+                 "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd, dissipation, "
+                 "migration, vmin, draw, spread)",
                  STYLE, arg[iarg]);
   }
+  if (at_migration_only && !migration)
+    error->all(FLERR, at_migration_only,
+               "Pair_style {} {} is a parameter of liquid migration: add migration d_name", STYLE,
+               arg[at_migration_only - 1]);
   // compute pair of this style has the dissipated energies as its vector only when they are tallied
   nextra = dissipation ? NDISS : 0;
 }
@@ -453,6 +505,15 @@ void PairWetHertzMindlin::init_style()
   dt_run_warned = 0;
   dt_next_check = 0;
   check_physics();
+  // the bridges' volumes are one more history value
+  nhist = migration ? NHIST + 1 : NHIST;
+  if ((fix_history && fix_history->get_dnum() != nhist) ||
+      (!fix_history && restart_nhist && restart_nhist != nhist))
+    error->all(
+        FLERR,
+        "Pair {}: liquid migration cannot be switched {} between runs: its bridge volumes are "
+        "part of the contact history; start a new pair_style (or read a restart file)",
+        STYLE, migration ? "on" : "off");
   set_history_fix();
 
   auto fixlist = modify->get_fix_by_style("^freeze");
@@ -461,6 +522,7 @@ void PairWetHertzMindlin::init_style()
   freeze_group_bit = fixlist.empty() ? 0 : fixlist.front()->groupbit;
 
   set_type_radii();
+  init_migration();
   // cutsq < 0 until Pair::init (or pair hybrid) sets it from init_one's cutoff: a later init_one is
   // fix adapt's reinit during the run, with the neighbour lists of that cutoff (see init_one)
   for (int i = 1; i <= atom->ntypes; i++)
@@ -536,6 +598,8 @@ void PairWetHertzMindlin::set_scene_flags()
   // lubrication only in the scenes that have it
   wet_level = viscous_t ? WET_VISC_T : viscous ? WET_VISC : wet ? WET_BRIDGE : WET_DRY;
   law_kernel = percontact ? 1 + wet_law : LAW_TYPEPAIR;
+  // migration: every bridge its own volume, so every law is made per contact
+  if (migration && wet) law_kernel = 1 + wet_law + LAW_MIGRATION;
   // the tangential lubrication is computed with the friction terms (tangential velocity, torques):
   // visc_t switches them on, also when mu = 0
   if (viscous_t) friction = 1;
@@ -548,7 +612,7 @@ void PairWetHertzMindlin::set_history_fix()
 {
   if (!fix_history) {
     fix_history = dynamic_cast<FixNeighHistoryWet *>(modify->replace_fix(
-        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY/WET {}", history_id, NHIST), 0));
+        history_id + "_DUMMY", fmt::format("{} all NEIGH_HISTORY/WET {}", history_id, nhist), 0));
     fix_history->pair = this;
   } else {
     fix_history = dynamic_cast<FixNeighHistoryWet *>(modify->get_fix_by_id(history_id));
@@ -798,6 +862,7 @@ void PairWetHertzMindlin::transfer_history(double *source, double *target, int, 
   target[1] = -source[1];
   target[2] = -source[2];
   target[3] = source[3];
+  if (nhist > NHIST) target[NHIST] = source[NHIST];    // the bridge's volume
 }
 
 /* ---------------------------------------------------------------------- */
@@ -815,6 +880,13 @@ void *PairWetHertzMindlin::extract(const char *str, int &dim)
     count_bridges(bridge_counts[0], bridge_counts[1], bridge_counts[2]);
     dim = 1;
     return (void *) bridge_counts;
+  }
+  // liquid migration, over all ranks (collective): total, film, bridge liquid, the films' mean and
+  // variance, the liquid moved
+  if (strcmp(str, "liquid") == 0) {
+    migration_totals();
+    dim = 1;
+    return (void *) liquid;
   }
   return nullptr;
 }

@@ -52,13 +52,18 @@ class PairWetHertzMindlin : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   void transfer_history(double *, double *, int, int) override;
   void *extract(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
   void reset_dt() override;
 
   // local sums over the pair's own neighbour list (see the .cpp); valid after a force computation
   void count_bridges(double &contacts, double &bridges, double &open) const;
 
-  // per-contact history: tangential displacement (3), contact radius of the last step
+  // per-contact history: tangential displacement (3), contact radius of the last step; with liquid
+  // migration one more: the bridge's volume in quanta (slot NHIST)
   static constexpr int NHIST = 4;
 
   // single() extras (svector), see doc/pair_wet_hertz_mindlin.rst
@@ -90,7 +95,22 @@ class PairWetHertzMindlin : public Pair {
   int friction;      // the friction terms run: any type pair with mu > 0, or with visc_t yes
   int damping;       // any type pair with zeta > 0
   int law_kernel;    // the kernel's LAW: 0 the type pairs' Maugis constants, or 1 + the law of every
-                     // wet type pair made per contact (pair_wet_hertz_mindlin_common.h)
+                     // wet type pair made per contact, + 4 with migration (pair_..._common.h)
+
+  // liquid migration (pair_style migration; pair_wet_hertz_mindlin_migration.cpp): the films are the
+  // per-atom vector film_name of a fix property/atom (volumes); the bridges' volumes in quanta are
+  // history slot NHIST; the type pair's volume is its largest bridge
+  int migration;
+  std::string film_name;
+  int film_index;
+  double mig_vmin, mig_draw, mig_spread;
+  double quantum;             // the liquid quantum, fixed once set (restart files carry it)
+  int nhist;                  // history values per pair: NHIST, or NHIST + 1 with migration
+  int mig_comm;               // what the next forward/reverse communication carries
+  std::vector<double> mig;    // per atom (local + ghost): MIG_* fields
+  double mig_moved;           // the liquid this rank moved (formations, ruptures, spread)
+  double liquid[6];     // extract("liquid"): total, film, bridge liquid, film mean, variance, moved
+  int restart_nhist;    // history values per pair of the restart file read (0: none)
   double dt;
   int dissipation;         // tally the energy dissipated, every step (pair_style dissipation)
   double dissip[NDISS];    // this rank's part of it
@@ -126,7 +146,7 @@ class PairWetHertzMindlin : public Pair {
   template <int FRICTION, int WET, int EVFLAG, int NEWTON, int LAW = 0>
   void separate(KernelState &, const KernelAtom &, int, double *, int &);
   template <int WET, int EVFLAG, int NEWTON, int LAW = 0>
-  bool bridge_apart(KernelState &, const KernelAtom &, int);
+  bool bridge_apart(KernelState &, const KernelAtom &, int, const double *);
   template <int EVFLAG>
   double bridge_apart_torques(KernelState &, const KernelAtom &, int,
                               const GranularWet::BridgeLubrication &, const double *, double,
@@ -153,12 +173,15 @@ class PairWetHertzMindlin : public Pair {
   void mix_coeff(int, int);
   Param derive_param(int, int) const;
   int find_history(int, int, double, double *) const;
-  double single_bridge_apart(int, int, const Param &, double, double &);
+  double single_bridge_apart(int, int, const Param &, double, double, double &);
   double single_contact(int, int, const Param &, const double *, double, double &);
-  double law_at_contact(const Param &, double, double, double *) const;
-  double law_force_energy(const Param &, double, double, double, double &) const;
+  double law_at_contact(const Param &, double, double, double, double *) const;
+  double law_force_energy(const Param &, double, double, double, double, double &) const;
 
   int read_restart_format(FILE *);
+  void init_migration();
+  void migrate();
+  void migration_totals();
   void allocate();
   template <class Double, class Integer> void each_coeff_array(Double &&, Integer &&);
   void set_param(int, int);

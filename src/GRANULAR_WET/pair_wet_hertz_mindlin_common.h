@@ -41,6 +41,8 @@ namespace PairWetHertzMindlinCommon {
   // capillary_law.h for each contact, as do Maugis's with Willett's rupture distance, which does not
   // scale with R_h
   constexpr int LAW_TYPEPAIR = 0;
+  // with liquid migration (every bridge its own volume, history slot NHIST): 1 + law + LAW_MIGRATION
+  constexpr int LAW_MIGRATION = 4;
 
   inline int kernel_law(int law, int rupture)
   {
@@ -50,7 +52,8 @@ namespace PairWetHertzMindlinCommon {
 
   // the law struct of a kernel's LAW (Maugis's for LAW_TYPEPAIR, where it is not used)
   template <int LAW>
-  using KernelCapillaryLaw = GranularWet::CapillaryLaw<LAW == LAW_TYPEPAIR ? 0 : LAW - 1>;
+  using KernelCapillaryLaw =
+      GranularWet::CapillaryLaw<LAW == LAW_TYPEPAIR ? 0 : (LAW - 1) % LAW_MIGRATION>;
 
   // the rupture distance of a bridge of type pair p between grains of radii ri, rj in the kernel
   // of its law, and (v) the bridge's volume
@@ -60,6 +63,13 @@ namespace PairWetHertzMindlinCommon {
     const double rh = GranularWet::harmonic_radius(ri, rj);
     v = GranularWet::bridge_volume(p.volume, p.ratio != 0, rh);
     if (kernel_law(p.law, p.rupture) == LAW_TYPEPAIR) return bridge_of(p).drupt(rh);
+    return GranularWet::capillary_rupture_distance(p.rupture, v, p.theta, ri, rj);
+  }
+
+  // the rupture distance of a bridge of volume v (liquid migration: its own) of type pair p
+  inline double rupture_of_volume(const GranularWet::TypePairParam &p, double ri, double rj,
+                                  double v)
+  {
     return GranularWet::capillary_rupture_distance(p.rupture, v, p.theta, ri, rj);
   }
 

@@ -54,7 +54,9 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   { GW_L4(l, 1, 0, 0), GW_L4(l, 1, 0, 1), GW_L4(l, 1, 1, 0), GW_L4(l, 1, 1, 1), \
     GW_L4(l, 2, 0, 0), GW_L4(l, 2, 0, 1), GW_L4(l, 2, 1, 0), GW_L4(l, 2, 1, 1), \
     GW_L4(l, 3, 1, 0), GW_L4(l, 3, 1, 1), GW_L4(l, 3, 1, 0), GW_L4(l, 3, 1, 1) }
-  static constexpr Kernel law_table[4][48] = {GW_LAW(1), GW_LAW(2), GW_LAW(3), GW_LAW(4)};
+  // and the same with liquid migration (every bridge its own volume)
+  static constexpr Kernel law_table[8][48] = {GW_LAW(1), GW_LAW(2), GW_LAW(3), GW_LAW(4),
+                                              GW_LAW(5), GW_LAW(6), GW_LAW(7), GW_LAW(8)};
 #undef GW_LAW
 #undef GW_L4
 #undef GW_L
@@ -63,6 +65,9 @@ void PairWetHertzMindlin::compute(int eflag, int vflag)
   const int evpath = evflag || dissipation ? 1 : 0;
   const int index = (wet_level << 4) | (friction << 3) | (damping << 2) | (evpath << 1) |
       (force->newton_pair ? 1 : 0);
+  // liquid migration: formations and ruptures exchange liquid first, so that the forces of the step
+  // see the bridges' volumes after it
+  if (migration && wet_level) migrate();
   if (law_kernel && wet_level)
     (this->*law_table[law_kernel - 1][index - 16])();
   else
@@ -190,6 +195,8 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
   int *touch = fix_history->firstflag[i];
   double *allhist = fix_history->firstvalue[i];
   const int *jlist = list->firstneigh[i];
+  // with liquid migration each pair's history has the bridge's volume too
+  constexpr int stride = LAW > LAW_MIGRATION ? NHIST + 1 : NHIST;
   int na;
   const int nc = sort_neighbours(s, a, na);
   const int *const in_contact = scan.data();
@@ -197,7 +204,7 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
 
   for (int m = 0; m < na; m++) {
     const int jj = apart[m];
-    separate<FRICTION, WET, EVFLAG, NEWTON, LAW>(s, a, jlist[jj] & NEIGHMASK, &allhist[NHIST * jj],
+    separate<FRICTION, WET, EVFLAG, NEWTON, LAW>(s, a, jlist[jj] & NEIGHMASK, &allhist[stride * jj],
                                                  touch[jj]);
   }
 
@@ -207,7 +214,7 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
     if (WET && EVFLAG) s.bnew[s.nb] = touch[jj] == 0;
     touch[jj] = 1;
     gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN, LAW>(s, a, jlist[jj] & NEIGHMASK,
-                                                             &allhist[NHIST * jj]);
+                                                             &allhist[stride * jj]);
     if (++s.nb == BATCH) flush_batch<WET, FRICTION, EVFLAG, NEWTON>(s);
   }
 }
@@ -280,7 +287,7 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::separate(KernelState &s, const Kernel
     dissip[DISS_TANGENTIAL] += w * mindlin_energy(a.prow[s.type[j]].kt * hist[3], hist);
   }
   hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
-  if (!WET || !bridge_apart<WET, EVFLAG, NEWTON, LAW>(s, a, j))
+  if (!WET || !bridge_apart<WET, EVFLAG, NEWTON, LAW>(s, a, j, hist))
     touch = 0;    // bridge ruptured (or dry pair separated)
 }
 
@@ -327,7 +334,8 @@ PairWetHertzMindlin::bridge_apart_torques(KernelState &s, const KernelAtom &a, i
 // false when it ruptures. A per-contact law (LAW) gives the force, energy and rupture distance; the
 // lubrication is the meniscus's of the same volume (c of the type pair)
 template <int WET, int EVFLAG, int NEWTON, int LAW>
-GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const KernelAtom &a, int j)
+GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const KernelAtom &a, int j,
+                                                        const double *hist)
 {
   const double *const x = s.x, *const v = s.v, *const omega = s.omega;
   double *const f = s.f;
@@ -344,9 +352,15 @@ GW_ALWAYS_INLINE bool PairWetHertzMindlin::bridge_apart(KernelState &s, const Ke
   const double rh = 2.0 * a.rad * radj / radsum;
   const BridgeLaw law = bridge_of(p);
   double vol = 0.0;
-  const double drupt = LAW ? contact_rupture(p, a.rad, radj, vol) : law.drupt(rh);
+  double drupt = LAW ? contact_rupture(p, a.rad, radj, vol) : law.drupt(rh);
+  if (LAW > LAW_MIGRATION) {
+    // the bridge's own volume (none: no bridge, ruptured by migrate() or never formed)
+    vol = hist[NHIST] * quantum;
+    drupt = vol > 0.0 ? rupture_of_volume(p, a.rad, radj, vol) : 0.0;
+  }
   // (a per-contact law has no bridge of a dry pair to compute)
-  if (!(d < drupt) || (LAW && !(p.fcap > 0.0))) return false;
+  if (!(d < drupt) || (LAW && !(p.fcap > 0.0)) || (LAW > LAW_MIGRATION && !(vol > 0.0)))
+    return false;
   const double f0 = law.f0(rh), c = law.c(rh);
   const KernelCapillaryLaw<LAW> claw = contact_capillary_law<LAW>(p, vol, a.rad, radj);
   // d may round to just below 0 here (rsq >= radsum^2): the overlap choice applies then too
@@ -461,9 +475,13 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::gather_contact(KernelState &s, const 
     // bridge forms with the dissipation tallied: its cost, flush_batch); none for a dry pair
     const Param &p = a.prow[s.type[j]];
     double f0 = 0.0, e0 = 0.0;
-    if (p.fcap > 0.0) {
-      double vol;
-      const double drupt = contact_rupture(p, a.rad, radj, vol);
+    double vol = LAW > LAW_MIGRATION ? hist[NHIST] * quantum : 1.0;
+    if (p.fcap > 0.0 && vol > 0.0) {
+      double drupt = contact_rupture(p, a.rad, radj, vol);
+      if (LAW > LAW_MIGRATION) {
+        vol = hist[NHIST] * quantum;
+        drupt = rupture_of_volume(p, a.rad, radj, vol);
+      }
       const KernelCapillaryLaw<LAW> claw = contact_capillary_law<LAW>(p, vol, a.rad, radj);
       f0 = claw.force(0.0);
       if (EVFLAG && (eflag_either || (s.dissip && s.bnew[k]))) e0 = claw.energy(0.0, drupt);

@@ -105,6 +105,14 @@ void PairWetHertzMindlin::write_restart_settings(FILE *fp)
   const double tag = -RESTART_FORMAT;
   fwrite(&tag, sizeof(double), 1, fp);
   fwrite(&dt_fraction, sizeof(double), 1, fp);
+  // format 4: liquid migration (its parameters, the quantum, the history values per pair, the name
+  // of the film vector)
+  const double mig[6] = {(double) migration, mig_vmin, mig_draw,
+                         mig_spread,         quantum,  (double) nhist};
+  fwrite(mig, sizeof(double), 6, fp);
+  const int len = migration ? (int) film_name.size() : 0;
+  fwrite(&len, sizeof(int), 1, fp);
+  if (len) fwrite(film_name.data(), sizeof(char), len, fp);
 }
 
 void PairWetHertzMindlin::read_restart_settings(FILE *fp)
@@ -130,7 +138,30 @@ int PairWetHertzMindlin::read_restart_format(FILE *fp)
         FLERR,
         "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
         STYLE, dt_fraction);
-  return static_cast<int>(-tag);
+  const int format = static_cast<int>(-tag);
+  if (format >= 4) {
+    double mig[6];
+    int len = 0;
+    if (comm->me == 0) {
+      utils::sfread(FLERR, mig, sizeof(double), 6, fp, nullptr, error);
+      utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(mig, 6, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    if (len < 0 || len > 4096 || (mig[5] != NHIST && mig[5] != NHIST + 1))
+      error->all(FLERR, "Pair {}: restart file has a corrupt migration record", STYLE);
+    std::string name(len, ' ');
+    if (comm->me == 0 && len) utils::sfread(FLERR, &name[0], sizeof(char), len, fp, nullptr, error);
+    MPI_Bcast(&name[0], len, MPI_CHAR, 0, world);
+    migration = mig[0] != 0.0;
+    mig_vmin = mig[1];
+    mig_draw = mig[2];
+    mig_spread = mig[3];
+    quantum = mig[4];
+    restart_nhist = (int) mig[5];
+    film_name = name;
+  }
+  return format;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -34,13 +34,15 @@ double PairWetHertzMindlin::single(int i, int j, int itype, int jtype, double rs
   const double r = sqrt(rsq);
   const double rstar = radi * radj / radsum;
   svector[SV_GAP] = r - radsum;
-  svector[SV_F0] = law_kernel && p.fcap > 0.0 ? law_at_contact(p, radi, radj, nullptr)
-                                              : bridge_of(p).f0(2.0 * rstar);
-
-  double hist[NHIST] = {0.0, 0.0, 0.0, 0.0};
+  double hist[NHIST + 1] = {0.0, 0.0, 0.0, 0.0, 0.0};
   const int flag = find_history(i, j, rsq, hist);
+  // with migration the bridge's own volume (none: no bridge), otherwise the type pair's (-1)
+  const double vol = migration ? hist[NHIST] * quantum : -1.0;
+  svector[SV_F0] = law_kernel && p.fcap > 0.0 ? law_at_contact(p, radi, radj, vol, nullptr)
+                                              : bridge_of(p).f0(2.0 * rstar);
   if (r < radsum) return single_contact(i, j, p, hist, r, fforce);
-  if (wet_level && flag && p.fcap > 0.0) return single_bridge_apart(i, j, p, r, fforce);
+  if (wet_level && flag && p.fcap > 0.0 && vol != 0.0)
+    return single_bridge_apart(i, j, p, r, vol, fforce);
   return 0.0;
 }
 
@@ -52,9 +54,10 @@ int PairWetHertzMindlin::find_history(int i, int j, double rsq, double *hist) co
   int flag = 0;
   // copy one stored history, seen from i (sign -1 when stored from the partner's side)
   auto take = [&](int a, int jj, double sign) {
-    const double *hv = &fix_history->firstvalue[a][NHIST * jj];
+    const double *hv = &fix_history->firstvalue[a][nhist * jj];
     for (int k = 0; k < 3; k++) hist[k] = sign * hv[k];
     hist[3] = hv[3];
+    if (nhist > NHIST) hist[NHIST] = hv[NHIST];
     flag = fix_history->firstflag[a][jj];
   };
   auto lookup = [&](int a, int b, double sign) {
@@ -95,7 +98,7 @@ int PairWetHertzMindlin::find_history(int i, int j, double rsq, double *hist) co
 
 // a bridge between grains apart (gap below D_rupt): the kernel's capillary force and lubrication
 // (bridge_apart) with the current velocities
-double PairWetHertzMindlin::single_bridge_apart(int i, int j, const Param &p, double r,
+double PairWetHertzMindlin::single_bridge_apart(int i, int j, const Param &p, double r, double vol,
                                                 double &fforce)
 {
   const double radi = atom->radius[i], radj = atom->radius[j];
@@ -104,13 +107,14 @@ double PairWetHertzMindlin::single_bridge_apart(int i, int j, const Param &p, do
   const BridgeLaw law = bridge_of(p);
   const double rh = 2.0 * rstar;
   const double f0 = law.f0(rh), c = law.c(rh);
-  double vol, energy;
-  const double drupt = law_kernel ? contact_rupture(p, radi, radj, vol) : law.drupt(rh);
+  double v, energy;
+  double drupt = law_kernel ? contact_rupture(p, radi, radj, v) : law.drupt(rh);
+  if (vol >= 0.0) drupt = rupture_of_volume(p, radi, radj, vol);
   const double d = r - radsum;
   if (!(d < drupt)) return 0.0;
   svector[SV_BRIDGE] = 1.0;
   if (law_kernel) {
-    svector[SV_FCAP] = law_force_energy(p, radi, radj, d, energy);
+    svector[SV_FCAP] = law_force_energy(p, radi, radj, vol, d, energy);
   } else {
     svector[SV_FCAP] = capillary_force(f0, c, d, p.overlap);
     energy = capillary_energy(f0, c, d, drupt, p.overlap);
@@ -135,35 +139,39 @@ double PairWetHertzMindlin::single_bridge_apart(int i, int j, const Param &p, do
 
 // the scene's per-contact law (law_kernel) for a bridge of type pair p: its force F(0) at contact and
 // (e0, unless null) its potential U(0) there
-double PairWetHertzMindlin::law_at_contact(const Param &p, double radi, double radj,
+double PairWetHertzMindlin::law_at_contact(const Param &p, double radi, double radj, double vol,
                                            double *e0) const
 {
-  double energy;
-  const double f0 = law_force_energy(p, radi, radj, 0.0, energy);
+  double energy = 0.0;
+  const double f0 = vol == 0.0 ? 0.0 : law_force_energy(p, radi, radj, vol, 0.0, energy);
   if (e0) *e0 = energy;
   return f0;
 }
 
 // the scene's per-contact law for a bridge of type pair p at gap d: its force (returned) and energy,
-// with the overlap choice
-double PairWetHertzMindlin::law_force_energy(const Param &p, double radi, double radj, double d,
-                                             double &energy) const
+// with the overlap choice; its volume vol (migration), or the type pair's (vol < 0)
+double PairWetHertzMindlin::law_force_energy(const Param &p, double radi, double radj, double vol,
+                                             double d, double &energy) const
 {
-  double vol;
-  const double drupt = contact_rupture(p, radi, radj, vol);
+  double v;
+  double drupt = contact_rupture(p, radi, radj, v);
+  if (vol >= 0.0) {
+    v = vol;
+    drupt = rupture_of_volume(p, radi, radj, vol);
+  }
   auto eval = [&](auto law) {
     energy = bridge_energy(law, d, drupt, p.overlap);
     return bridge_force(law, d, p.overlap);
   };
-  switch (law_kernel) {
-    case 1 + LAW_WILLETT:
-      return eval(contact_capillary_law<1 + LAW_WILLETT>(p, vol, radi, radj));
-    case 1 + LAW_RABINOVICH:
-      return eval(contact_capillary_law<1 + LAW_RABINOVICH>(p, vol, radi, radj));
-    case 1 + LAW_SOULIE:
-      return eval(contact_capillary_law<1 + LAW_SOULIE>(p, vol, radi, radj));
+  switch ((law_kernel - 1) % LAW_MIGRATION) {
+    case LAW_WILLETT:
+      return eval(contact_capillary_law<1 + LAW_WILLETT>(p, v, radi, radj));
+    case LAW_RABINOVICH:
+      return eval(contact_capillary_law<1 + LAW_RABINOVICH>(p, v, radi, radj));
+    case LAW_SOULIE:
+      return eval(contact_capillary_law<1 + LAW_SOULIE>(p, v, radi, radj));
     default:
-      return eval(contact_capillary_law<1 + LAW_MAUGIS>(p, vol, radi, radj));
+      return eval(contact_capillary_law<1 + LAW_MAUGIS>(p, v, radi, radj));
   }
 }
 
@@ -197,14 +205,15 @@ double PairWetHertzMindlin::single_contact(int i, int j, const Param &p, const d
   if (law_kernel) {
     // the bridge's F(0) and U(0) by its law, as the kernel gathers them
     cb.f0law[0] = cb.e0law[0] = 0.0;
-    if (p.fcap > 0.0) cb.f0law[0] = law_at_contact(p, radi, radj, &cb.e0law[0]);
+    const double vol = migration ? hist[NHIST] * quantum : -1.0;
+    if (p.fcap > 0.0) cb.f0law[0] = law_at_contact(p, radi, radj, vol, &cb.e0law[0]);
     contact_lane<WET_VISC_T, 1, 1, 1, 0, 1, 1, 1>(cb, 0, 0.0);
   } else
     contact_lane<WET_VISC_T, 1, 1, 1, 0>(cb, 0, 0.0);
 
   svector[SV_CONTACT] = 1.0;
   svector[SV_FN] = cb.fn[0];
-  if (p.fcap > 0.0) {
+  if (p.fcap > 0.0 && !(migration && hist[NHIST] == 0.0)) {
     svector[SV_BRIDGE] = 1.0;
     svector[SV_FCAP] = cb.f0[0];
   }

@@ -1,0 +1,298 @@
+/* ----------------------------------------------------------------------
+   GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
+
+   Pair wet/hertz/mindlin: liquid migration (pair_style ... migration d_name).
+   Each grain carries a liquid film (the per-atom vector of a fix
+   property/atom, a volume), each bridge its own volume (history slot NHIST,
+   in quanta). Once per step, before the forces: ruptured bridges return
+   their liquid to the two films, forming bridges draw from them, by the
+   rules of liquid_migration.h. Volumes are integers of a quantum, so that
+   the result depends neither on the order of the pairs nor on the ranks,
+   and film + bridge liquid is conserved exactly. Needs newton on: each pair
+   is then visited once, on one rank, and its grains' sums reach their
+   owners by reverse communication (doc/pair_wet_hertz_mindlin.rst).
+------------------------------------------------------------------------- */
+
+#include "pair_wet_hertz_mindlin.h"
+#include "pair_wet_hertz_mindlin_common.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_neigh_history_wet.h"
+#include "force.h"
+#include "liquid_migration.h"
+#include "math_const.h"
+#include "neigh_list.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace GranularWet;
+using namespace PairWetHertzMindlinCommon;
+
+namespace {
+
+// the per-atom fields of one migration step (PairWetHertzMindlin::mig, MIG_N per atom): what the
+// grain gets back from ruptures, its bridges forming and surviving in the step (reverse
+// communication), its offers to the bridges that spread liquid and to those that form (forward),
+// and what its bridges took (reverse)
+enum { MIG_RETURN, MIG_NFORM, MIG_NOTHER, MIG_SPREAD, MIG_FORM, MIG_TAKEN, MIG_N };
+// what a communication carries: its first field and count (mig_comm)
+enum { COMM_COUNTS, COMM_OFFERS, COMM_TAKEN };
+constexpr int COMM_FIRST[3] = {MIG_RETURN, MIG_SPREAD, MIG_TAKEN};
+constexpr int COMM_SIZE[3] = {3, 2, 1};
+
+// a film of this many quanta or more would not come back exactly from its volume (n q rounds to
+// within n 2^-52 of itself)
+constexpr quanta_t FILM_MAX = quanta_t(1) << 50;
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   set-up at init_style: the film vector, the limits, the quantum, the films' range
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::init_migration()
+{
+  film_index = -1;
+  comm_forward = comm_reverse = 0;
+  if (!migration) return;
+  if (!wet_level)
+    error->all(FLERR,
+               "Pair {} migration needs capillary bridges: no type pair is wet (add gamma G > 0 "
+               "and the largest bridge volume V to pair_coeff)",
+               STYLE);
+  if (!force->newton_pair)
+    error->all(
+        FLERR,
+        "Pair {} migration needs newton on: with newton off a pair across ranks is computed on "
+        "both, and its bridge would form or break on each",
+        STYLE);
+  if (wet_level >= WET_VISC)
+    error->all(FLERR,
+               "Pair {} migration with viscosity (lubricated bridges) is not implemented: the "
+               "lubrication would not follow the bridges' own volumes",
+               STYLE);
+  int flag = -1, cols = -1;
+  film_index = atom->find_custom(film_name.c_str(), flag, cols);
+  if (film_index < 0 || flag != 1 || cols != 0)
+    error->all(
+        FLERR,
+        "Pair {} migration needs the per-atom vector d_{} of a fix property/atom (fix ID all "
+        "property/atom d_{}), not found",
+        STYLE, film_name, film_name);
+
+  // the largest bridge of each wet type pair is its pair_coeff volume, which sets the quantum (fixed
+  // once set: restart files carry it, so that the films and bridges keep their counts)
+  double vmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j] || !(gamma[i][j] > 0.0)) continue;
+      if (vratio[i][j])
+        error->all(FLERR,
+                   "Pair {} migration: type pair {} {} gives vratio; with migration the pair_coeff "
+                   "volume is the largest bridge, give it as volume V",
+                   STYLE, i, j);
+      vmax = MAX(vmax, volume[i][j]);
+    }
+  if (quantum == 0.0) quantum = liquid_quantum(vmax);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j] || !(gamma[i][j] > 0.0)) continue;
+      const MigrationParams mp{to_quanta(mig_vmin, quantum), to_quanta(volume[i][j], quantum),
+                               mig_draw, mig_spread};
+      const char *why = migration_params_error(mp);
+      if (why)
+        error->all(
+            FLERR,
+            "Pair {} migration: for type pair {} {} (vmin {}, largest bridge volume {}, with "
+            "the liquid quantum {:.6g}) {}",
+            STYLE, i, j, mig_vmin, volume[i][j], quantum, why);
+    }
+
+  // each film a volume >= 0 that its grain can hold, rounded to quanta
+  double *film = atom->dvector[film_index];
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double r = atom->radius[i];
+    const double grain = 4.0 / 3.0 * MathConst::MY_PI * r * r * r;
+    if (!(film[i] >= 0.0) || !std::isfinite(film[i]))
+      error->one(FLERR, "Pair {} migration: the film d_{} of atom {} is {}, not a volume >= 0",
+                 STYLE, film_name, atom->tag[i], film[i]);
+    if (film[i] > grain || film[i] / quantum >= (double) FILM_MAX)
+      error->one(FLERR,
+                 "Pair {} migration: the film d_{} of atom {} is {:.6g}, more than its grain can "
+                 "hold (its volume {:.6g}, and at most 2^8 of the largest bridge volume)",
+                 STYLE, film_name, atom->tag[i], film[i], grain);
+    film[i] = to_volume(to_quanta(film[i], quantum), quantum);
+  }
+  comm_forward = comm_reverse = 3;
+}
+
+/* ----------------------------------------------------------------------
+   one migration step (compute, before the kernel): ruptures return, formations draw
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::migrate()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  mig.assign((std::size_t) MIG_N * nall, 0.0);
+  double *const film = atom->dvector[film_index];
+  const double *const radius = atom->radius;
+  const int *const type = atom->type;
+  const tagint *const tag = atom->tag;
+  const quanta_t vminq = to_quanta(mig_vmin, quantum);
+  double moved = 0.0;
+  auto field = [this](int i, int k) -> double & {
+    return mig[(std::size_t) MIG_N * i + k];
+  };
+  // every wet pair of the list with its flag and bridge volume, and whether it touches: the same
+  // arithmetic as the kernel's sort and bridge_apart, so that both see the same ruptures
+  auto each_wet_pair = [&](auto &&visit) {
+    for_each_listed_pair(list, atom->x, force->special_lj,
+                         [&](int i, int j, int jj, double, double, double, double rsq) {
+                           const Param &p = param[type[i]][type[j]];
+                           if (!(p.fcap > 0.0)) return;
+                           const double radsum = radius[i] + radius[j];
+                           visit(i, j, p, fix_history->firstflag[i][jj],
+                                 fix_history->firstvalue[i][nhist * jj + NHIST], rsq, radsum);
+                         });
+  };
+  auto limits = [&](const Param &p) {
+    return MigrationParams{vminq, to_quanta(p.volume, quantum), mig_draw, mig_spread};
+  };
+
+  // pass 1: ruptures give their halves back; count the bridges forming and surviving at each grain
+  each_wet_pair(
+      [&](int i, int j, const Param &p, int touch, double &vq, double rsq, double radsum) {
+        const bool contact = rsq < radsum * radsum;
+        if (touch && vq > 0.0) {
+          if (!contact) {
+            const double d = sqrt(rsq) - radsum;
+            if (!(d < rupture_of_volume(p, radius[i], radius[j], vq * quantum))) {
+              const LiquidShares r = rupture_shares((quanta_t) vq, tag[i], tag[j]);
+              field(i, MIG_RETURN) += (double) r.i;
+              field(j, MIG_RETURN) += (double) r.j;
+              moved += vq;
+              vq = 0.0;
+              return;
+            }
+          }
+          field(i, MIG_NOTHER) += 1.0;
+          field(j, MIG_NOTHER) += 1.0;
+        } else if (!touch && contact) {
+          field(i, MIG_NFORM) += 1.0;
+          field(j, MIG_NFORM) += 1.0;
+        }
+      });
+  mig_comm = COMM_COUNTS;
+  comm->reverse_comm(this);
+
+  // each grain: its film with what came back, then its offers (the spread first, what is left of
+  // the film for the forming bridges)
+  for (int i = 0; i < nlocal; i++) {
+    const quanta_t back = (quanta_t) field(i, MIG_RETURN);
+    const quanta_t f = to_quanta(film[i], quantum) + back;
+    const quanta_t nother = (quanta_t) field(i, MIG_NOTHER), nform = (quanta_t) field(i, MIG_NFORM);
+    const quanta_t so = spread_offer(spread_pool(back, mig_spread), nother);
+    const quanta_t fo = nform > 0 ? formation_offer(f - so * nother, nform, mig_draw) : 0;
+    film[i] = to_volume(f, quantum);
+    field(i, MIG_SPREAD) = (double) so;
+    field(i, MIG_FORM) = (double) fo;
+  }
+  mig_comm = COMM_OFFERS;
+  comm->forward_comm(this);
+
+  // pass 2: the surviving bridges take their spread, the forming ones their share of both offers
+  each_wet_pair([&](int i, int j, const Param &p, int touch, double &vq, double rsq,
+                    double radsum) {
+    LiquidShares s{0, 0};
+    if (touch && vq > 0.0) {
+      if (!(mig_spread > 0.0)) return;
+      s = spread_shares((quanta_t) vq, (quanta_t) field(i, MIG_SPREAD),
+                        (quanta_t) field(j, MIG_SPREAD), limits(p));
+      vq += (double) (s.i + s.j);
+    } else if (!touch && rsq < radsum * radsum) {
+      s = formation_shares((quanta_t) field(i, MIG_FORM), (quanta_t) field(j, MIG_FORM), limits(p));
+      vq = (double) (s.i + s.j);
+    }
+    field(i, MIG_TAKEN) += (double) s.i;
+    field(j, MIG_TAKEN) += (double) s.j;
+    moved += (double) (s.i + s.j);
+  });
+  mig_comm = COMM_TAKEN;
+  comm->reverse_comm(this);
+  for (int i = 0; i < nlocal; i++)
+    film[i] = to_volume(to_quanta(film[i], quantum) - (quanta_t) field(i, MIG_TAKEN), quantum);
+  mig_moved += moved * quantum;
+}
+
+/* ----------------------------------------------------------------------
+   the step's per-atom fields to and from the ghosts
+------------------------------------------------------------------------- */
+
+int PairWetHertzMindlin::pack_forward_comm(int n, int *list_, double *buf, int, int *)
+{
+  const int first = COMM_FIRST[mig_comm], size = COMM_SIZE[mig_comm];
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < size; c++) buf[m++] = mig[(std::size_t) MIG_N * list_[k] + first + c];
+  return m;
+}
+
+void PairWetHertzMindlin::unpack_forward_comm(int n, int first_atom, double *buf)
+{
+  const int first = COMM_FIRST[mig_comm], size = COMM_SIZE[mig_comm];
+  int m = 0;
+  for (int i = first_atom; i < first_atom + n; i++)
+    for (int c = 0; c < size; c++) mig[(std::size_t) MIG_N * i + first + c] = buf[m++];
+}
+
+int PairWetHertzMindlin::pack_reverse_comm(int n, int first_atom, double *buf)
+{
+  const int first = COMM_FIRST[mig_comm], size = COMM_SIZE[mig_comm];
+  int m = 0;
+  for (int i = first_atom; i < first_atom + n; i++)
+    for (int c = 0; c < size; c++) buf[m++] = mig[(std::size_t) MIG_N * i + first + c];
+  return m;
+}
+
+void PairWetHertzMindlin::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  const int first = COMM_FIRST[mig_comm], size = COMM_SIZE[mig_comm];
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < size; c++) mig[(std::size_t) MIG_N * list_[k] + first + c] += buf[m++];
+}
+
+/* ----------------------------------------------------------------------
+   extract("liquid"), collective: total, film and bridge liquid (exact integer sums of quanta), the
+   mean and variance of the films over the grains, and the liquid moved since the pair was set up
+------------------------------------------------------------------------- */
+
+void PairWetHertzMindlin::migration_totals()
+{
+  for (double &l : liquid) l = 0.0;
+  MPI_Allreduce(&mig_moved, &liquid[5], 1, MPI_DOUBLE, MPI_SUM, world);
+  if (!migration || film_index < 0 || !fix_history || !list) return;
+  const double *film = atom->dvector[film_index];
+  bigint local[2] = {0, 0}, all[2] = {0, 0};    // film and bridge quanta
+  double mom[2] = {0.0, 0.0}, momall[2] = {0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    local[0] += to_quanta(film[i], quantum);
+    mom[0] += film[i];
+    mom[1] += film[i] * film[i];
+  }
+  for_each_listed_pair(list, atom->x, force->special_lj,
+                       [&](int i, int, int jj, double, double, double, double) {
+                         local[1] += (bigint) fix_history->firstvalue[i][nhist * jj + NHIST];
+                       });
+  MPI_Allreduce(local, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(mom, momall, 2, MPI_DOUBLE, MPI_SUM, world);
+  const double n = (double) atom->natoms;
+  liquid[1] = to_volume(all[0], quantum);
+  liquid[2] = to_volume(all[1], quantum);
+  liquid[0] = to_volume(all[0] + all[1], quantum);
+  liquid[3] = n > 0.0 ? momall[0] / n : 0.0;
+  liquid[4] = n > 0.0 ? momall[1] / n - liquid[3] * liquid[3] : 0.0;
+}
