@@ -86,6 +86,16 @@ inline std::string wet_coeffs(const std::string &extra = "")
   return "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3 " +
       extra + "\n";
 }
+// liquid migration on a packing (dense_box): films of 2.5e-4 to 7.5e-4 by atom ID in a fix
+// property/atom, bridges up to V = 1e-3 drawing half of the films, spreading half of what a rupture
+// gives back
+inline std::string migration_coeffs(const std::string &extra = "draw 0.5 spread 0.5")
+{
+  return "fix liquid all property/atom d_film\nvariable film atom 5e-4*(1+0.5*sin(id))\n"
+         "set atom * d_film v_film\npair_style wet/hertz/mindlin migration d_film " +
+      extra + "\npair_coeff * * 1e5 0.3 0.3 0.2 gamma 1.0 volume 1e-3\n";
+}
+
 inline std::string dry_coeffs(const std::string &extra = "")
 {
   return "pair_style wet/hertz/mindlin\npair_coeff * * 1e5 0.3 0.3 0.2 " + extra + "\n";

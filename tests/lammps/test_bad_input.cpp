@@ -63,7 +63,7 @@ const std::vector<Case> &cases()
       {"two", "pair_style wet/hertz/mindlin dt_fraction nan", "Expected floating point parameter instead of 'nan'"},
       {"two", "pair_style wet/hertz/mindlin dt_fraction 0", "dt_fraction must be a positive number, got 0"},
       {"two", "pair_style wet/hertz/mindlin dt_fraction 1e400", "Floating point number 1e400 in input script or data file is out of range"},
-      {"two", "pair_style wet/hertz/mindlin dt_fraction 0.1 extra", "Unknown pair_style wet/hertz/mindlin keyword: extra \\(allowed: dt_fraction, simd, dissipation\\)"},
+      {"two", "pair_style wet/hertz/mindlin dt_fraction 0.1 extra", "Unknown pair_style wet/hertz/mindlin keyword: extra \\(allowed: dt_fraction, simd, dissipation, migration, vmin, draw, spread\\)"},
       {"two", "pair_style wet/hertz/mindlin dissipation", "Illegal pair_style wet/hertz/mindlin dissipation command: missing argument"},
       {"two", "pair_style wet/hertz/mindlin dissipation maybe", "Expected boolean parameter instead of 'maybe'"},
       {"pair", "pair_coeff * * 1e5 0.3 0.3 0.1 0.2", "Unknown pair_coeff wet/hertz/mindlin keyword: 0.2 \\(allowed: damp_t"},

@@ -176,3 +176,113 @@ TEST(Migration, ThreeGrainsShareAndPassOn)
     EXPECT_EQ(liquid(s)[0], to_volume(f2q, Q));
   }
 }
+
+namespace {
+
+// the films by atom ID, in quanta of the scene's quantum (the largest bridge 1e-3)
+std::map<int, quanta_t> films(Session &s)
+{
+  int flag, cols;
+  const int index = s.lmp->atom->find_custom("film", flag, cols);
+  std::map<int, quanta_t> m;
+  for (int i = 0; i < s.lmp->atom->nlocal; i++)
+    m[s.lmp->atom->tag[i]] = to_quanta(s.lmp->atom->dvector[index][i], liquid_quantum(1e-3));
+  return m;
+}
+
+const char *SHEAR =
+    "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 1.0 remap v flip yes\nthermo 1000000\n";
+
+}    // namespace
+
+// a sheared, shaken wet packing (newton on): neighbour list rebuilds, a flip of the box at strain 0.5,
+// bridges forming and breaking; film + bridge liquid the same to the quantum at every check, films
+// never negative, and a restart in the middle continues with the same films
+TEST(Migration, ConservedInAShearedPackingWithFlipAndRestart)
+{
+  const std::string file = fmt::format("/tmp/gw_migration_{}.restart", getpid());
+  const double q = liquid_quantum(1e-3);
+  Session a;
+  a.cmds(dense_box(4, 4, 4) + migration_coeffs() + SHEAR);
+  a.cmd("run 0 post no");
+  const auto l0 = liquid(a);
+  ASSERT_GT(l0[2], 0.0) << "no bridge formed";
+  const quanta_t total = to_quanta(l0[0], q);
+  EXPECT_EQ(to_quanta(l0[1], q) + to_quanta(l0[2], q), total);
+  a.cmd("velocity all scale 3.0");
+  for (int chunk = 0; chunk < 6; chunk++) {
+    a.cmd("run 1000 post no");
+    const auto l = liquid(a);
+    EXPECT_EQ(to_quanta(l[0], q), total) << "after " << 1000 * (chunk + 1) << " steps";
+    EXPECT_EQ(to_quanta(l[1], q) + to_quanta(l[2], q), total);
+    for (const auto &[tag, f] : films(a)) ASSERT_GE(f, 0) << "atom " << tag;
+    if (chunk == 2) a.cmd("write_restart " + file);
+  }
+  const auto l = liquid(a);
+  EXPECT_GT(l[5], 2.0 * l0[2]) << "too little liquid moved for the test to mean something";
+  EXPECT_NE(l[4], l0[4]) << "the films' variance did not change";
+  EXPECT_GT(a.eval("xy/lx"), -0.5);    // the box flipped (strain 0.6 of a tilt limited to 0.5)
+  EXPECT_LT(a.eval("xy/lx"), 0.2);
+
+  // the restart at step 3000, continued for the last 3000 steps, gives the same films
+  Session b;
+  b.cmd("read_restart " + file);
+  b.cmds("pair_style wet/hertz/mindlin migration d_film draw 0.5 spread 0.5\n"
+         "fix liquid all property/atom d_film\n" +
+         std::string(SHEAR));
+  b.cmd("run 3000 post no");
+  EXPECT_EQ(to_quanta(liquid(b)[0], q), total);
+  const auto fa = films(a), fb = films(b);
+  ASSERT_EQ(fa.size(), fb.size());
+  int differ = 0;
+  for (const auto &[tag, f] : fa) differ += fb.at(tag) != f;
+  EXPECT_EQ(differ, 0);
+  std::remove(file.c_str());
+}
+
+TEST(Migration, BadInput)
+{
+  const std::string two = grains(1.05, 0.0, 1000, 1000, 0);
+  auto error_with = [&](const std::string &style, const std::string &coeff,
+                        const std::string &before = "") {
+    Session s;
+    std::string block = two;
+    block.replace(block.find("pair_style"), std::string::npos,
+                  "pair_style wet/hertz/mindlin " + style + "\n" + coeff + "\n");
+    return error_of(s, before + block + "run 0 post no\n");
+  };
+  const std::string wet = "pair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume 2e-3";
+  EXPECT_THAT(error_with("migration film", wet),
+              ::testing::ContainsRegex("migration needs the film vector of a fix property/atom, "
+                                       "d_name .*got film"));
+  EXPECT_THAT(error_with("migration d_none", wet),
+              ::testing::ContainsRegex("needs the per-atom vector d_none of a fix property/atom"));
+  EXPECT_THAT(error_with("migration d_film vmin -1", wet),
+              ::testing::ContainsRegex("vmin must be a volume >= 0, got -1"));
+  EXPECT_THAT(error_with("migration d_film draw 0", wet),
+              ::testing::ContainsRegex("draw must be a fraction in \\(0, 1\\], got 0"));
+  EXPECT_THAT(error_with("migration d_film spread 2", wet),
+              ::testing::ContainsRegex("spread must be a fraction in \\[0, 1\\], got 2"));
+  EXPECT_THAT(error_with("draw 0.5", wet),
+              ::testing::ContainsRegex("draw is a parameter of liquid migration: add migration"));
+  EXPECT_THAT(error_with("migration d_film vmin 3e-3", wet),
+              ::testing::ContainsRegex("maximum bridge volume must not be below the minimum"));
+  EXPECT_THAT(error_with("migration d_film", "pair_coeff * * 1e5 0.3 0.0 0.0"),
+              ::testing::ContainsRegex("migration needs capillary bridges: no type pair is wet"));
+  EXPECT_THAT(error_with("migration d_film", wet + " viscosity 0.1"),
+              ::testing::ContainsRegex("migration with viscosity .* is not implemented"));
+  EXPECT_THAT(error_with("migration d_film", "pair_coeff * * 1e5 0.3 0.0 0.0 gamma 1 vratio 1e-3"),
+              ::testing::ContainsRegex("gives vratio; with migration the pair_coeff volume is the "
+                                       "largest bridge"));
+  EXPECT_THAT(error_with("migration d_film", wet, "newton off\n"),
+              ::testing::ContainsRegex("migration needs newton on"));
+  {
+    Session s;
+    s.cmds(grains(1.05, 0.0, 1000, 1000, 0));
+    s.cmd("set atom 2 d_film -1e-6");
+    EXPECT_LMP_ERROR(s, "run 0 post no", "the film d_film of atom 2 is -1e-06, not a volume >= 0");
+    s.cmd("set atom 2 d_film 0.6");
+    EXPECT_LMP_ERROR(s, "run 0 post no",
+                     "the film d_film of atom 2 is 0.6, more than its grain can hold");
+  }
+}

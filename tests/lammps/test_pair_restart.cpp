@@ -224,7 +224,11 @@ TEST(PairRestart, RefusesOlderFormats)
   // format 3 (no law and rupture) is read, with the defaults: the same forces as format 4
   std::string v3 = v4;
   const std::string coeffs = dbl(1e-3) + dbl(0.0) + int_bytes(0);    // volume theta vratio
-  ASSERT_TRUE(replace_once(v3, dbl(-4.0) + dbl(0.05), head));
+  // format 4's migration record (none: off, vmin 0, draw 1, spread 0, quantum 0, 4 history values, no
+  // film name) follows dt_fraction
+  const std::string no_migration =
+      dbl(0.0) + dbl(0.0) + dbl(1.0) + dbl(0.0) + dbl(0.0) + dbl(4.0) + int_bytes(0);
+  ASSERT_TRUE(replace_once(v3, dbl(-4.0) + dbl(0.05) + no_migration, head));
   ASSERT_TRUE(replace_once(v3, coeffs + lub + choices + int_bytes(0) + int_bytes(1),
                            coeffs + lub + choices));
   {

@@ -4,11 +4,14 @@
 #include "lmp_session.h"
 #include "scenes.h"
 
+#include "atom.h"
 #include "force.h"
+#include "liquid_migration.h"
 #include "pair.h"
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <gmock/gmock.h>
@@ -239,4 +242,81 @@ TEST(PairMPI, InRunTimestepCheckAndOutputCheckOnFourRanks)
   s.cmd("variable x equal step");
   s.cmd("fix st all flow/stats 1 10 v_x file /tmp/gw_no_such_dir_mpi/est.txt");
   EXPECT_LMP_ERROR(s, "run 10", "cannot write /tmp/gw_no_such_dir_mpi/est.txt.tmp");
+}
+
+// liquid migration on 1, 2 and 4 ranks (newton on): a sheared, shaken wet packing whose bridges form
+// and break, grains migrating between ranks; film + bridge liquid the same to the quantum at every
+// check on every rank count, and the films, atom by atom, the same on all rank counts (a checksum of
+// the integer counts: the rules do not depend on the order of the pairs or on the ranks). The scene
+// is read from a data file so that its atom IDs (films are set by ID, and an odd quantum goes to the
+// smaller ID) do not depend on the number of ranks, as create_atoms's do
+TEST(PairMPI, LiquidMigrationConservedAndTheSameOn1_2_4Ranks)
+{
+  const double q = GranularWet::liquid_quantum(1e-3);
+  int pid = getpid();    // rank 0's: the one file name on every rank
+  MPI_Bcast(&pid, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  const std::string data = fmt::format("/tmp/gw_migration_mpi_{}.data", pid);
+  {
+    MPI_Comm comm = first_ranks(1);
+    {
+      Session s(comm);
+      if (s.lmp) {
+        s.cmds(dense_box(6, 6, 6) + dry_coeffs());
+        s.cmd("write_data " + data + " nocoeff");
+      }
+    }
+    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+  auto run = [&](int nranks, std::vector<double> &totals) {
+    MPI_Comm comm = first_ranks(nranks);
+    double out[3] = {0.0, 0.0, 0.0};    // checksum of the films, moved liquid, bridge liquid
+    {
+      Session s(comm);
+      if (s.lmp) {
+        s.cmds("units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n"
+               "read_data " +
+               data + "\ntimestep 1e-4\n" + migration_coeffs() +
+               "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 1.0 remap v flip yes\n"
+               "thermo 1000000\n");
+        s.cmd("run 0 post no");
+        s.cmd("velocity all scale 3.0");
+        for (int chunk = 0; chunk < 4; chunk++) {
+          int dim;
+          const auto *l = (const double *) s.lmp->force->pair->extract("liquid", dim);
+          totals.push_back(l[0]);
+          s.cmd("run 100 post no");
+        }
+        int dim, flag, cols;
+        const auto *l = (const double *) s.lmp->force->pair->extract("liquid", dim);
+        totals.push_back(l[0]);
+        out[1] = l[5];
+        out[2] = l[2];
+        const int index = s.lmp->atom->find_custom("film", flag, cols);
+        // sum of n (2 tag + 1) modulo 2^64: independent of the order of the atoms
+        std::uint64_t sum = 0, all = 0;
+        for (int i = 0; i < s.lmp->atom->nlocal; i++)
+          sum += (std::uint64_t) GranularWet::to_quanta(s.lmp->atom->dvector[index][i], q) *
+              (2 * (std::uint64_t) s.lmp->atom->tag[i] + 1);
+        MPI_Allreduce(&sum, &all, 1, MPI_UINT64_T, MPI_SUM, comm);
+        out[0] = (double) (all % (std::uint64_t(1) << 52));
+      }
+    }
+    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+    MPI_Bcast(out, 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    return std::array<double, 3>{out[0], out[1], out[2]};
+  };
+  std::vector<double> t1, t2, t4;
+  const auto r1 = run(1, t1), r2 = run(2, t2), r4 = run(4, t4);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me != 0) return;    // the totals were read on world rank 0, which takes part in each run
+  for (const auto *t : {&t1, &t2, &t4})
+    for (double v : *t) EXPECT_EQ(v, t1.front());
+  EXPECT_GT(r1[1], r1[2]) << "less liquid moved than the bridges hold: too few ruptures to test";
+  EXPECT_EQ(r2[0], r1[0]) << "films on 2 ranks";
+  EXPECT_EQ(r4[0], r1[0]) << "films on 4 ranks";
+  EXPECT_EQ(r2[2], r1[2]);
+  EXPECT_EQ(r4[2], r1[2]);
+  if (me == 0) std::remove(data.c_str());
 }
