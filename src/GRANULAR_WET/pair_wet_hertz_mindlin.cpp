@@ -235,36 +235,10 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
         utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dissipation", error);
       dissipation = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
-    } else if (strcmp(arg[iarg], "migration") == 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin migration", error);
-      // the films: a per-atom double vector of fix property/atom, named as set and dump name it
-      if (!utils::strmatch(arg[iarg + 1], "^d_\\w+$"))
-        error->all(FLERR, iarg + 2,
-                   "Pair_style {} migration needs the film vector of a fix property/atom, d_name "
-                   "(e.g. fix liquid all property/atom d_film), got {}",
-                   STYLE, arg[iarg + 1]);
-      migration = 1;
-      film_name = arg[iarg + 1] + 2;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "vmin") == 0 || strcmp(arg[iarg], "draw") == 0 ||
-               strcmp(arg[iarg], "spread") == 0) {
-      const std::string key = arg[iarg];
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin " + key, error);
-      const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      const bool ok = key == "vmin" ? val >= 0.0
-          : key == "draw"           ? val > 0.0 && val <= 1.0
-                                    : val >= 0.0 && val <= 1.0;
-      if (!ok || !std::isfinite(val))
-        error->all(FLERR, iarg + 2, "Pair_style {} {} must be {}, got {}", STYLE, key,
-                   key == "vmin"       ? "a volume >= 0"
-                       : key == "draw" ? "a fraction in (0, 1]"
-                                       : "a fraction in [0, 1]",
-                   arg[iarg + 1]);
-      (key == "vmin" ? mig_vmin : key == "draw" ? mig_draw : mig_spread) = val;
-      at_migration_only = iarg + 1;
-      iarg += 2;
+    } else if (strcmp(arg[iarg], "migration") == 0 || strcmp(arg[iarg], "vmin") == 0 ||
+               strcmp(arg[iarg], "draw") == 0 || strcmp(arg[iarg], "spread") == 0) {
+      if (strcmp(arg[iarg], "migration") != 0) at_migration_only = iarg + 1;
+      iarg = parse_migration_setting(narg, arg, iarg);
     } else
       error->all(FLERR, iarg + 1,
                  "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd, dissipation, "
@@ -277,6 +251,36 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
                arg[at_migration_only - 1]);
   // compute pair of this style has the dissipated energies as its vector only when they are tallied
   nextra = dissipation ? NDISS : 0;
+}
+
+// one of the liquid migration keywords of pair_style at arg[iarg]: returns the place after it
+int PairWetHertzMindlin::parse_migration_setting(int narg, char **arg, int iarg)
+{
+  const std::string key = arg[iarg];
+  if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin " + key, error);
+  if (key == "migration") {
+    // the films: a per-atom double vector of fix property/atom, named as set and dump name it
+    if (!utils::strmatch(arg[iarg + 1], "^d_\\w+$"))
+      error->all(FLERR, iarg + 2,
+                 "Pair_style {} migration needs the film vector of a fix property/atom, d_name "
+                 "(e.g. fix liquid all property/atom d_film), got {}",
+                 STYLE, arg[iarg + 1]);
+    migration = 1;
+    film_name = arg[iarg + 1] + 2;
+    return iarg + 2;
+  }
+  const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  const bool ok = key == "vmin" ? val >= 0.0
+      : key == "draw"           ? val > 0.0 && val <= 1.0
+                                : val >= 0.0 && val <= 1.0;
+  if (!ok || !std::isfinite(val))
+    error->all(FLERR, iarg + 2, "Pair_style {} {} must be {}, got {}", STYLE, key,
+               key == "vmin"       ? "a volume >= 0"
+                   : key == "draw" ? "a fraction in (0, 1]"
+                                   : "a fraction in [0, 1]",
+               arg[iarg + 1]);
+  (key == "vmin" ? mig_vmin : key == "draw" ? mig_draw : mig_spread) = val;
+  return iarg + 2;
 }
 
 /* ----------------------------------------------------------------------

@@ -179,8 +179,13 @@ class PairWetHertzMindlin : public Pair {
   double law_force_energy(const Param &, double, double, double, double, double &) const;
 
   int read_restart_format(FILE *);
+  int parse_migration_setting(int, char **, int);
   void init_migration();
   void migrate();
+  double &mig_field(int, int);
+  double migration_ruptures();
+  void migration_offers();
+  double migration_formations();
   void migration_totals();
   void allocate();
   template <class Double, class Integer> void each_coeff_array(Double &&, Integer &&);

@@ -133,37 +133,60 @@ void PairWetHertzMindlin::init_migration()
    one migration step (compute, before the kernel): ruptures return, formations draw
 ------------------------------------------------------------------------- */
 
-void PairWetHertzMindlin::migrate()
+namespace {
+
+// every wet pair of the pair's list with its flag and bridge volume (quanta), and whether it touches:
+// the same arithmetic as the kernel's sort and bridge_apart, so that both see the same ruptures
+template <class Param, class Visit>
+void each_wet_pair(const NeighList *list, const Atom *atom, const double *special_lj, Param **param,
+                   FixNeighHistory *history, int nhist, Visit &&visit)
 {
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  mig.assign((std::size_t) MIG_N * nall, 0.0);
-  double *const film = atom->dvector[film_index];
   const double *const radius = atom->radius;
   const int *const type = atom->type;
-  const tagint *const tag = atom->tag;
-  const quanta_t vminq = to_quanta(mig_vmin, quantum);
-  double moved = 0.0;
-  auto field = [this](int i, int k) -> double & {
-    return mig[(std::size_t) MIG_N * i + k];
-  };
-  // every wet pair of the list with its flag and bridge volume, and whether it touches: the same
-  // arithmetic as the kernel's sort and bridge_apart, so that both see the same ruptures
-  auto each_wet_pair = [&](auto &&visit) {
-    for_each_listed_pair(list, atom->x, force->special_lj,
-                         [&](int i, int j, int jj, double, double, double, double rsq) {
-                           const Param &p = param[type[i]][type[j]];
-                           if (!(p.fcap > 0.0)) return;
-                           const double radsum = radius[i] + radius[j];
-                           visit(i, j, p, fix_history->firstflag[i][jj],
-                                 fix_history->firstvalue[i][nhist * jj + NHIST], rsq, radsum);
-                         });
-  };
-  auto limits = [&](const Param &p) {
-    return MigrationParams{vminq, to_quanta(p.volume, quantum), mig_draw, mig_spread};
-  };
+  for_each_listed_pair(
+      list, atom->x, special_lj, [&](int i, int j, int jj, double, double, double, double rsq) {
+        const Param &p = param[type[i]][type[j]];
+        if (!(p.fcap > 0.0)) return;
+        const double radsum = radius[i] + radius[j];
+        visit(i, j, p, history->firstflag[i][jj],
+              history->firstvalue[i][nhist * jj + PairWetHertzMindlin::NHIST], rsq, radsum);
+      });
+}
 
-  // pass 1: ruptures give their halves back; count the bridges forming and surviving at each grain
+}    // namespace
+
+void PairWetHertzMindlin::migrate()
+{
+  mig.assign((std::size_t) MIG_N * (atom->nlocal + atom->nghost), 0.0);
+  double moved = migration_ruptures();
+  mig_comm = COMM_COUNTS;
+  comm->reverse_comm(this);
+  migration_offers();
+  mig_comm = COMM_OFFERS;
+  comm->forward_comm(this);
+  moved += migration_formations();
+  mig_comm = COMM_TAKEN;
+  comm->reverse_comm(this);
+  double *const film = atom->dvector[film_index];
+  for (int i = 0; i < atom->nlocal; i++)
+    film[i] = to_volume(to_quanta(film[i], quantum) - (quanta_t) mig_field(i, MIG_TAKEN), quantum);
+  mig_moved += moved * quantum;
+}
+
+double &PairWetHertzMindlin::mig_field(int i, int k)
+{
+  return mig[(std::size_t) MIG_N * i + k];
+}
+
+// pass 1: ruptures give their halves back; the bridges forming and surviving at each grain are
+// counted. Returns the liquid returned (quanta)
+double PairWetHertzMindlin::migration_ruptures()
+{
+  const double *const radius = atom->radius;
+  const tagint *const tag = atom->tag;
+  double moved = 0.0;
   each_wet_pair(
+      list, atom, force->special_lj, param, fix_history, nhist,
       [&](int i, int j, const Param &p, int touch, double &vq, double rsq, double radsum) {
         const bool contact = rsq < radsum * radsum;
         if (touch && vq > 0.0) {
@@ -171,60 +194,69 @@ void PairWetHertzMindlin::migrate()
             const double d = sqrt(rsq) - radsum;
             if (!(d < rupture_of_volume(p, radius[i], radius[j], vq * quantum))) {
               const LiquidShares r = rupture_shares((quanta_t) vq, tag[i], tag[j]);
-              field(i, MIG_RETURN) += (double) r.i;
-              field(j, MIG_RETURN) += (double) r.j;
+              mig_field(i, MIG_RETURN) += (double) r.i;
+              mig_field(j, MIG_RETURN) += (double) r.j;
               moved += vq;
               vq = 0.0;
               return;
             }
           }
-          field(i, MIG_NOTHER) += 1.0;
-          field(j, MIG_NOTHER) += 1.0;
+          mig_field(i, MIG_NOTHER) += 1.0;
+          mig_field(j, MIG_NOTHER) += 1.0;
         } else if (!touch && contact) {
-          field(i, MIG_NFORM) += 1.0;
-          field(j, MIG_NFORM) += 1.0;
+          mig_field(i, MIG_NFORM) += 1.0;
+          mig_field(j, MIG_NFORM) += 1.0;
         }
       });
-  mig_comm = COMM_COUNTS;
-  comm->reverse_comm(this);
+  return moved;
+}
 
-  // each grain: its film with what came back, then its offers (the spread first, what is left of
-  // the film for the forming bridges)
-  for (int i = 0; i < nlocal; i++) {
-    const quanta_t back = (quanta_t) field(i, MIG_RETURN);
+// each owned grain: its film with what came back, then its offers (the spread first, what is left of
+// the film for the forming bridges)
+void PairWetHertzMindlin::migration_offers()
+{
+  double *const film = atom->dvector[film_index];
+  for (int i = 0; i < atom->nlocal; i++) {
+    const quanta_t back = (quanta_t) mig_field(i, MIG_RETURN);
     const quanta_t f = to_quanta(film[i], quantum) + back;
-    const quanta_t nother = (quanta_t) field(i, MIG_NOTHER), nform = (quanta_t) field(i, MIG_NFORM);
+    const quanta_t nother = (quanta_t) mig_field(i, MIG_NOTHER);
+    const quanta_t nform = (quanta_t) mig_field(i, MIG_NFORM);
     const quanta_t so = spread_offer(spread_pool(back, mig_spread), nother);
     const quanta_t fo = nform > 0 ? formation_offer(f - so * nother, nform, mig_draw) : 0;
     film[i] = to_volume(f, quantum);
-    field(i, MIG_SPREAD) = (double) so;
-    field(i, MIG_FORM) = (double) fo;
+    mig_field(i, MIG_SPREAD) = (double) so;
+    mig_field(i, MIG_FORM) = (double) fo;
   }
-  mig_comm = COMM_OFFERS;
-  comm->forward_comm(this);
+}
 
-  // pass 2: the surviving bridges take their spread, the forming ones their share of both offers
-  each_wet_pair([&](int i, int j, const Param &p, int touch, double &vq, double rsq,
-                    double radsum) {
-    LiquidShares s{0, 0};
-    if (touch && vq > 0.0) {
-      if (!(mig_spread > 0.0)) return;
-      s = spread_shares((quanta_t) vq, (quanta_t) field(i, MIG_SPREAD),
-                        (quanta_t) field(j, MIG_SPREAD), limits(p));
-      vq += (double) (s.i + s.j);
-    } else if (!touch && rsq < radsum * radsum) {
-      s = formation_shares((quanta_t) field(i, MIG_FORM), (quanta_t) field(j, MIG_FORM), limits(p));
-      vq = (double) (s.i + s.j);
-    }
-    field(i, MIG_TAKEN) += (double) s.i;
-    field(j, MIG_TAKEN) += (double) s.j;
-    moved += (double) (s.i + s.j);
-  });
-  mig_comm = COMM_TAKEN;
-  comm->reverse_comm(this);
-  for (int i = 0; i < nlocal; i++)
-    film[i] = to_volume(to_quanta(film[i], quantum) - (quanta_t) field(i, MIG_TAKEN), quantum);
-  mig_moved += moved * quantum;
+// pass 2: the surviving bridges take their spread, the forming ones their share of both offers;
+// what each grain gave is summed. Returns the liquid drawn (quanta)
+double PairWetHertzMindlin::migration_formations()
+{
+  const quanta_t vminq = to_quanta(mig_vmin, quantum);
+  auto limits = [&](const Param &p) {
+    return MigrationParams{vminq, to_quanta(p.volume, quantum), mig_draw, mig_spread};
+  };
+  double moved = 0.0;
+  each_wet_pair(
+      list, atom, force->special_lj, param, fix_history, nhist,
+      [&](int i, int j, const Param &p, int touch, double &vq, double rsq, double radsum) {
+        LiquidShares s{0, 0};
+        if (touch && vq > 0.0) {
+          if (!(mig_spread > 0.0)) return;
+          s = spread_shares((quanta_t) vq, (quanta_t) mig_field(i, MIG_SPREAD),
+                            (quanta_t) mig_field(j, MIG_SPREAD), limits(p));
+          vq += (double) (s.i + s.j);
+        } else if (!touch && rsq < radsum * radsum) {
+          s = formation_shares((quanta_t) mig_field(i, MIG_FORM), (quanta_t) mig_field(j, MIG_FORM),
+                               limits(p));
+          vq = (double) (s.i + s.j);
+        }
+        mig_field(i, MIG_TAKEN) += (double) s.i;
+        mig_field(j, MIG_TAKEN) += (double) s.j;
+        moved += (double) (s.i + s.j);
+      });
+  return moved;
 }
 
 /* ----------------------------------------------------------------------
