@@ -62,10 +62,19 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
       });
   param = nullptr;
   onerad = maxrad = nullptr;
-  wet_level = friction = damping = 0;
+  wet_level = friction = damping = law_kernel = 0;
   rolling = 0;
+  migration = 0;
+  film_index = -1;
+  mig_vmin = 0.0;
+  mig_draw = 1.0;
+  mig_spread = 0.0;
+  quantum = 0.0;
   nhist = NHIST;
-  restart_format = 0;
+  mig_comm = 0;
+  mig_moved = 0.0;
+  restart_nhist = 0;
+  for (double &l : liquid) l = 0.0;
   dt = 0.0;
   dissipation = 0;
   for (double &d : dissip) d = 0.0;
@@ -139,6 +148,8 @@ void PairWetHertzMindlin::each_coeff_array(Double &&dbl, Integer &&integer)
   integer(visc_t, "visc_t");
   integer(coulomb, "coulomb");
   integer(overlap, "overlap");
+  integer(caplaw, "law");
+  integer(rupture_rule, "rupture");
   dbl(k_roll, "k_roll");
   dbl(gamma_roll, "gamma_roll");
   dbl(mu_roll, "mu_roll");
@@ -170,9 +181,11 @@ void PairWetHertzMindlin::allocate()
           for (int j = 0; j < n; j++) a[i][j] = 0;
       });
   static_assert(COULOMB_CONTACT == 0 && OVERLAP_F0 == 0, "the defaults are zero");
+  static_assert(LAW_MAUGIS == 0, "the default law is zero");
   memory->create(param, n, n, "pair:param");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
+      rupture_rule[i][j] = RUPTURE_LIAN;
       setflag[i][j] = 0;
       param[i][j] = Param{};
     }
@@ -182,6 +195,7 @@ void PairWetHertzMindlin::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style wet/hertz/mindlin [dt_fraction f] [simd yes|no|avx2|avx512] [dissipation yes|no]
+                                [migration d_name] [vmin V] [draw f] [spread b]
 ------------------------------------------------------------------------- */
 
 void PairWetHertzMindlin::settings(int narg, char **arg)
@@ -191,6 +205,11 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
   simd = static_cast<int>(default_simd());
   dissipation = 0;
   for (int k = 0; k < NDISS; k++) dissip[k] = pvector[k] = 0.0;
+  migration = 0;
+  mig_vmin = 0.0;
+  mig_draw = 1.0;
+  mig_spread = 0.0;
+  int at_migration_only = 0;    // a migration parameter given without migration
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt_fraction") == 0) {
@@ -225,18 +244,58 @@ void PairWetHertzMindlin::settings(int narg, char **arg)
         utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin dissipation", error);
       dissipation = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "migration") == 0 || strcmp(arg[iarg], "vmin") == 0 ||
+               strcmp(arg[iarg], "draw") == 0 || strcmp(arg[iarg], "spread") == 0) {
+      if (strcmp(arg[iarg], "migration") != 0) at_migration_only = iarg + 1;
+      iarg = parse_migration_setting(narg, arg, iarg);
     } else
       error->all(FLERR, iarg + 1,
-                 "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd, dissipation)",
+                 "Unknown pair_style {} keyword: {} (allowed: dt_fraction, simd, dissipation, "
+                 "migration, vmin, draw, spread)",
                  STYLE, arg[iarg]);
   }
+  if (at_migration_only && !migration)
+    error->all(FLERR, at_migration_only,
+               "Pair_style {} {} is a parameter of liquid migration: add migration d_name", STYLE,
+               arg[at_migration_only - 1]);
   // compute pair of this style has the dissipated energies as its vector only when they are tallied
   nextra = dissipation ? NDISS : 0;
+}
+
+// one of the liquid migration keywords of pair_style at arg[iarg]: returns the place after it
+int PairWetHertzMindlin::parse_migration_setting(int narg, char **arg, int iarg)
+{
+  const std::string key = arg[iarg];
+  if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style wet/hertz/mindlin " + key, error);
+  if (key == "migration") {
+    // the films: a per-atom double vector of fix property/atom, named as set and dump name it
+    if (!utils::strmatch(arg[iarg + 1], "^d_\\w+$"))
+      error->all(FLERR, iarg + 2,
+                 "Pair_style {} migration needs the film vector of a fix property/atom, d_name "
+                 "(e.g. fix liquid all property/atom d_film), got {}",
+                 STYLE, arg[iarg + 1]);
+    migration = 1;
+    film_name = arg[iarg + 1] + 2;
+    return iarg + 2;
+  }
+  const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+  const bool ok = key == "vmin" ? val >= 0.0
+      : key == "draw"           ? val > 0.0 && val <= 1.0
+                                : val >= 0.0 && val <= 1.0;
+  if (!ok || !std::isfinite(val))
+    error->all(FLERR, iarg + 2, "Pair_style {} {} must be {}, got {}", STYLE, key,
+               key == "vmin"       ? "a volume >= 0"
+                   : key == "draw" ? "a fraction in (0, 1]"
+                                   : "a fraction in [0, 1]",
+               arg[iarg + 1]);
+  (key == "vmin" ? mig_vmin : key == "draw" ? mig_draw : mig_spread) = val;
+  return iarg + 2;
 }
 
 /* ----------------------------------------------------------------------
    pair_coeff I J E nu mu zeta [damp_t x] [gamma G] [volume V | vratio r] [theta deg]
               [viscosity eta] [hmin h] [visc_t yes|no] [coulomb contact|total] [overlap_cap F0|zero]
+              [law maugis|willett|rabinovich|soulie] [rupture cbrt|lian|willett]
 ------------------------------------------------------------------------- */
 
 // one pair_coeff line as given, with where each optional number stands on it (0: not given)
@@ -245,7 +304,9 @@ struct PairWetHertzMindlin::CoeffLine {
   double E, nu, mu, zeta;
   double damp_t = 0.0, gamma = 0.0, volume = 0.0, theta = 0.0, eta = 0.0, hmin = 0.0;
   int vratio = 0, visc_t = 0, coulomb = COULOMB_CONTACT, overlap = OVERLAP_F0;
+  int law = LAW_MAUGIS, rupture = RUPTURE_LIAN;
   int at_damp_t = 0, at_gamma = 0, at_volume = 0, at_theta = 0, at_eta = 0, at_hmin = 0;
+  int at_law = 0, at_rupture = 0;
   GranularWet::RollingParam roll;    // rolling, twisting (pair_wet_hertz_mindlin_rolling.cpp)
   int at_roll = 0, at_twist = 0;
 };
@@ -274,6 +335,8 @@ void PairWetHertzMindlin::coeff(int narg, char **arg)
       visc_t[i][j] = c.visc_t;
       coulomb[i][j] = c.coulomb;
       overlap[i][j] = c.overlap;
+      caplaw[i][j] = c.law;
+      rupture_rule[i][j] = c.rupture;
       set_rolling(i, j, c.roll);
       setflag[i][j] = 1;
       count++;
@@ -306,6 +369,14 @@ void PairWetHertzMindlin::parse_coeff(int narg, char **arg, CoeffLine &c)
     if (val != a && val != b)
       error->all(FLERR, iarg, "Pair_coeff {}: {} must be {} or {}, got {}", STYLE, key, a, b, val);
     return val == b;
+  };
+  // a keyword's value from a list of names (their index: the enum of capillary_law.h)
+  auto named_choice = [&](int iarg, const char *key, const std::vector<std::string> &names) {
+    for (std::size_t k = 0; k < names.size(); k++)
+      if (names[k] == arg[iarg]) return static_cast<int>(k);
+    error->all(FLERR, iarg, "Pair_coeff {}: {} must be one of {}, got {}", STYLE, key,
+               utils::join_words(names, ", "), arg[iarg]);
+    return 0;
   };
   c.E = number(2, "E");
   c.nu = number(3, "nu");
@@ -346,14 +417,21 @@ void PairWetHertzMindlin::parse_coeff(int narg, char **arg, CoeffLine &c)
       c.coulomb = choice(at, "coulomb", "contact", "total") ? COULOMB_TOTAL : COULOMB_CONTACT;
     } else if (key == "overlap_cap") {
       c.overlap = choice(at, "overlap_cap", "F0", "zero") ? OVERLAP_ZERO : OVERLAP_F0;
+    } else if (key == "law") {
+      c.law = named_choice(at, "law", LAW_NAMES);
+      c.at_law = at;
+    } else if (key == "rupture") {
+      c.rupture = named_choice(at, "rupture", RUPTURE_NAMES);
+      c.at_rupture = at;
     } else if (key == "rolling" || key == "twisting") {
       iarg = parse_rolling(narg, arg, iarg, c.roll, c.at_roll, c.at_twist) -
           2;    // the loop's step adds 2
     } else
-      error->all(FLERR, iarg,
-                 "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, "
-                 "theta, viscosity, hmin, visc_t, coulomb, overlap_cap, rolling, twisting)",
-                 STYLE, key);
+      error->all(
+          FLERR, iarg,
+          "Unknown pair_coeff {} keyword: {} (allowed: damp_t, gamma, volume, vratio, "
+          "theta, viscosity, hmin, visc_t, coulomb, overlap_cap, law, rupture, rolling, twisting)",
+          STYLE, key);
   }
 }
 
@@ -409,6 +487,17 @@ void PairWetHertzMindlin::check_coeff(const CoeffLine &c)
                "add gamma G > 0 and volume V (or vratio r)",
                STYLE, c.coulomb != COULOMB_CONTACT ? "coulomb total" : "overlap_cap zero");
   check_rolling(c.roll, c.at_roll, c.at_twist, c.mu);
+  if ((c.at_law || c.at_rupture) && c.gamma == 0.0)
+    error->all(FLERR, c.at_law ? c.at_law : c.at_rupture,
+               "Pair_coeff {}: {} concerns the capillary bridge and has no effect on a dry pair: "
+               "add gamma G > 0 and volume V (or vratio r)",
+               STYLE, c.at_law ? "law" : "rupture");
+  // Willett's fit holds (and has its limit at contact, the force in overlap) up to 50 degrees
+  if (c.law == LAW_WILLETT && c.theta > 50.0)
+    error->all(FLERR, c.at_theta,
+               "Pair_coeff {}: law willett is fitted for contact angles up to 50 degrees, got "
+               "theta {}: use another law",
+               STYLE, c.theta);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -437,7 +526,22 @@ void PairWetHertzMindlin::init_style()
   dt_run_warned = 0;
   dt_next_check = 0;
   check_physics();
-  nhist = rolling ? NHIST_ROLL : NHIST;
+  // the history values per pair: the bridge's volume with migration, the rolling and twisting
+  // springs with those (the two are not combined)
+  if (rolling && migration)
+    error->all(FLERR,
+               "Pair {}: liquid migration (pair_style migration) and rolling or twisting "
+               "resistance (pair_coeff rolling, twisting) cannot be used together: use one of them",
+               STYLE);
+  nhist = rolling ? NHIST_ROLL : migration ? NHIST + 1 : NHIST;
+  // a history laid out with or without the bridges' volumes (an earlier run, a restart file)
+  const int had = fix_history ? fix_history->get_dnum() : restart_nhist;
+  if (had && (had == NHIST + 1) != (migration != 0))
+    error->all(
+        FLERR,
+        "Pair {}: liquid migration cannot be switched {} between runs: its bridge volumes are "
+        "part of the contact history; start a new pair_style (or read a restart file)",
+        STYLE, migration ? "on" : "off");
   set_history_fix();
 
   auto fixlist = modify->get_fix_by_style("^freeze");
@@ -446,6 +550,7 @@ void PairWetHertzMindlin::init_style()
   freeze_group_bit = fixlist.empty() ? 0 : fixlist.front()->groupbit;
 
   set_type_radii();
+  init_migration();
   // cutsq < 0 until Pair::init (or pair hybrid) sets it from init_one's cutoff: a later init_one is
   // fix adapt's reinit during the run, with the neighbour lists of that cutoff (see init_one)
   for (int i = 1; i <= atom->ntypes; i++)
@@ -494,11 +599,23 @@ void PairWetHertzMindlin::check_style_requirements()
 void PairWetHertzMindlin::set_scene_flags()
 {
   int wet = 0, viscous = 0, viscous_t = 0;
+  int wet_law = -1,
+      percontact = 0;    // the law of the wet type pairs, and whether one needs it per contact
   friction = damping = rolling = 0;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (!setflag[i][j]) continue;
-      if (gamma[i][j] > 0.0) wet = 1;
+      if (gamma[i][j] > 0.0) {
+        wet = 1;
+        // one kernel per law: every wet type pair of the scene has the same one
+        if (wet_law >= 0 && caplaw[i][j] != wet_law)
+          error->all(FLERR,
+                     "Pair {}: type pair {} {} has law {}, another wet type pair law {}: all wet "
+                     "type pairs of a scene must use the same capillary law",
+                     STYLE, i, j, LAW_NAMES[caplaw[i][j]], LAW_NAMES[wet_law]);
+        wet_law = caplaw[i][j];
+        if (kernel_law(caplaw[i][j], rupture_rule[i][j]) != LAW_TYPEPAIR) percontact = 1;
+      }
       if (mu[i][j] > 0.0) friction = 1;
       if (zeta[i][j] > 0.0) damping = 1;
       if (roll_model[i][j] != ROLL_NONE || twist_model[i][j] != TWIST_NONE) rolling = 1;
@@ -509,6 +626,9 @@ void PairWetHertzMindlin::set_scene_flags()
     }
   // lubrication only in the scenes that have it
   wet_level = viscous_t ? WET_VISC_T : viscous ? WET_VISC : wet ? WET_BRIDGE : WET_DRY;
+  law_kernel = percontact ? 1 + wet_law : LAW_TYPEPAIR;
+  // migration: every bridge its own volume, so every law is made per contact
+  if (migration && wet) law_kernel = 1 + wet_law + LAW_MIGRATION;
   // the tangential lubrication is computed with the friction terms (tangential velocity, torques):
   // visc_t switches them on, also when mu = 0
   if (viscous_t) friction = 1;
@@ -616,8 +736,13 @@ void PairWetHertzMindlin::mix_coeff(int i, int j)
     explicitly("bound friction by different normal forces (coulomb contact vs total)");
   if (both_wet && overlap[i][i] != overlap[j][j])
     explicitly("give different bridge forces in overlap (overlap_cap F0 vs zero)");
+  if (both_wet && caplaw[i][i] != caplaw[j][j]) explicitly("use different capillary laws");
+  if (both_wet && rupture_rule[i][i] != rupture_rule[j][j])
+    explicitly("use different rupture criteria");
   coulomb[i][j] = gamma[i][j] > 0.0 ? coulomb[i][i] : COULOMB_CONTACT;
   overlap[i][j] = gamma[i][j] > 0.0 ? overlap[i][i] : OVERLAP_F0;
+  caplaw[i][j] = gamma[i][j] > 0.0 ? caplaw[i][i] : LAW_MAUGIS;
+  rupture_rule[i][j] = gamma[i][j] > 0.0 ? rupture_rule[i][i] : RUPTURE_LIAN;
   mix_rolling(i, j);
 }
 
@@ -642,6 +767,9 @@ PairWetHertzMindlin::Param PairWetHertzMindlin::derive_param(int i, int j) const
     p.fcap = law.fcap;
     p.cvol = law.cvol;
     p.dvol = law.dvol;
+    // bridge_law's D is Lian's (the default); rupture cbrt drops its (1 + theta/2)
+    if (rupture_rule[i][j] == RUPTURE_CBRT)
+      p.dvol = (p.ratio ? 2.0 : 1.0) * std::cbrt(volume[i][j]);
   } else {
     p.fcap = 0.0;
     p.cvol = 1.0;
@@ -654,14 +782,22 @@ PairWetHertzMindlin::Param PairWetHertzMindlin::derive_param(int i, int j) const
   p.hrel = hmin[i][j] > 0.0 ? 0.0 : 0.01;
   p.coulomb = p.fcap > 0.0 ? coulomb[i][j] : COULOMB_CONTACT;
   p.overlap = p.fcap > 0.0 ? overlap[i][j] : OVERLAP_F0;
+  p.law = p.fcap > 0.0 ? caplaw[i][j] : LAW_MAUGIS;
+  p.rupture = p.fcap > 0.0 ? rupture_rule[i][j] : RUPTURE_LIAN;
+  p.gamma = p.fcap > 0.0 ? gamma[i][j] : 0.0;
+  p.volume = p.fcap > 0.0 ? volume[i][j] : 0.0;
+  p.theta = contact_angle(theta[i][j]);
   return p;
 }
 
-// largest rupture distance of a type pair (largest grains: R_h grows with both radii)
+// largest rupture distance of a type pair, by its criterion: that of its largest grains (R_h grows
+// with both radii; with Willett's criterion and a volume V, D shrinks as R_h grows, but contact plus D
+// still grows with either radius for grains above 0.05 (1 + theta/2) V^(2/3)/R_max)
 double PairWetHertzMindlin::max_rupture(int i, int j) const
 {
-  const double rh = 2.0 * maxrad[i] * maxrad[j] / (maxrad[i] + maxrad[j]);
-  return bridge_of(param[i][j]).drupt(rh);
+  if (!(param[i][j].fcap > 0.0)) return 0.0;
+  double vol;
+  return contact_rupture(param[i][j], maxrad[i], maxrad[j], vol);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -734,12 +870,11 @@ double PairWetHertzMindlin::atom2cut(int i)
 
 double PairWetHertzMindlin::radii2cut(double r1, double r2)
 {
-  double drupt = 0.0;
+  double drupt = 0.0, vol;
   if (wet_level && r1 > 0.0 && r2 > 0.0) {
-    const double rh = 2.0 * r1 * r2 / (r1 + r2);
     for (int i = 1; i <= atom->ntypes; i++)
       for (int j = i; j <= atom->ntypes; j++)
-        if (param[i][j].fcap > 0.0) drupt = MAX(drupt, bridge_of(param[i][j]).drupt(rh));
+        if (param[i][j].fcap > 0.0) drupt = MAX(drupt, contact_rupture(param[i][j], r1, r2, vol));
   }
   return r1 + r2 + drupt;
 }
@@ -765,7 +900,8 @@ void PairWetHertzMindlin::transfer_history(double *source, double *target, int, 
   target[1] = -source[1];
   target[2] = -source[2];
   target[3] = source[3];
-  // rolling displacement and twist angle are the same seen from j (rolling_law.h)
+  // the bridge's volume, or the rolling displacement and twist angle: the same seen from j
+  // (rolling_law.h)
   for (int k = NHIST; k < nhist; k++) target[k] = source[k];
 }
 
@@ -785,6 +921,13 @@ void *PairWetHertzMindlin::extract(const char *str, int &dim)
     dim = 1;
     return (void *) bridge_counts;
   }
+  // liquid migration, over all ranks (collective): total, film, bridge liquid, the films' mean and
+  // variance, the liquid moved
+  if (strcmp(str, "liquid") == 0) {
+    migration_totals();
+    dim = 1;
+    return (void *) liquid;
+  }
   return nullptr;
 }
 
@@ -793,5 +936,5 @@ void *PairWetHertzMindlin::extract(const char *str, int &dim)
 double PairWetHertzMindlin::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return n * n * (11.0 * sizeof(double) + 5.0 * sizeof(int) + sizeof(Param));
+  return n * n * (11.0 * sizeof(double) + 7.0 * sizeof(int) + sizeof(Param));
 }

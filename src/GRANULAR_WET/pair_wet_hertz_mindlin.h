@@ -54,13 +54,18 @@ class PairWetHertzMindlin : public Pair {
   double single(int, int, int, int, double, double, double, double &) override;
   void transfer_history(double *, double *, int, int) override;
   void *extract(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
   void reset_dt() override;
 
   // local sums over the pair's own neighbour list (see the .cpp); valid after a force computation
   void count_bridges(double &contacts, double &bridges, double &open) const;
 
-  // per-contact history: tangential displacement (3), contact radius of the last step
+  // per-contact history: tangential displacement (3), contact radius of the last step; with liquid
+  // migration one more: the bridge's volume in quanta (slot NHIST)
   static constexpr int NHIST = 4;
   // with rolling or twisting resistance in the scene: theirs after it (rolling_law.h)
   static constexpr int NHIST_ROLL = NHIST + GranularWet::ROLL_NHIST;
@@ -84,9 +89,10 @@ class PairWetHertzMindlin : public Pair {
   // input coefficients per type pair (as given or mixed)
   double **E, **nu, **mu, **zeta, **damp_t, **gamma, **volume, **theta;
   int **vratio;
-  double **eta, **hmin;        // meniscus viscosity; h_min as given (0: the default 0.01 R*)
-  int **visc_t;                // tangential lubrication on
-  int **coulomb, **overlap;    // the model's choices (Param::coulomb, Param::overlap)
+  double **eta, **hmin;            // meniscus viscosity; h_min as given (0: the default 0.01 R*)
+  int **visc_t;                    // tangential lubrication on
+  int **coulomb, **overlap;        // the model's choices (Param::coulomb, Param::overlap)
+  int **caplaw, **rupture_rule;    // capillary law and rupture criterion (Param::law, ::rupture)
   Param **param;
   // rolling and twisting resistance (pair_wet_hertz_mindlin_rolling.cpp): as given or mixed, and
   // per type pair for the kernel (rparam[i * (ntypes + 1) + j])
@@ -94,13 +100,30 @@ class PairWetHertzMindlin : public Pair {
   int **roll_model, **twist_model;
   std::vector<GranularWet::RollingParam> rparam;
   int rolling;    // any type pair with rolling or twisting: the rolling kernel runs, history NHIST_ROLL
-  int nhist;             // history values per neighbour (NHIST or NHIST_ROLL)
-  int restart_format;    // of the restart file being read
 
   int wet_level;    // the kernel's WET level (contact_batch.h) of the scene: 0 dry, 1 bridges, 2 and 3
                     // with lubrication of the bridges (normal, and normal + tangential)
-  int friction;    // the friction terms run: any type pair with mu > 0, or with visc_t yes
-  int damping;     // any type pair with zeta > 0
+  int friction;      // the friction terms run: any type pair with mu > 0, or with visc_t yes
+  int damping;       // any type pair with zeta > 0
+  int law_kernel;    // the kernel's LAW: 0 the type pairs' Maugis constants, or 1 + the law of every
+                     // wet type pair made per contact, + 4 with migration (pair_..._common.h)
+
+  // liquid migration (pair_style migration; pair_wet_hertz_mindlin_migration.cpp): the films are the
+  // per-atom vector film_name of a fix property/atom (volumes); the bridges' volumes in quanta are
+  // history slot NHIST; the type pair's volume is its largest bridge
+  int migration;
+  std::string film_name;
+  int film_index;
+  double mig_vmin, mig_draw, mig_spread;
+  double quantum;    // the liquid quantum, fixed once set (restart files carry it)
+  // history values per pair: NHIST, NHIST + 1 with migration, NHIST_ROLL with rolling or twisting
+  // (the two are not combined: init_style refuses it)
+  int nhist;
+  int mig_comm;               // what the next forward/reverse communication carries
+  std::vector<double> mig;    // per atom (local + ghost): MIG_* fields
+  double mig_moved;           // the liquid this rank moved (formations, ruptures, spread)
+  double liquid[6];     // extract("liquid"): total, film, bridge liquid, film mean, variance, moved
+  int restart_nhist;    // history values per pair of the restart file read (0: none)
   double dt;
   int dissipation;         // tally the energy dissipated, every step (pair_style dissipation)
   double dissip[NDISS];    // this rank's part of it
@@ -125,22 +148,23 @@ class PairWetHertzMindlin : public Pair {
   using BatchLoop = void (*)(GranularWet::ContactBatch &, double);
   struct KernelState;
   struct KernelAtom;
-  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON> void eval();
-  template <int WET, int FRICTION, int DAMP, int EVFLAG> BatchLoop batch_loop(bool) const;
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, int LAW = 0> void eval();
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int LAW = 0>
+  BatchLoop batch_loop(bool) const;
   void set_uniform_lanes();
-  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN>
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, int NEWTON, bool FROZEN, int LAW = 0>
   void scan_atom(KernelState &, int);
   template <bool FROZEN> void load_atom(const KernelState &, int, KernelAtom &) const;
   int sort_neighbours(const KernelState &, const KernelAtom &, int &);
-  template <int FRICTION, int WET, int EVFLAG, int NEWTON>
+  template <int FRICTION, int WET, int EVFLAG, int NEWTON, int LAW = 0>
   void separate(KernelState &, const KernelAtom &, int, double *, int &);
-  template <int WET, int EVFLAG, int NEWTON>
-  bool bridge_apart(KernelState &, const KernelAtom &, int);
+  template <int WET, int EVFLAG, int NEWTON, int LAW = 0>
+  bool bridge_apart(KernelState &, const KernelAtom &, int, const double *);
   template <int EVFLAG>
   double bridge_apart_torques(KernelState &, const KernelAtom &, int,
                               const GranularWet::BridgeLubrication &, const double *, double,
                               double, bool);
-  template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN>
+  template <int WET, int FRICTION, int DAMP, int EVFLAG, bool FROZEN, int LAW = 0>
   void gather_contact(KernelState &, const KernelAtom &, int, double *);
   template <int WET, int FRICTION, int EVFLAG, int NEWTON> void flush_batch(KernelState &);
 
@@ -162,8 +186,10 @@ class PairWetHertzMindlin : public Pair {
   void mix_coeff(int, int);
   Param derive_param(int, int) const;
   int find_history(int, int, double, double *) const;
-  double single_bridge_apart(int, int, const Param &, double, double &);
+  double single_bridge_apart(int, int, const Param &, double, double, double &);
   double single_contact(int, int, const Param &, const double *, double, double &);
+  double law_at_contact(const Param &, double, double, double, double *) const;
+  double law_force_energy(const Param &, double, double, double, double, double &) const;
 
   // rolling and twisting resistance, pair_wet_hertz_mindlin_rolling.cpp
   int parse_rolling(int, char **, int, GranularWet::RollingParam &, int &, int &);
@@ -176,6 +202,15 @@ class PairWetHertzMindlin : public Pair {
   bool rolling_contact(int, int, const double *, GranularWet::RollingContact &) const;
   double single_rolling(int, int, int, int, double *);
 
+  int read_restart_format(FILE *);
+  int parse_migration_setting(int, char **, int);
+  void init_migration();
+  void migrate();
+  double &mig_field(int, int);
+  double migration_ruptures();
+  void migration_offers();
+  double migration_formations();
+  void migration_totals();
   void allocate();
   template <class Double, class Integer> void each_coeff_array(Double &&, Integer &&);
   void set_param(int, int);

@@ -63,7 +63,7 @@ const std::vector<Case> &cases()
       {"two", "pair_style wet/hertz/mindlin dt_fraction nan", "Expected floating point parameter instead of 'nan'"},
       {"two", "pair_style wet/hertz/mindlin dt_fraction 0", "dt_fraction must be a positive number, got 0"},
       {"two", "pair_style wet/hertz/mindlin dt_fraction 1e400", "Floating point number 1e400 in input script or data file is out of range"},
-      {"two", "pair_style wet/hertz/mindlin dt_fraction 0.1 extra", "Unknown pair_style wet/hertz/mindlin keyword: extra \\(allowed: dt_fraction, simd, dissipation\\)"},
+      {"two", "pair_style wet/hertz/mindlin dt_fraction 0.1 extra", "Unknown pair_style wet/hertz/mindlin keyword: extra \\(allowed: dt_fraction, simd, dissipation, migration, vmin, draw, spread\\)"},
       {"two", "pair_style wet/hertz/mindlin dissipation", "Illegal pair_style wet/hertz/mindlin dissipation command: missing argument"},
       {"two", "pair_style wet/hertz/mindlin dissipation maybe", "Expected boolean parameter instead of 'maybe'"},
       {"pair", "pair_coeff * * 1e5 0.3 0.3 0.1 0.2", "Unknown pair_coeff wet/hertz/mindlin keyword: 0.2 \\(allowed: damp_t"},
@@ -181,8 +181,8 @@ std::string error_reading(const std::string &path, const std::string &after = ""
 
 TEST(BadInput, RestartFromAnotherVersion)
 {
-  // pair style: the format tag -4 before dt_fraction; any other first value (another format, or none) is
-  // refused
+  // pair style: the format tag -4 (or the older -3) before dt_fraction; any other first value (another
+  // format, or none) is refused
   {
     const std::string f = restart_of(two_grains(0.99) + wet_coeffs() + "run 0\n", "pair");
     const std::string good = file_bytes(f);
@@ -190,13 +190,13 @@ TEST(BadInput, RestartFromAnotherVersion)
     ASSERT_TRUE(patch(f, dbl(-4.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
     EXPECT_THAT(error_reading(f),
                 ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file starts with -7 "
-                                         "where the format tag -4 belongs"));
+                                         "where the format tag -4 \\(or -3\\) belongs"));
     for (double bad : {std::nan(""), -2.5, 0.0, -HUGE_VAL}) {
       std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
       ASSERT_TRUE(patch(f, dbl(-4.0) + dbl(0.05), dbl(bad) + dbl(0.05)));
       EXPECT_THAT(error_reading(f),
                   ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file starts with "
-                                           "\\S+ where the format tag -4 belongs"))
+                                           "\\S+ where the format tag -4 \\(or -3\\) belongs"))
           << "first value " << bad;
     }
     // a tagged file whose dt_fraction is not a positive number
@@ -213,10 +213,16 @@ TEST(BadInput, RestartFromAnotherVersion)
     ASSERT_TRUE(patch(f, tail + int_bytes(0), tail + int_bytes(5)));
     EXPECT_THAT(error_reading(f),
                 ::testing::ContainsRegex("unknown coulomb/overlap_cap values 0 5 for types 1 1"));
-    // unknown rolling or twisting models (format 4: after the choices)
+    // and of the law and rupture criterion
     std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
-    ASSERT_TRUE(patch(f, tail + int_bytes(0) + int_bytes(0) + int_bytes(0),
-                      tail + int_bytes(0) + int_bytes(0) + int_bytes(7)));
+    const std::string choices = tail + int_bytes(0) + int_bytes(0) + int_bytes(1);
+    ASSERT_TRUE(patch(f, choices, tail + int_bytes(0) + int_bytes(7) + int_bytes(1)));
+    EXPECT_THAT(error_reading(f),
+                ::testing::ContainsRegex("unknown law/rupture values 7 1 for types 1 1"));
+    // unknown rolling or twisting models (after the choices)
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
+    ASSERT_TRUE(
+        patch(f, choices + int_bytes(0) + int_bytes(0), choices + int_bytes(0) + int_bytes(7)));
     EXPECT_THAT(error_reading(f),
                 ::testing::ContainsRegex("unknown rolling/twisting models 0 7 for types 1 1"));
     std::remove(f.c_str());
