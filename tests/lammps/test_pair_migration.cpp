@@ -276,6 +276,12 @@ TEST(Migration, BadInput)
                                        "largest bridge"));
   EXPECT_THAT(error_with("migration d_film", wet, "newton off\n"),
               ::testing::ContainsRegex("migration needs newton on"));
+  // its bridge volume and the rolling springs would share one history slot
+  EXPECT_THAT(error_with("migration d_film",
+                         "pair_coeff * * 1e5 0.3 0.3 0.0 gamma 1.0 volume 2e-3 "
+                         "rolling sds 5000 50 0.1"),
+              ::testing::ContainsRegex("liquid migration \\(pair_style migration\\) and rolling "
+                                       "or twisting resistance .* cannot be used together"));
   {
     Session s;
     s.cmds(grains(1.05, 0.0, 1000, 1000, 0));
