@@ -345,7 +345,10 @@ class Sweep:
         return None if self.deadline is None else self.deadline - time.time()
 
     def env(self):
-        env = dict(os.environ)
+        # the run loads its frozen plugin copy; LAMMPS would also load every plugin in the folders of
+        # LAMMPS_PLUGIN_PATH (build/env.sh names the build folder) before it, and the styles of the
+        # first one loaded would run instead, whatever the build folder holds by then
+        env = {k: v for k, v in os.environ.items() if k != "LAMMPS_PLUGIN_PATH"}
         if self.np > 0 and hasattr(os, "geteuid") and os.geteuid() == 0:
             # Open MPI refuses to start as root without these (containers, CI).
             env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")

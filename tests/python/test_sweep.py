@@ -214,3 +214,14 @@ def test_progress_line_prints_a_lower_bound_as_such(tmp_path):
     line = out.getvalue().splitlines()[-1]
     assert "mu 0.4375 (error >= 0.0043: run < 3 slow times)" in line and "mu 0.4375 +-" not in line
     assert "phi 0.5940 +- 0.0016 (no plateau)" in line
+
+
+def test_runs_do_not_autoload_the_build_folders_plugin(tmp_path, monkeypatch):
+    # a run loads its frozen plugin copy: LAMMPS_PLUGIN_PATH (build/env.sh sets it) would load the build
+    # folder's plugin first, whose styles would run instead once the build folder holds another build
+    (tmp_path / "template.in").write_text("# unused\n")
+    monkeypatch.setenv("LAMMPS_PLUGIN_PATH", str(tmp_path / "build"))
+    monkeypatch.setenv("GW_KEPT", "1")
+    points, opts = [{"I": 0.01, "Pstar": 2, "tag": "I0.01_P2"}], {"mode": "log", "columns": {"mu": "v_mu"}}
+    env = sweep.Sweep(points, opts, str(tmp_path / "template.in"), str(tmp_path / "out")).env()
+    assert "LAMMPS_PLUGIN_PATH" not in env and env["GW_KEPT"] == "1"
