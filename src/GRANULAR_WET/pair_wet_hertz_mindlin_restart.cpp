@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
 
-   Pair wet/hertz/mindlin: the coefficients in restart files (format 4) and
+   Pair wet/hertz/mindlin: the coefficients in restart files (format 5) and
    in data files (write_data).
 ------------------------------------------------------------------------- */
 
@@ -36,7 +36,7 @@ void PairWetHertzMindlin::write_restart(FILE *fp)
         fwrite(&visc_t[i][j], sizeof(int), 1, fp);
         const int choice[4] = {coulomb[i][j], overlap[i][j], caplaw[i][j], rupture_rule[i][j]};
         fwrite(choice, sizeof(int), 4, fp);
-        // format 4: rolling and twisting models and coefficients
+        // rolling and twisting models and coefficients (formats 4 and 5)
         const int models[2] = {roll_model[i][j], twist_model[i][j]};
         fwrite(models, sizeof(int), 2, fp);
         const double rt[6] = {k_roll[i][j],  gamma_roll[i][j],  mu_roll[i][j],
@@ -57,10 +57,10 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
       // as write_restart writes them: 8 doubles, vratio, eta and hmin, visc_t, coulomb and overlap,
-      // and (format 4) law and rupture; a format 3 file has today's defaults for those
+      // and (format 5) law and rupture; files of formats 3 and 4 have today's defaults for those
       double vals[8], lub[2];
       int ints[6] = {0, 0, 0, 0, LAW_MAUGIS, RUPTURE_LIAN};
-      const int nchoice = format >= 4 ? 5 : 3;
+      const int nchoice = format >= 5 ? 5 : 3;
       if (me == 0) {
         utils::sfread(FLERR, vals, sizeof(double), 8, fp, nullptr, error);
         utils::sfread(FLERR, &ints[0], sizeof(int), 1, fp, nullptr, error);
@@ -128,16 +128,16 @@ void PairWetHertzMindlin::read_restart(FILE *fp)
 }
 
 // The settings start with the tag -format (a negative whole number), then dt_fraction. Format 4: the
-// coefficients of write_restart per type pair; format 3 (still read) lacks law and rupture, rolling
-// and twisting, and liquid migration
-static constexpr double RESTART_FORMAT = 4.0, RESTART_FORMAT_OLDEST = 3.0;
+// coefficients of write_restart per type pair. Still read: format 4 (rolling and twisting, without
+// law, rupture and liquid migration) and format 3 (none of them)
+static constexpr double RESTART_FORMAT = 5.0, RESTART_FORMAT_OLDEST = 3.0;
 
 void PairWetHertzMindlin::write_restart_settings(FILE *fp)
 {
   const double tag = -RESTART_FORMAT;
   fwrite(&tag, sizeof(double), 1, fp);
   fwrite(&dt_fraction, sizeof(double), 1, fp);
-  // format 4: liquid migration (its parameters, the quantum, the history values per pair, the name
+  // format 5: liquid migration (its parameters, the quantum, the history values per pair, the name
   // of the film vector)
   const double mig[6] = {(double) migration, mig_vmin, mig_draw,
                          mig_spread,         quantum,  (double) nhist};
@@ -160,18 +160,19 @@ int PairWetHertzMindlin::read_restart_format(FILE *fp)
   MPI_Bcast(vals, 2, MPI_DOUBLE, 0, world);
   const double tag = vals[0];
   dt_fraction = vals[1];
-  if (tag != -RESTART_FORMAT && tag != -RESTART_FORMAT_OLDEST)
-    error->all(FLERR,
-               "Pair {}: restart file starts with {} where the format tag {} (or {}) belongs: the "
-               "file is corrupt, of another format or not written by this pair style",
-               STYLE, tag, -RESTART_FORMAT, -RESTART_FORMAT_OLDEST);
+  if (tag != -RESTART_FORMAT && tag != -4.0 && tag != -RESTART_FORMAT_OLDEST)
+    error->all(
+        FLERR,
+        "Pair {}: restart file starts with {} where the format tag {} (or -4, {}) belongs: the "
+        "file is corrupt, of another format or not written by this pair style",
+        STYLE, tag, -RESTART_FORMAT, -RESTART_FORMAT_OLDEST);
   if (!(dt_fraction > 0.0) || !std::isfinite(dt_fraction))
     error->all(
         FLERR,
         "Pair {}: restart file has dt_fraction {}, not a positive number: the file is corrupt",
         STYLE, dt_fraction);
   const int format = static_cast<int>(-tag);
-  if (format >= 4) {
+  if (format >= 5) {
     double mig[6];
     int len = 0;
     if (comm->me == 0) {

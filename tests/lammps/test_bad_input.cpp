@@ -181,27 +181,27 @@ std::string error_reading(const std::string &path, const std::string &after = ""
 
 TEST(BadInput, RestartFromAnotherVersion)
 {
-  // pair style: the format tag -4 (or the older -3) before dt_fraction; any other first value (another
+  // pair style: the format tag -5 (or the older -4, -3) before dt_fraction; any other first value (another
   // format, or none) is refused
   {
     const std::string f = restart_of(two_grains(0.99) + wet_coeffs() + "run 0\n", "pair");
     const std::string good = file_bytes(f);
     EXPECT_EQ(error_reading(f), "");    // as written: read
-    ASSERT_TRUE(patch(f, dbl(-4.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
+    ASSERT_TRUE(patch(f, dbl(-5.0) + dbl(0.05), dbl(-7.0) + dbl(0.05)));
     EXPECT_THAT(error_reading(f),
                 ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file starts with -7 "
-                                         "where the format tag -4 \\(or -3\\) belongs"));
+                                         "where the format tag -5 \\(or -4, -3\\) belongs"));
     for (double bad : {std::nan(""), -2.5, 0.0, -HUGE_VAL}) {
       std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
-      ASSERT_TRUE(patch(f, dbl(-4.0) + dbl(0.05), dbl(bad) + dbl(0.05)));
+      ASSERT_TRUE(patch(f, dbl(-5.0) + dbl(0.05), dbl(bad) + dbl(0.05)));
       EXPECT_THAT(error_reading(f),
                   ::testing::ContainsRegex("Pair wet/hertz/mindlin: restart file starts with "
-                                           "\\S+ where the format tag -4 \\(or -3\\) belongs"))
+                                           "\\S+ where the format tag -5 \\(or -4, -3\\) belongs"))
           << "first value " << bad;
     }
     // a tagged file whose dt_fraction is not a positive number
     std::ofstream(f, std::ios::binary | std::ios::trunc) << good;
-    ASSERT_TRUE(patch(f, dbl(-4.0) + dbl(0.05), dbl(-4.0) + dbl(std::nan(""))));
+    ASSERT_TRUE(patch(f, dbl(-5.0) + dbl(0.05), dbl(-5.0) + dbl(std::nan(""))));
     EXPECT_THAT(
         error_reading(f),
         ::testing::ContainsRegex("restart file has dt_fraction nan, not a positive number"));

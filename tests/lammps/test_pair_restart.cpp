@@ -112,7 +112,7 @@ TEST(PairRestart, RunAfterReadRestartContinuesWithViscosity)
   run_after_read_restart_continues(wet_coeffs("viscosity 0.05 hmin 2e-3 visc_t yes"));
 }
 
-// the rolling and twisting coefficients and histories come back from a restart file (format 4)
+// the rolling and twisting coefficients and histories come back from a restart file (format 5)
 TEST(PairRestart, RunAfterReadRestartContinuesWithRolling)
 {
   run_after_read_restart_continues(
@@ -207,7 +207,7 @@ TEST(PairRestart, WriteDataKeepsChoices)
   write_data_keeps("overlap_cap zero", "volume 0.001 theta 0 coulomb contact overlap_cap zero\n");
 }
 
-// the capillary law and rupture criterion come back from a restart file (format 4) and from
+// the capillary law and rupture criterion come back from a restart file (format 5) and from
 // write_data
 TEST(PairRestart, RunAfterReadRestartContinuesWithLaw)
 {
@@ -243,29 +243,33 @@ TEST(PairRestart, RefusesOlderFormats)
   a.cmds(dense_box(3, 3, 3) + wet_coeffs("") + "velocity all set 0 0 0\n");
   a.cmd("run 0 post no");
   a.cmd("write_restart " + file);
-  const std::string v4 = file_bytes(file);
+  const std::string v5 = file_bytes(file);
   const std::string lub = dbl(0.0) + dbl(0.0) + int_bytes(0);
   const std::string choices = int_bytes(0) + int_bytes(0);
   const std::string head = dbl(-3.0) + dbl(0.05);
-  // format 3 (no law and rupture) is read, with the defaults: the same forces as format 4
-  std::string v3 = v4;
+  // formats 3 (no law and rupture, rolling, migration) and 4 (no law, rupture and migration) are read,
+  // with the defaults: the same forces as format 5
+  std::string v3 = v5, v4 = v5;
   const std::string coeffs = dbl(1e-3) + dbl(0.0) + int_bytes(0);    // volume theta vratio
-  // format 4's migration record (none: off, vmin 0, draw 1, spread 0, quantum 0, 4 history values, no
+  // format 5's migration record (none: off, vmin 0, draw 1, spread 0, quantum 0, 4 history values, no
   // film name) follows dt_fraction
   const std::string no_migration =
       dbl(0.0) + dbl(0.0) + dbl(1.0) + dbl(0.0) + dbl(0.0) + dbl(4.0) + int_bytes(0);
-  ASSERT_TRUE(replace_once(v3, dbl(-4.0) + dbl(0.05) + no_migration, head));
+  ASSERT_TRUE(replace_once(v3, dbl(-5.0) + dbl(0.05) + no_migration, head));
+  ASSERT_TRUE(replace_once(v4, dbl(-5.0) + dbl(0.05) + no_migration, dbl(-4.0) + dbl(0.05)));
   // and after the choices: law and rupture, the rolling and twisting models and coefficients
   std::string rolling = int_bytes(0) + int_bytes(0);
   for (int k = 0; k < 6; k++) rolling += dbl(0.0);
   ASSERT_TRUE(replace_once(v3, coeffs + lub + choices + int_bytes(0) + int_bytes(1) + rolling,
                            coeffs + lub + choices));
-  {
-    std::ofstream(file, std::ios::binary | std::ios::trunc) << v3;
+  ASSERT_TRUE(replace_once(v4, coeffs + lub + choices + int_bytes(0) + int_bytes(1) + rolling,
+                           coeffs + lub + choices + rolling));
+  for (const std::string *old : {&v3, &v4}) {
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << *old;
     Session b, c;
     b.cmd("read_restart " + file);
     b.cmd("run 0 post no");
-    std::ofstream(file, std::ios::binary | std::ios::trunc) << v4;
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << v5;
     c.cmd("read_restart " + file);
     c.cmd("run 0 post no");
     const auto got = state(b), ref = state(c);
@@ -289,7 +293,7 @@ TEST(PairRestart, RefusesOlderFormats)
     Session b;
     EXPECT_THAT(error_of(b, "read_restart " + file),
                 ::testing::HasSubstr("Pair wet/hertz/mindlin: restart file starts with " + first +
-                                     " where the format tag -4 (or -3) belongs"))
+                                     " where the format tag -5 (or -4, -3) belongs"))
         << "first value " << first;
   }
   std::remove(file.c_str());
