@@ -35,6 +35,17 @@ class Session {
 // the message of the LAMMPS error raised by running block, or "" when none is raised
 std::string error_of(Session &s, const std::string &block);
 
+// a communicator of the first n ranks of world (MPI_COMM_NULL on the others): the MPI tests compare
+// runs on 1, 2 and 4 of them
+inline MPI_Comm first_ranks(int n)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm c;
+  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &c);
+  return c;
+}
+
 }    // namespace gwtest
 
 // EXPECT the LAMMPS commands to fail with a message matching regex

@@ -48,16 +48,6 @@ std::array<double, NQ> totals(Session &s)
   return q;
 }
 
-// a communicator of the first n ranks of world (MPI_COMM_NULL on the others)
-MPI_Comm first_ranks(int n)
-{
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm c;
-  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &c);
-  return c;
-}
-
 // the bridges with lubrication, normal and tangential
 const std::string VISCOUS = wet_coeffs("viscosity 0.05 visc_t yes");
 

@@ -21,16 +21,6 @@ using namespace gwtest;
 
 namespace {
 
-// a communicator of the first n ranks of world (MPI_COMM_NULL on the others)
-MPI_Comm first_ranks(int n)
-{
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm c;
-  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &c);
-  return c;
-}
-
 // an example script as the test runs it: without its `plugin load` (the session has loaded the plugin
 // built here), and, when `stop` is given, up to the first line starting with it, which is replaced
 // by `run steps`
