@@ -17,6 +17,18 @@ namespace {
 
 const char *PS = "pair_style wet/hertz/mindlin\n";
 
+// two grains of types 1 and 2, their centres x apart, for the mixing rules of two types
+std::string two_types(double x = 1.0)
+{
+  return fmt::format("units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+                     "region b block -3 3 -3 3 -3 3\ncreate_box 2 b\ncreate_atoms 1 single 0 0 0\n"
+                     "create_atoms 2 single {} 0 0\nset atom * diameter 1 density 1\n",
+                     x);
+}
+
+// a wet type's coefficients
+const char *WET_COEFFS = "1e5 0.3 0.3 0.1 gamma 1 volume 1e-3";
+
 std::string error_for_coeff(const std::string &coeff)
 {
   Session s;
@@ -300,14 +312,11 @@ TEST(PairErrors, CapillaryLawKeywords)
   EXPECT_EQ(error_for_coeff(wet + "law willett theta 50 rupture willett"), "");
   EXPECT_EQ(error_for_coeff(wet + "law rabinovich theta 80 rupture cbrt"), "");
 
-  const std::string two_types = "units lj\natom_style sphere\natom_modify map array\ncomm_modify "
-                                "vel yes\nregion b block -3 3 -3 3 -3 3\n"
-                                "create_box 2 b\ncreate_atoms 1 single 0 0 0\ncreate_atoms 2 "
-                                "single 1 0 0\nset atom * diameter 1 density 1\n";
-  const std::string w = "1e5 0.3 0.3 0.1 gamma 1 volume 1e-3";
+  const std::string two = two_types();
+  const std::string w = WET_COEFFS;
   {
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " law soulie\npair_coeff 2 2 " + w + "\n");
+    s.cmds(two + PS + "pair_coeff 1 1 " + w + " law soulie\npair_coeff 2 2 " + w + "\n");
     // the scene has two laws (whether pair 1 2 is given or mixed)
     EXPECT_LMP_ERROR(s, "run 0",
                      "type pair 2 2 has law maugis, another wet type pair law soulie: all wet "
@@ -315,7 +324,7 @@ TEST(PairErrors, CapillaryLawKeywords)
   }
   {
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " rupture cbrt\npair_coeff 2 2 " + w + "\n");
+    s.cmds(two + PS + "pair_coeff 1 1 " + w + " rupture cbrt\npair_coeff 2 2 " + w + "\n");
     EXPECT_LMP_ERROR(s, "run 0",
                      "types 1 and 2 use different rupture criteria: set pair_coeff 1 2 explicitly");
     s.cmd("pair_coeff 1 2 " + w + " rupture willett");
@@ -324,7 +333,7 @@ TEST(PairErrors, CapillaryLawKeywords)
   {
     // a dry type mixes with a wet one of any law (the mixed pair is dry)
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 " + w +
+    s.cmds(two + PS + "pair_coeff 1 1 " + w +
            " law willett rupture willett\npair_coeff 2 2 1e5 0.3 0.3 0.1\n");
     EXPECT_EQ(error_of(s, "run 0 post no"), "");
   }
@@ -334,14 +343,11 @@ TEST(PairErrors, CapillaryLawKeywords)
 // mixes with a wet one whatever the wet one chose (the mixed pair is dry)
 TEST(PairErrors, MixingChoices)
 {
-  const std::string two_types = "units lj\natom_style sphere\natom_modify map array\ncomm_modify "
-                                "vel yes\nregion b block -3 3 -3 3 -3 3\n"
-                                "create_box 2 b\ncreate_atoms 1 single 0 0 0\ncreate_atoms 2 "
-                                "single 1 0 0\nset atom * diameter 1 density 1\n";
-  const std::string w = "1e5 0.3 0.3 0.1 gamma 1 volume 1e-3";
+  const std::string two = two_types();
+  const std::string w = WET_COEFFS;
   {
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " coulomb total\npair_coeff 2 2 " + w + "\n");
+    s.cmds(two + PS + "pair_coeff 1 1 " + w + " coulomb total\npair_coeff 2 2 " + w + "\n");
     EXPECT_LMP_ERROR(
         s, "run 0",
         "types 1 and 2 bound friction by different normal forces \\(coulomb contact vs "
@@ -351,22 +357,21 @@ TEST(PairErrors, MixingChoices)
   }
   {
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + "\npair_coeff 2 2 " + w +
-           " overlap_cap zero\n");
+    s.cmds(two + PS + "pair_coeff 1 1 " + w + "\npair_coeff 2 2 " + w + " overlap_cap zero\n");
     EXPECT_LMP_ERROR(
         s, "run 0",
         "types 1 and 2 give different bridge forces in overlap \\(overlap_cap F0 vs zero\\)");
   }
   {
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 " + w +
+    s.cmds(two + PS + "pair_coeff 1 1 " + w +
            " coulomb total overlap_cap zero\npair_coeff 2 2 1e5 0.3 0.3 0.1\n");
     EXPECT_EQ(error_of(s, "run 0 post no"), "");
   }
   {
     // the same choice on both wet types mixes: the 1 2 pair has it
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 " + w + " overlap_cap zero\npair_coeff 2 2 " + w +
+    s.cmds(two + PS + "pair_coeff 1 1 " + w + " overlap_cap zero\npair_coeff 2 2 " + w +
            " overlap_cap zero\n");
     s.cmd("set atom 2 x 0.999");
     s.cmd("run 0 post no");
@@ -412,14 +417,11 @@ TEST(PairErrors, RollingTwistingValues)
 
 TEST(PairErrors, RollingMixingAndHistoryLayout)
 {
-  const std::string two_types = "units lj\natom_style sphere\natom_modify map array\ncomm_modify "
-                                "vel yes\nregion b block -3 3 -3 3 -3 3\n"
-                                "create_box 2 b\ncreate_atoms 1 single 0 0 0\ncreate_atoms 2 "
-                                "single 0.999 0 0\nset atom * diameter 1 density 1\n";
+  const std::string two = two_types(0.999);
   {
     // one type with rolling, one without: refused until the 1 2 pair is given, as stock's
     Session s;
-    s.cmds(two_types + PS + "pair_coeff 1 1 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1\n" +
+    s.cmds(two + PS + "pair_coeff 1 1 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1\n" +
            "pair_coeff 2 2 1e5 0.3 0.3 0.1\n");
     EXPECT_LMP_ERROR(s, "run 0",
                      "types 1 and 2 have different rolling or twisting models: set pair_coeff 1 "
@@ -431,9 +433,9 @@ TEST(PairErrors, RollingMixingAndHistoryLayout)
     // the same models mix as geometric means (stock's rule): the mixed pair's rolling spring
     // equals that of an explicit line with the mixed values
     Session a, b;
-    a.cmds(two_types + PS + "pair_coeff 1 1 1e5 0.3 0.3 0.1 rolling sds 1e3 4 0.1\n" +
+    a.cmds(two + PS + "pair_coeff 1 1 1e5 0.3 0.3 0.1 rolling sds 1e3 4 0.1\n" +
            "pair_coeff 2 2 1e5 0.3 0.3 0.1 rolling sds 4e3 1 0.4\n");
-    b.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 2e3 2 0.2\n");
+    b.cmds(two + PS + "pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 2e3 2 0.2\n");
     for (Session *s : {&a, &b}) {
       s->cmd("timestep 1e-5");
       s->cmd("velocity all set 0 0 0");
@@ -449,7 +451,7 @@ TEST(PairErrors, RollingMixingAndHistoryLayout)
   {
     // rolling given after the history was made without it: its contacts have no room for it
     Session s;
-    s.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\nrun 0 post no\n");
+    s.cmds(two + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\nrun 0 post no\n");
     s.cmd("pair_coeff * * 1e5 0.3 0.3 0.1 rolling sds 1e3 1 0.1");
     EXPECT_LMP_ERROR(s, "run 0",
                      "rolling or twisting resistance was added after the contact history was "
@@ -460,7 +462,7 @@ TEST(PairErrors, RollingMixingAndHistoryLayout)
     // rolling and twisting springs start from zero (the forces are those without)
     const std::string file = fmt::format("/tmp/gw_roll_layout_{}.bin", getpid());
     Session s;
-    s.cmds(two_types + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\ntimestep 1e-5\n" +
+    s.cmds(two + PS + "pair_coeff * * 1e5 0.3 0.3 0.1\ntimestep 1e-5\n" +
            "set atom 1 omega 0 0 5\nfix 1 all nve/sphere\nrun 20 post no\n");
     s.cmd("write_restart " + file);
     Session with, without;
