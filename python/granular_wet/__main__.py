@@ -204,6 +204,22 @@ def cmd_portable(a):
     return 0
 
 
+def _tag_pair(item):
+    a, sep, b = item.partition("=")
+    if not sep or not a or not b:
+        raise argparse.ArgumentTypeError("bad pair %r: give TAG=REFTAG" % item)
+    return a, b
+
+
+def cmd_compare(a):
+    from . import compare
+    for d in (a.dir, a.ref):
+        if not os.path.isdir(d):
+            raise InputError("%s is not a folder of points" % d)
+    print(compare.table(compare.rows(a.dir, a.ref, a.pairs, a.quantities)))
+    return 0
+
+
 def _run(func, prog, cmd, input_errors=(InputError,)):
     """Run a command; a failure ends in one line on stderr and a nonzero status."""
     try:
@@ -279,6 +295,17 @@ def main(argv=None):
         p.add_argument("--" + k, type=_positive, required=True)
     p.add_argument("--rate", default="paper", choices=["paper", "torque", "area"])
     p.set_defaults(func=cmd_rheometer)
+    p = sub.add_parser("compare", help="the points of one folder against those of another",
+                       description="Each estimate of both points with its error bar, the difference and the "
+                       "difference over the two error bars combined. A paused point is read from its "
+                       "stats.txt (mu* and Phi; its steady strain printed negative).")
+    p.add_argument("dir", help="folder of points (the sweep's --out)")
+    p.add_argument("ref", help="folder of the points compared against")
+    p.add_argument("--pairs", nargs="+", type=_tag_pair, default=None,
+                   help="TAG=REFTAG, REFTAG looked up in DIR then REF (default: the same tags)")
+    p.add_argument("--quantities", nargs="+", default=["mu", "phi", "Z", "nb", "open"],
+                   choices=["mu", "phi", "Z", "nb", "open"])
+    p.set_defaults(func=cmd_compare)
     p = sub.add_parser("portable", help="logs and records without absolute paths of the machine",
                        description="Rewrite text files in place: a path inside the file's repository (or "
                        "inside an --old-root, where that repository was on the machine that wrote the "
