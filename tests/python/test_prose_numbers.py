@@ -207,6 +207,120 @@ def test_flow_curves_figure_caption():
         check(FC, r"error bars \(one standard error\), .*?NUM-NUM in %s" % name, min(e), max(e))
 
 
+
+def _shift(a, b, k="mu"):
+    return a[k] - b[k], (a[k + "_err"] ** 2 + b[k + "_err"] ** 2) ** 0.5
+
+
+def test_flow_curves_n4000_at_i0003():
+    a, b = point("2", "0.003", variant="N 4000"), point("2", "0.003")
+    d, e = _shift(a, b, "phi")
+    check(FC, r"strains; NUM s of CPU against NUM s\)\. mu\* NUM \+- NUM against NUM \+- NUM \(NUM \+- NUM\)",
+          a["cpu_s"], b["cpu_s"], a["mu"], a["mu_err"], b["mu"], b["mu_err"], *_shift(a, b))
+    check(FC, r"Phi is NUM \+- NUM against NUM \+- NUM: NUM \+- NUM, NUM error bars \(both without a plateau\)",
+          a["phi"], a["phi_err"], b["phi"], b["phi_err"], d, e, d / e)
+    ratio = a["cpu_s"] / b["cpu_s"]
+    check(FC, r"would cost NUM times \(the ratio at I = 0\.003\) the NUM s of N = 1000, about NUM h of CPU",
+          ratio, point("2", "0.001")["cpu_s"], ratio * point("2", "0.001")["cpu_s"] / 3600)
+
+
+def test_flow_curves_effective_pressure_at_i001():
+    dry, p2, p3 = (point(P, "0.01") for P in ("dry", "2", "3"))
+    e2, e3 = p2["mu"] / dry["mu"] - 1, p3["mu"] / dry["mu"] - 1
+    check(FC, r"Ours imply NUM and NUM at I = 0\.01 \(ratio NUM\), with our dry NUM", e2, e3, e3 / e2, dry["mu"])
+
+
+def _eight():
+    rows = [r for r in SENS if r["Pstar"] == "3" and r["variant"] not in ("coulomb_total", "cap_zero")]
+    w = [float(r["mu_err"]) ** -2 for r in rows]
+    m = sum(wi * float(r["mu"]) for wi, r in zip(w, rows)) / sum(w)
+    chi2 = sum(wi * (float(r["mu"]) - m) ** 2 for wi, r in zip(w, rows))
+    return len(rows), m, sum(w) ** -0.5, chi2
+
+
+def test_flow_curves_sensitivity_time_step_and_the_eight_points():
+    n, m, e, chi2 = _eight()
+    assert n == 8
+    de, dt = sens("3", "default"), sens("3", "dthalf")
+    below, below_err = _shift(de, dt)
+    check(FC, r"mu\* = NUM \+- NUM, NUM \+- NUM below the default's \(neither with a plateau\), and Phi = NUM, "
+              r"NUM \+- NUM below", dt["mu"], dt["mu_err"], below, below_err, dt["phi"], *_shift(de, dt, "phi"))
+    moves = "nothing" if abs(below) <= below_err else "mu*"
+    assert ("Halving the time step moves %s beyond its error bar" % moves) in FC
+    check(FC, r"mu\* = NUM \+- NUM \(weighted mean, :math:`\\chi\^2` = NUM for 7 degrees of freedom\), the "
+              r"default NUM error bars below it and the halved time step NUM below", m, e, chi2,
+          (m - de["mu"]) / de["mu_err"], (m - dt["mu"]) / dt["mu_err"])
+    check(FC, r"the eight P\* = 3 points are one value, NUM \+- NUM \(:math:`\\chi\^2` = NUM for 7", m, e, chi2)
+
+
+def test_flow_curves_sensitivity_force_law_shifts():
+    d3, d2 = sens("3", "default"), sens("2", "default")
+    ct3, ct2 = _shift(d3, sens("3", "coulomb_total")), _shift(d2, sens("2", "coulomb_total"))
+    cz3, cz2 = _shift(d3, sens("3", "cap_zero")), _shift(d2, sens("2", "cap_zero"))
+    check(FC, r"mu\* falls by NUM \+- NUM at P\* = 3, to NUM \+- NUM \(the paper's simulation: 0\.294\), and by NUM "
+              r"\+- NUM at P\* = 2, to NUM \+- NUM \(the paper's: 0\.364\)", *ct3, sens("3", "coulomb_total")["mu"],
+          sens("3", "coulomb_total")["mu_err"], *ct2, sens("2", "coulomb_total")["mu"], sens("2", "coulomb_total")["mu_err"])
+    check(FC, r"it falls by NUM \+- NUM, to NUM \+- NUM \(the paper's 0\.294\), and by NUM \+- NUM at P\* = 2, to NUM "
+              r"\+- NUM \(the paper's 0\.364\)", *cz3, sens("3", "cap_zero")["mu"], sens("3", "cap_zero")["mu_err"],
+          *cz2, sens("2", "cap_zero")["mu"], sens("2", "cap_zero")["mu_err"])
+    check(FC, r"lower mu\* by NUM-NUM at P\* = 3 and NUM-NUM at 2", min(ct3[0], cz3[0]), max(ct3[0], cz3[0]),
+          min(ct2[0], cz2[0]), max(ct2[0], cz2[0]))
+    r = ct2[0] / ct3[0]
+    check(FC, r"the two falls are in the ratio NUM \+- NUM", r, r * ((ct2[1] / ct2[0]) ** 2 + (ct3[1] / ct3[0]) ** 2) ** 0.5)
+
+
+def test_flow_curves_sensitivity_stiffness():
+    d, k3, k5 = sens("3", "default"), sens("3", "kappa1e3"), sens("3", "kappa1e5")
+    check(FC, r"depend on it: NUM \+- NUM \(NUM \+- NUM\) at 1e3 and NUM \+- NUM \(NUM \+- NUM\) at 1e5, against the "
+              r"default's NUM at 1e4", k3["mu"], k3["mu_err"], *_shift(k3, d), k5["mu"], k5["mu_err"], *_shift(k5, d),
+          d["mu"])
+    c = (k3["phi"] - d["phi"]) / (1e-3 - 1e-4)
+    check(FC, r"as :math:`1/\\kappa`: NUM, NUM and NUM \(shifts NUM \+- NUM and NUM \+- NUM from the default\); "
+              r":math:`\\Phi_\\infty \+ c/\\kappa` through the first two \(c = NUM\) gives NUM at 1e5",
+          k3["phi"], d["phi"], k5["phi"], *_shift(k3, d, "phi"), *_shift(k5, d, "phi"), c, d["phi"] - c * 9e-5)
+
+
+def test_flow_curves_viscous_rise():
+    from granular_wet import campaign
+    rows = _rows("viscosity.csv")
+
+    def row(P, I, variant):
+        got = [r for r in rows if r["Pstar"] == P and r["variant"] == variant and "%.1g" % float(r["I"]) == I]
+        assert len(got) == 1, (P, I, variant)
+        return {k: float(got[0][k]) for k in ("mu", "mu_err")}
+
+    rise = {}
+    for P in ("3", "2"):
+        vals = []
+        for I in ("0.003", "0.01", "0.03", "0.1"):
+            a, b = row(P, I, "visc"), row(P, I, "default")
+            vals += campaign.relative_change(a["mu"], a["mu_err"], b["mu"], b["mu_err"])
+            rise[P, I] = vals[-2] / 100
+        check(FC, r"P\* = P NUM \+- NUM % NUM \+- NUM % NUM \+- NUM % NUM \+- NUM %".replace(" P ", " %s " % P), *vals)
+    import math
+    slope = {P: math.log(rise[P, "0.01"] / rise[P, "0.003"]) / math.log(0.01 / 0.003) for P in ("2", "3")}
+    check(FC, r"at P\* = 3 the rise is steeper between I = 0\.003 and 0\.01, slope NUM", slope["3"])
+    (p3, p2) = find(FC, r"puts the rise there at about NUM % \(P\* = 3\) and NUM % \(P\* = 2\)")
+    for got, P in ((p3, "3"), (p2, "2")):
+        assert abs(float(got) - 100 * rise[P, "0.003"] * (0.001 / 0.003) ** slope[P]) <= 0.5, (P, got)
+    check(FC, r"the ratio of the rises is NUM at I = 0\.003", rise["2", "0.003"] / rise["3", "0.003"])
+
+
+
+def test_flow_curves_reruns_table_is_compare_txt():
+    # the table of "The reruns": each rerun in results/campaign against its first run in campaign_fixed/before
+    fixed = os.path.join(RESULTS, "campaign_fixed")
+    cmp = {}
+    with open(os.path.join(fixed, "compare.txt")) as f:
+        for line in f.readlines()[1:]:
+            w = line.split()
+            cmp[w[0], w[2]] = (float(w[-2]), float(w[-1]))
+    for label, tag in (("P* = 2, 0.003", "I0.003_P2"), ("P* = 3, 0.003", "I0.003_P3"), ("P* = 3, 0.01", "I0.01_P3")):
+        assert os.path.isdir(os.path.join(fixed, "before", tag)), tag
+        want = [v for q in ("nb", "open", "mu", "phi", "Z") for v in cmp[tag, q]]
+        check(FC, label.replace("*", r"\*").replace(".", r"\.") + " " + " ".join([r"NUM \(NUM\)"] * 5), *want)
+
+
 # ---------------------------------------------------------------- doc/error_vs_cost.rst, the coverage
 EC = _text("doc/error_vs_cost.rst")
 
@@ -264,3 +378,14 @@ def test_error_vs_cost_replicas_at_i_003():
                "phi": r"and that of Phi NUM-NUM times, covering NUM-NUM\."}[q]
         vals = [min(ratio), max(ratio)] + ([max(float(r["strain"]) for r in rs)] if q == "mu" else []) + [min(cov), max(cov)]
         check(EC, pat, *vals)
+
+
+
+def test_error_vs_cost_windows_of_phi():
+    rows = [_win(I, "phi", s) for I in ("0.1", "0.03", "0.01") for s in ("1", "1.5")]
+    vals = [f(r[k] for r in rows) for k in ("ratio_old", "cover_old", "ratio_new", "cover_new") for f in (min, max)]
+    got = find(EC, r"For Phi the uncorrected error was NUM-NUM of the real deviation over 1-1\.5 strains \(the rms "
+                   r"error over the rms deviation from the whole mean\) and covered NUM-NUM of the windows at I >= 0\.01; "
+                   r"the corrected error is NUM-NUM times the real deviation and covers NUM-NUM")
+    # the ratios are printed to one or two decimals, the coverages as measured
+    assert all(printed_as(g, v) for g, v in zip(got, vals)), (got, [round(v, 4) for v in vals])
