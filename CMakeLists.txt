@@ -78,6 +78,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 set(GW_SOURCES
   compute_flow_linearity.cpp
   compute_flow_stress.cpp
+  compute_wet_liquid.cpp
   fix_flow_stats.cpp
   fix_neigh_history_wet.cpp
   fix_sigma22_ly.cpp

@@ -44,6 +44,7 @@ endfunction()
 
 set(LMP_SOURCES
   lammps/test_bad_input.cpp
+  lammps/test_compute_wet_liquid.cpp
   lammps/test_energy.cpp
   lammps/test_fix_sigma22_ly.cpp
   lammps/test_fix_sigma22_ly_control.cpp

@@ -99,19 +99,7 @@ ComputeFlowStress::~ComputeFlowStress()
 void ComputeFlowStress::init()
 {
   // the style itself, or its one instance under pair hybrid (the stress of its pairs only)
-  pair = force->pair ? force->pair_match("^wet/hertz/mindlin", 0) : nullptr;
-  if (!pair) {
-    if (force->pair && utils::strmatch(force->pair_style, "^hybrid") &&
-        force->pair_match("^wet/hertz/mindlin", 0, 1))
-      error->all(FLERR,
-                 "Compute flow/stress: pair style {} has more than one wet/hertz/mindlin "
-                 "sub-style; it needs exactly one",
-                 force->pair_style);
-    error->all(FLERR,
-               "Compute flow/stress requires pair style wet/hertz/mindlin (alone or as one "
-               "sub-style of pair hybrid), got {}",
-               force->pair ? force->pair_style : "none");
-  }
+  pair = PairWetHertzMindlinCommon::find_wet_pair(force, error, "Compute flow/stress");
   if (pair->single_enable == 0 || pair->single_extra < PWHM::NSV)
     error->all(FLERR,
                "Compute flow/stress: pair style {} does not provide the {} single() values "

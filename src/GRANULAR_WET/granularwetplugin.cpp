@@ -8,6 +8,7 @@
 
 #include "compute_flow_linearity.h"
 #include "compute_flow_stress.h"
+#include "compute_wet_liquid.h"
 #include "fix_flow_stats.h"
 #include "fix_neigh_history_wet.h"
 #include "fix_sigma22_ly.h"
@@ -78,6 +79,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       reg, lmp, handle, "compute", "flow/linearity",
       "deviation of a binned v_x(y) profile from the affine shear profile (GRANULAR_WET)",
       &style_creator<ComputeFlowLinearity>);
+  register_style(reg, lmp, handle, "compute", "wet/liquid",
+                 "film and bridge liquid of liquid migration, liquid moved (GRANULAR_WET)",
+                 &style_creator<ComputeWetLiquid>);
   register_style(
       reg, lmp, handle, "fix", "NEIGH_HISTORY/WET",
       "contact and bridge history of pair wet/hertz/mindlin, created by the pair (GRANULAR_WET)",

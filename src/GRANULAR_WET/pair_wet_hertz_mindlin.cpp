@@ -75,6 +75,7 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   mig_moved = 0.0;
   restart_nhist = 0;
   for (double &l : liquid) l = 0.0;
+  liquid_bridges = 0.0;
   dt = 0.0;
   dissipation = 0;
   for (double &d : dissip) d = 0.0;
@@ -927,6 +928,33 @@ void *PairWetHertzMindlin::extract(const char *str, int &dim)
     migration_totals();
     dim = 1;
     return (void *) liquid;
+  }
+  // the capillary law and rupture criterion of each type pair (capillary_law.h's kinds), and whether
+  // its volume is a ratio V/a_h^3 (fix sigma22/ly's F0 by the pair's law)
+  if (strcmp(str, "law") == 0) return (void *) caplaw;
+  if (strcmp(str, "rupture") == 0) return (void *) rupture_rule;
+  if (strcmp(str, "vratio") == 0) return (void *) vratio;
+  // liquid migration on (compute wet/liquid)
+  if (strcmp(str, "migration") == 0) {
+    dim = 0;
+    return (void *) &migration;
+  }
+  // liquid migration, over all ranks (collective): the bridges holding liquid (a wet contact below
+  // vmin holds none), each pair once (newton off: half from each of two ranks)
+  if (strcmp(str, "liquid_bridges") == 0) {
+    double local = 0.0;
+    if (migration && list && fix_history) {
+      const int nlocal = atom->nlocal;
+      const int newton = force->newton_pair;
+      for_each_listed_pair(list, atom->x, force->special_lj,
+                           [&](int i, int j, int jj, double, double, double, double) {
+                             if (fix_history->firstvalue[i][nhist * jj + NHIST] > 0.0)
+                               local += (newton || j < nlocal) ? 1.0 : 0.5;
+                           });
+    }
+    MPI_Allreduce(&local, &liquid_bridges, 1, MPI_DOUBLE, MPI_SUM, world);
+    dim = 0;
+    return (void *) &liquid_bridges;
   }
   return nullptr;
 }

@@ -122,8 +122,9 @@ class PairWetHertzMindlin : public Pair {
   int mig_comm;               // what the next forward/reverse communication carries
   std::vector<double> mig;    // per atom (local + ghost): MIG_* fields
   double mig_moved;           // the liquid this rank moved (formations, ruptures, spread)
-  double liquid[6];     // extract("liquid"): total, film, bridge liquid, film mean, variance, moved
-  int restart_nhist;    // history values per pair of the restart file read (0: none)
+  double liquid[6];    // extract("liquid"): total, film, bridge liquid, film mean, variance, moved
+  double liquid_bridges;    // extract("liquid_bridges"): the bridges holding liquid, all ranks
+  int restart_nhist;        // history values per pair of the restart file read (0: none)
   double dt;
   int dissipation;         // tally the energy dissipated, every step (pair_style dissipation)
   double dissip[NDISS];    // this rank's part of it

@@ -2,9 +2,9 @@
    GRANULAR_WET: wet frictional spheres for LAMMPS (GPL-2.0, as LAMMPS).
 
    What the files of pair wet/hertz/mindlin (pair_wet_hertz_mindlin*.cpp)
-   and compute flow/stress share: the style's name, the bridge law of a
-   type pair, the pairs that special bonds exclude, and the one walk over
-   the pairs of a neighbour list.
+   and its computes share: the style's name, the bridge law of a type
+   pair, the pairs that special bonds exclude, the one walk over the pairs
+   of a neighbour list, and how a compute finds the pair style.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_WET_HERTZ_MINDLIN_COMMON_H
@@ -14,8 +14,12 @@
 #include "contact_batch.h"
 #include "contact_law.h"
 
+#include "error.h"
+#include "force.h"
 #include "lmptype.h"
 #include "neigh_list.h"
+#include "pair.h"
+#include "utils.h"
 
 #include <string>
 #include <vector>
@@ -116,6 +120,25 @@ namespace PairWetHertzMindlinCommon {
         visit(i, j, jj, dx, dy, dz, dx * dx + dy * dy + dz * dz);
       }
     }
+  }
+
+  // the pair style wet/hertz/mindlin that command who (e.g. "Compute flow/stress") works on: the
+  // style itself or its one instance under pair hybrid; an error otherwise
+  inline Pair *find_wet_pair(Force *force, Error *error, const std::string &who)
+  {
+    Pair *pair = force->pair ? force->pair_match("^wet/hertz/mindlin", 0) : nullptr;
+    if (pair) return pair;
+    if (force->pair && utils::strmatch(force->pair_style, "^hybrid") &&
+        force->pair_match("^wet/hertz/mindlin", 0, 1))
+      error->all(FLERR,
+                 "{}: pair style {} has more than one wet/hertz/mindlin sub-style; it needs "
+                 "exactly one",
+                 who, force->pair_style);
+    error->all(FLERR,
+               "{} requires pair style wet/hertz/mindlin (alone or as one sub-style of pair "
+               "hybrid), got {}",
+               who, force->pair ? force->pair_style : "none");
+    return nullptr;
   }
 
 }    // namespace PairWetHertzMindlinCommon
