@@ -48,6 +48,7 @@ set(LMP_SOURCES
   lammps/test_energy.cpp
   lammps/test_fix_sigma22_ly.cpp
   lammps/test_fix_sigma22_ly_control.cpp
+  lammps/test_fix_sigma22_ly_f0.cpp
   lammps/test_flow_linearity.cpp
   lammps/test_flow_stats_fix.cpp
   lammps/test_flow_stress.cpp

@@ -13,7 +13,7 @@
 
 #include "fix_sigma22_ly.h"
 
-#include "contact_law.h"
+#include "capillary_law.h"
 #include "lees_edwards.h"
 
 #include "atom.h"
@@ -326,8 +326,10 @@ void FixSigma22Ly::measure_grains()
   grain_volume = all[1];
   grain_density = all[2] / all[1];
 
-  // F0 = 2 pi Gamma R_h cos(theta) = pi Gamma a cos(theta) of type pair 1-1 for grains of the mean
-  // diameter (R_h = a/2), by the pair's own bridge law, when the pair style has capillary bridges
+  // F0: the force at contact of a type 1-1 bridge between grains of the mean diameter (R_h = a/2),
+  // by the pair's law, when the pair style has capillary bridges. Maugis's (the default law) is
+  // 2 pi Gamma R_h cos(theta) = pi Gamma a cos(theta), whatever V; the other laws' depend on the
+  // pair_coeff V (with liquid migration: the largest bridge)
   f0 = 0.0;
   int dim = 0;
   auto **gam = (double **) force->pair->extract("gamma", dim);
@@ -336,8 +338,21 @@ void FixSigma22Ly::measure_grains()
     int dim2 = 0;
     auto **theta = (double **) force->pair->extract("theta", dim2);
     if (theta && dim2 == 2) th = theta[1][1];
-    // F0 does not depend on the bridge volume
-    f0 = GranularWet::bridge_law(gam[1][1], 0.0, false, th).f0(0.5 * mean_diam);
+    auto **law = (int **) force->pair->extract("law", dim2);
+    const int kind = law && dim2 == 2 ? law[1][1] : GranularWet::LAW_MAUGIS;
+    const double r = 0.5 * mean_diam;
+    if (kind == GranularWet::LAW_MAUGIS || !(gam[1][1] > 0.0)) {
+      f0 = GranularWet::bridge_law(gam[1][1], 0.0, false, th).f0(r);
+    } else {
+      auto **vol = (double **) force->pair->extract("volume", dim2);
+      auto **ratio = (int **) force->pair->extract("vratio", dim2);
+      if (!vol || !ratio)
+        error->all(FLERR, "Fix {}: pair style {} gives a capillary law but not its volumes", STYLE,
+                   force->pair_style);
+      const double v = GranularWet::bridge_volume(vol[1][1], ratio[1][1] != 0, r);
+      f0 = GranularWet::capillary_force_at_contact(kind, gam[1][1], v,
+                                                   GranularWet::contact_angle(th), r, r);
+    }
   }
 }
 

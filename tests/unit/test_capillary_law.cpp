@@ -356,3 +356,21 @@ TEST(CapillaryLaw, EnergyQuadratureOverLongLogRange)
       0.0, drupt);
   EXPECT_LT(rel(w0, ref), 1e-10);
 }
+
+TEST(CapillaryLaw, ForceAtContactOfEachLaw)
+{
+  // fix sigma22/ly's F0: each law's force at zero gap, against the published forms at contact
+  // (Rabinovich's at a gap of 1e-10 R_h, where its filling angle has reached the contact value)
+  for (const Case &k : cases()) {
+    if (k.vstar > 0.01) continue;
+    const double v = k.volume(), th = k.theta();
+    const double rh = 2.0 * k.ri * k.rj / (k.ri + k.rj);
+    auto f0 = [&](int kind) {
+      return capillary_force_at_contact(kind, GAMMA, v, th, k.ri, k.rj);
+    };
+    EXPECT_LT(rel(f0(LAW_MAUGIS), 2.0 * PI * GAMMA * rh * std::cos(th)), 1e-15);
+    EXPECT_LT(rel(f0(LAW_WILLETT), willett_contact(GAMMA, rh, v, th)), 1e-13);
+    EXPECT_LT(rel(f0(LAW_RABINOVICH), rabinovich_paper(GAMMA, rh, v, th, 1e-10 * rh)), 1e-6);
+    EXPECT_LT(rel(f0(LAW_SOULIE), soulie_paper(GAMMA, k.ri, k.rj, v, th, 0.0)), 1e-14);
+  }
+}
