@@ -84,7 +84,8 @@ def main():
              "wetmaugisw": "wet/hertz/mindlin, wet P*=1, maugis rupture willett",
              "wetwillett": "wet/hertz/mindlin, wet P*=1, law willett",
              "wetrabinovich": "wet/hertz/mindlin, wet P*=1, law rabinovich",
-             "wetsoulie": "wet/hertz/mindlin, wet P*=1, law soulie"}
+             "wetsoulie": "wet/hertz/mindlin, wet P*=1, law soulie",
+             "wetmig": "wet/hertz/mindlin, wet P*=1, liquid migration"}
     # per style the fastest of the repetitions (least disturbed by other load), per atom-step
     print(f"\n{'style':50s} {'pair cpu s':>12s} {'us/atom-step':>13s}")
     for k in [k for k in names if k in runs[0]]:
@@ -108,7 +109,9 @@ def main():
               ("maugis rupture willett / maugis", "wetmaugisw", "wetwet", None),
               ("willett / maugis", "wetwillett", "wetwet", None),
               ("rabinovich / maugis", "wetrabinovich", "wetwet", None),
-              ("soulie / maugis", "wetsoulie", "wetwet", None)]
+              ("soulie / maugis", "wetsoulie", "wetwet", None),
+              # liquid migration against the same wet scene without it
+              ("migration / wet", "wetmig", "wetwet", None)]
     ratios = [q for q in ratios if q[1] in runs[0] and q[2] in runs[0]]
     print("\nper repetition: " + ", ".join(name for name, *_ in ratios))
     for r in runs:
