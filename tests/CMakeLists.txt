@@ -71,6 +71,7 @@ endforeach()
 
 # ---------------- MPI tests: whole executables on 4 ranks (they compare 1, 2, 4 ranks inside)
 set(MPI_SOURCES
+  mpi/test_compute_wet_liquid_mpi.cpp
   mpi/test_fix_sigma22_ly_mpi.cpp
   mpi/test_pair_mpi.cpp
   mpi/test_workflows_mpi.cpp

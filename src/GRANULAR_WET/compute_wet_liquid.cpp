@@ -16,6 +16,7 @@
 #include "update.h"
 #include "variable.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -91,11 +92,14 @@ void ComputeWetLiquid::init()
 void ComputeWetLiquid::compute_vector()
 {
   invoked_vector = update->ntimestep;
+  if (!pair) error->all(FLERR, "Compute wet/liquid {} was invoked before a run set it up", id);
   int dim = -1;
   const auto *l = static_cast<const double *>(pair->extract("liquid", dim));
   const auto *nb = static_cast<const double *>(pair->extract("liquid_bridges", dim));
   if (!l || !nb) error->all(FLERR, "Compute wet/liquid: the pair style gives no liquid totals");
   for (int k = 0; k < 5; k++) vector[k] = l[k];
+  // the variance as <f^2> - <f>^2 can round below 0 when the films are all equal
+  vector[V_VARIANCE] = std::max(0.0, l[4]);
   vector[V_NBRIDGE] = *nb;
   vector[V_MOVED] = l[5];
   if (strain_ivar < 0) return;
@@ -108,9 +112,10 @@ void ComputeWetLiquid::compute_vector()
     vector[V_PER_STRAIN] = per_strain;    // a second invocation in the same step
     return;
   }
-  // per unit of the strain's magnitude; no interval yet, or no strain over it: 0 (nothing to divide)
+  // per unit of the strain's magnitude; no interval yet, no strain over it, or a new pair style
+  // (its liquid moved restarts at 0): 0
   per_strain = 0.0;
-  if (have_prev && strain != prev_strain)
+  if (have_prev && strain != prev_strain && vector[V_MOVED] >= prev_moved)
     per_strain = (vector[V_MOVED] - prev_moved) / std::fabs(strain - prev_strain);
   vector[V_PER_STRAIN] = per_strain;
   have_prev = true;

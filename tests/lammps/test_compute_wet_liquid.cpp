@@ -143,6 +143,15 @@ TEST(ComputeWetLiquid, MovedPerStrainOfASlidingPair)
   EXPECT_NEAR(moved, 2.0 * bridge, 1e-12 * bridge);
   EXPECT_NEAR(by_strain, 2.0 * bridge, 1e-9 * bridge);
   EXPECT_EQ(c(s, 3), 0.0);
+  // a pair style made anew (here after another style; or by read_restart) restarts the liquid moved
+  // at 0: no interval across it (not a negative rate)
+  s.cmd("pair_style zero 2.0");
+  s.cmds(fmt::format("pair_style wet/hertz/mindlin migration d_film draw 0.5\n"
+                     "pair_coeff * * 1e5 0.3 0.0 0.0 gamma 1.0 volume {}\n",
+                     VMAX));
+  s.cmd("run 2000 post no");
+  EXPECT_EQ(c(s, 7), 0.0);
+  EXPECT_EQ(c(s, 8), 0.0);
 }
 
 // films from a total liquid content, set before the first run (a bridge draws only when it forms):
