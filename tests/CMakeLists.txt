@@ -44,9 +44,11 @@ endfunction()
 
 set(LMP_SOURCES
   lammps/test_bad_input.cpp
+  lammps/test_compute_wet_liquid.cpp
   lammps/test_energy.cpp
   lammps/test_fix_sigma22_ly.cpp
   lammps/test_fix_sigma22_ly_control.cpp
+  lammps/test_fix_sigma22_ly_f0.cpp
   lammps/test_flow_linearity.cpp
   lammps/test_flow_stats_fix.cpp
   lammps/test_flow_stress.cpp
@@ -69,6 +71,7 @@ endforeach()
 
 # ---------------- MPI tests: whole executables on 4 ranks (they compare 1, 2, 4 ranks inside)
 set(MPI_SOURCES
+  mpi/test_compute_wet_liquid_mpi.cpp
   mpi/test_fix_sigma22_ly_mpi.cpp
   mpi/test_pair_mpi.cpp
   mpi/test_workflows_mpi.cpp
