@@ -11,6 +11,9 @@ have +17 % (P* = 2) and +30 % (P* = 3) at the top of I = 3e-3 to 0.1.
   the cells A1 and A2 (the radius-dependent rate averaged);
 - the virtual rheometer (examples/shear_cell): mu* from the top wall's forces at the apparent I = V/H,
   over the campaign's curve at that I; the profiles across the gap (granular_wet.shearcell).
+The rise of a clue that changes the Lees-Edwards box itself (1: bridge viscosity, 2: liquid migration,
+4: the law of the menisci): its mu*(I)/mu*(3e-3) over the campaign's, minus 1 (0 at I = 3e-3 by
+definition), the measure of the paper's +17 % / +30 %; clue 4 gives it at I = 0.1 (the slope).
 """
 import argparse
 import json
@@ -20,13 +23,21 @@ import sys
 
 import numpy as np
 
-from . import annular, campaign, flowcurve, logs, paperdata, plots, shearcell, sweep
+from . import annular, campaign, flowcurve, logs, paperdata, plots, shearcell, stats, sweep
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CSV = os.path.join(ROOT, "examples", "flow_curves", "results", "flow_curves.csv")
 CELL_GRID = os.path.join(ROOT, "examples", "shear_cell", "cell.json")
 CELL_POINTS = os.path.join(ROOT, "examples", "shear_cell", "results")
 DOC = os.path.join(ROOT, "doc")
+FLOW = os.path.join(ROOT, "examples", "flow_curves")
+CLUE1 = (os.path.join(FLOW, "viscosity.json"), os.path.join(FLOW, "results", "viscosity"))
+CLUE2 = (os.path.join(FLOW, "clue2.json"), os.path.join(FLOW, "results", "clue2"))
+CLUE4 = (os.path.join(FLOW, "clue4.json"), os.path.join(FLOW, "results", "clue4"))
+CHECK = (os.path.join(FLOW, "clues_check.json"), os.path.join(FLOW, "results", "clues_check"))
+CAMPAIGN = (os.path.join(FLOW, "campaign.json"), os.path.join(FLOW, "results", "campaign"))
+#: the I at which the paper's experiments and simulations agree, from which a rise is measured
+I_FROM = paperdata.INERTIAL_FROM
 PSTARS = ("dry", 3.0, 2.0)
 I_GRID = (0.003, 0.01, 0.03, 0.1)
 
@@ -187,8 +198,14 @@ def figure_profiles(recs, path):
     return plots._save(fig, path)
 
 
-def figure_excess(ann_rows, recs, fits, path):
-    """The excess of mu* over the Lees-Edwards curve against I, every clue, the paper's marked."""
+#: how the clues of the Lees-Edwards box show on the excess figure: (label, marker, colour)
+CLUE_STYLE = {1: ("clue 1: bridge viscosity", "v", "tab:blue"), 2: ("clue 2: liquid migration", "^", "tab:green"),
+              4: ("clue 4", "P", "tab:purple")}
+
+
+def figure_excess(ann_rows, recs, fits, path, clues=None):
+    """The excess of mu* over the Lees-Edwards curve against I, every clue, the paper's marked. clues:
+    {1: records, 2: records, 4: records} with their rises (clue_rises), shown as the rise over 3e-3."""
     plt = plots._plt()
     fig, axs = plt.subplots(1, 3, figsize=(12, 4), sharey=True)
     for ax, p in zip(axs, PSTARS):
@@ -204,6 +221,16 @@ def figure_excess(ann_rows, recs, fits, path):
         if pts:
             ax.errorbar([q[0] for q in pts], [100 * q[1] for q in pts], [100 * q[2] for q in pts], fmt="D", color="k",
                         label="virtual rheometer (top wall)")
+        variants = sorted({r["variant"] for c in (clues or {}).values() for r in c})
+        for n, rs in sorted((clues or {}).items()):
+            lab, mk, col = CLUE_STYLE[n]
+            for r in rs:
+                if "rise" not in r or p == "dry" or r["Pstar"] != p:
+                    continue
+                shift = 1.0 + 0.04 * (variants.index(r["variant"]) - len(variants) / 2.0) if n == 4 else 1.0
+                name = "%s (%s)" % (lab, r["variant"]) if n == 4 else lab
+                ax.errorbar([r["I"] * shift], [100 * r["rise"]], [100 * r["rise_err"]], fmt=mk, ms=5,
+                            color=col if n != 4 else None, label=name + ", rise over I = 3e-3")
         if p in paperdata.INERTIAL_EXCESS:
             ax.plot([3e-3, 0.1], [0, 100 * paperdata.INERTIAL_EXCESS[p]], "r:", lw=1.5,
                     label="the paper's experiments (up to)")
@@ -222,13 +249,273 @@ def figure_excess(ann_rows, recs, fits, path):
     return plots._save(fig, path)
 
 
-def report(csv_path=CSV, grid=CELL_GRID, points=CELL_POINTS, doc=DOC, stream=sys.stdout):
-    fits = fitted(le_curves(csv_path))
+def film_per_grain(nb, volume):
+    """The film per grain that holds the liquid of a fixed-volume point: nb bridges per grain (2 N_b/N,
+    compute flow/stress) of volume V each, every bridge shared by two grains: V nb/2."""
+    return volume * nb / 2.0
+
+
+def clue_points(grid, out):
+    """Every point of a clue's grid, finished or not: dicts with tag, Pstar, I (target), variant (the
+    tag after I.._P.._), done, and where statistics exist mu, phi, nb (and the films' columns of a
+    migration point) with _err and _plateau, the steady strain, the CPU of its segments."""
+    if not os.path.exists(grid):
+        return []
+    points, opts = sweep.load_grid(grid)
+    res = []
+    for p in points:
+        d = os.path.join(out, p["tag"])
+        rec = {"tag": p["tag"], "Pstar": float(p["Pstar"]), "I": float(p["I"]), "point": p,
+               "variant": p["tag"].split("_", 2)[2] if p["tag"].count("_") >= 2 else "",
+               "done": os.path.exists(os.path.join(d, sweep.RESULT)), "started": os.path.isdir(d)}
+        segs = campaign._segments(d)
+        rec["cpu_s"] = sum(s.get("cpu_s", 0.0) or 0.0 for s in segs) if segs else None
+        try:
+            st = logs.read_flow_stats(os.path.join(d, opts["stats_file"]))
+        except (OSError, logs.InputError):
+            res.append(rec)
+            continue
+        discard = float(p.get("discard", opts["vars"].get("discard", 1.0)))
+        rec["strain"] = max(float(st.header.get("strain", 0.0)) - discard, 0.0)
+        for name, key in opts["columns"].items():
+            e = st.estimates.get(key)
+            if e:
+                rec[name], rec[name + "_err"], rec[name + "_plateau"] = e["mean"], e["error"], bool(e["plateau"])
+                rec[name + "_lower"] = bool(e.get("slow_short", False))
+        if "film" in opts["columns"]:
+            rec["drift"] = film_drift(os.path.join(d, "series.txt"), opts["columns"])
+        res.append(rec)
+    return res
+
+
+def film_drift(series_path, columns):
+    """The films' standard deviation in the last quarter of the steady series minus the first
+    quarter's (liquid gathering: > 0), or None without a steady series of 8 samples."""
+    try:
+        ser = logs.read_flow_series(series_path)
+    except (OSError, logs.InputError):
+        return None
+    key = columns.get("film_sd")
+    if key not in ser:
+        return None
+    y = ser[key][ser["steady"]]
+    if y.size < 8:
+        return None
+    q = y.size // 4
+    return float(np.mean(y[-q:]) - np.mean(y[:q]))
+
+
+def _le_at(curves, fits, pstar, I):
+    """The campaign's mu* at (P*, I) and its error: the point's own where the campaign has one (its
+    measured I within 1 % of I), else the curve through the points (error of the nearest point)."""
+    c = curves[pstar]
+    k = int(np.argmin(np.abs(np.log(c["I"] / I))))
+    if abs(c["I"][k] / I - 1.0) < 1e-2:
+        return float(c["mu"][k]), float(c["mu_err"][k])
+    return float(fits[pstar][0](I)), float(c["mu_err"][k])
+
+
+def rise(mu, err, mu0, err0, le, le_err, le0, le_err0):
+    """(mu/mu0)/(le/le0) - 1 and its error (relative errors of the four in quadrature)."""
+    r = (mu / mu0) / (le / le0)
+    rel = math.sqrt((err / mu) ** 2 + (err0 / mu0) ** 2 + (le_err / le) ** 2 + (le_err0 / le0) ** 2)
+    return r - 1.0, r * rel
+
+
+def clue_rises(recs, curves, fits):
+    """Per point with mu* at I > I_FROM whose variant has mu* at I_FROM too (same P*): its rise over
+    I_FROM against the campaign's, and the excess mu*/mu*_LE - 1 at its own I. Adds 'rise', 'rise_err',
+    'excess', 'excess_err' to the records; returns them."""
+    base = {(r["variant"], r["Pstar"]): r for r in recs if "mu" in r and abs(r["I"] / I_FROM - 1) < 1e-9}
+    for r in recs:
+        if "mu" not in r or r["Pstar"] not in curves:
+            continue
+        le, le_e = _le_at(curves, fits, r["Pstar"], r["I"])
+        r["mu_le"], r["mu_le_err"] = le, le_e
+        r["excess"], r["excess_err"] = r["mu"] / le - 1.0, math.hypot(r["mu_err"] / le, r["mu"] * le_e / le ** 2)
+        b = base.get((r["variant"], r["Pstar"]))
+        if b is not None and b is not r:
+            le0, le0_e = _le_at(curves, fits, r["Pstar"], I_FROM)
+            r["rise"], r["rise_err"] = rise(r["mu"], r["mu_err"], b["mu"], b["mu_err"], le, le_e, le0, le0_e)
+    return recs
+
+
+def _status(r):
+    return r["tag"] + ("" if r["done"] else " (unfinished)")
+
+
+def _pm_rec(r, k, nd=3):
+    if k not in r:
+        return "--"
+    return campaign._pm(r[k], r[k + "_err"], nd, lower=r.get(k + "_lower", False)) + \
+        ("" if r.get(k + "_plateau", True) else " (x)")
+
+
+def _pct(r, k):
+    return "%+.1f +- %.1f %%" % (100 * r[k], 100 * r[k + "_err"]) if k in r else "--"
+
+
+def clue2_inc(recs, campaign_rows):
+    """rst table of clue 2: each migration point against the campaign's fixed-volume point."""
+    fixed = {(float(c["Pstar_target"]), float(c["I_target"])): c for c in campaign_rows
+             if not flowcurve.is_dry(c["Pstar_target"])}
+    lines = []
+    for r in recs:
+        if "mu" not in r:
+            lines.append((r["tag"] + " (unfinished)",) + ("--",) * 11 + ("%.0f" % r["cpu_s"] if r.get("cpu_s") else "--",))
+            continue
+        c = fixed.get((r["Pstar"], r["I"]), {})
+        v = float(r["point"].get("film", math.nan)) / (float(c["nb"]) / 2) if c.get("nb") else 1.0e-3
+        lines.append((
+            _status(r), "%.2f" % r.get("strain", 0.0), _pm_rec(r, "mu"), _pm_rec(r, "phi", 4),
+            "%+.4f" % (r["mu"] - float(c["mu"])) if c else "--",
+            "%+.4f" % (r["phi"] - float(c["phi"])) if c and "phi" in r else "--",
+            "%.3f / %.3f" % (r["nb"], float(c["nb"])) if c and "nb" in r else "--",
+            "%.3f" % (r["film"] / float(r["point"]["film"])) if "film" in r else "--",
+            "%.2f" % (r["vbridge"] / v) if "vbridge" in r else "--",
+            "%.2f / %.2f" % (r["film_sd"] / v, r["film_max"] / v) if "film_sd" in r else "--",
+            "%+.3f" % (r["drift"] / v) if r.get("drift") is not None else "--",
+            _pct(r, "rise"), "%.0f" % r["cpu_s"] if r.get("cpu_s") else "--"))
+    head = ("point", "strain", "mu*", "Phi", "mu* - fixed V", "Phi - fixed V", "bridges per grain (fixed V)",
+            "film share", "mean bridge / V", "film sd / max (V)", "film sd drift (V)", "rise over 3e-3", "CPU s")
+    return campaign._rst_table(head, lines)
+
+
+def clue4_rows(recs, curves, fits):
+    """One row per (variant, P*): mu* at I_FROM and 0.1, the rise of mu* between them against the
+    campaign's (the slope), with errors; points not (yet) measured give None."""
+    out = []
+    keys = []
+    for r in recs:
+        if (r["variant"], r["Pstar"]) not in keys:
+            keys.append((r["variant"], r["Pstar"]))
+    for v, p in keys:
+        lo = [r for r in recs if r["variant"] == v and r["Pstar"] == p and abs(r["I"] / I_FROM - 1) < 1e-9]
+        hi = [r for r in recs if r["variant"] == v and r["Pstar"] == p and r["I"] > I_FROM]
+        row = {"variant": v, "Pstar": p, "lo": lo[0] if lo else None, "hi": hi[0] if hi else None}
+        if row["lo"] and row["hi"] and "mu" in row["lo"] and "mu" in row["hi"] and p in curves:
+            a, b = row["lo"], row["hi"]
+            le0, le0e = _le_at(curves, fits, p, a["I"])
+            le1, le1e = _le_at(curves, fits, p, b["I"])
+            row["dmu"], row["dmu_err"] = b["mu"] - a["mu"], math.hypot(a["mu_err"], b["mu_err"])
+            row["dmu_le"], row["dmu_le_err"] = le1 - le0, math.hypot(le0e, le1e)
+            row["rise"], row["rise_err"] = rise(b["mu"], b["mu_err"], a["mu"], a["mu_err"], le1, le1e, le0, le0e)
+        out.append(row)
+    return out
+
+
+def clue4_inc(rows):
+    lines = []
+    for w in rows:
+        cells = []
+        for k in ("lo", "hi"):
+            r = w[k]
+            cells.append("--" if r is None else (_pm_rec(r, "mu") if "mu" in r else "(unfinished)") +
+                         ("" if r is None or r["done"] or "mu" not in r else " (unfinished)"))
+        cpu = sum((w[k] or {}).get("cpu_s") or 0.0 for k in ("lo", "hi"))
+        lines.append((w["variant"], _label(w["Pstar"]), cells[0], cells[1],
+                      campaign._pm(w.get("dmu"), w.get("dmu_err"), 3), campaign._pm(w.get("dmu_le"), w.get("dmu_le_err"), 3),
+                      _pct(w, "rise"), "%.0f" % cpu if cpu else "--"))
+    head = ("change", "P*", "mu* at I = 3e-3", "mu* at I = 0.1", "rise of mu*", "campaign's rise", "excess rise",
+            "CPU s")
+    return campaign._rst_table(head, lines)
+
+
+def check_factors(grid=CHECK[0], out=CHECK[1]):
+    """CPU of each option's short point over the default one's (the same preparation and strain):
+    {variant: ratio}; {} until the check has its reference point."""
+    recs = {r["variant"]: r for r in clue_points(grid, out) if r["done"] and r.get("cpu_s")}
+    if "ref" not in recs:
+        return {}
+    return {v: r["cpu_s"] / recs["ref"]["cpu_s"] for v, r in recs.items() if v != "ref"}
+
+
+def _factor_of(point, factors):
+    for key, name in (("migration", "mig"), ("law", None), ("rupture", "rupwillett"), ("vspread", "spread")):
+        if key in point:
+            n = name or str(point[key])
+            return factors.get(n), n
+    if "volume" in point:
+        n = "V%g" % float(point["volume"])
+        return factors.get(n), n
+    return 1.0, "ref"
+
+
+def cost_rows(grid, model, factors, tol_phi=0.002):
+    """Estimated CPU of every point of a grid on one core: the campaign's fitted cost model
+    (campaign.cost_model: CPU per strain, error^2 x strain of mu* and Phi, as log y = c(P*) + b log I)
+    times the option's measured CPU factor (check_factors; 1 where not measured), for the steady
+    strain that the grid's tolerance on mu* needs, between its min_strain and max_strain."""
+    points, opts = sweep.load_grid(grid)
+
+    def pred(fit, pstar, I):
+        c, b, _ = fit
+        key = [k for k in c if not flowcurve.is_dry(k) and abs(float(k) - pstar) < 1e-9][0]
+        return math.exp(c[key] + b * math.log(I))
+
+    out = []
+    for p in points:
+        v = dict(opts["vars"])
+        v.update(p)
+        ps, I = float(p["Pstar"]), float(p["I"])
+        tol = float(v.get("tol_mu", 0.01))
+        lo, hi, disc = float(v.get("min_strain", 1.0)), float(v.get("max_strain", 5.0)), float(v.get("discard", 1.0))
+        k_mu, k_phi = pred(model["mu"], ps, I), pred(model["phi"], ps, I)
+        need = max(k_mu / tol ** 2, k_phi / tol_phi ** 2, stats.SLOW_RUNS * flowcurve.flow_point_slow(I))
+        steady = min(max(need, lo), hi)
+        f, fname = _factor_of(p, factors)
+        cps = pred(model["cpu"], ps, I) * (f if f else 1.0)
+        out.append({"tag": p["tag"], "cps": cps, "factor": f, "factor_of": fname, "steady": steady,
+                    "need": need, "reached": need <= hi, "mu_err": math.sqrt(k_mu / steady),
+                    "cpu_s": cps * (steady + disc), "cpu_max_s": cps * (hi + disc)})
+    return out
+
+
+def cost_inc(rows):
+    lines = [(r["tag"], "%.0f" % r["cps"], "%.2f (%s)" % (r["factor"], r["factor_of"]) if r["factor"] else
+              "1 (not measured)", "%.2f" % r["steady"], "%.4f" % r["mu_err"],
+              "yes" if r["reached"] else "no (needs %.1f)" % r["need"], "%.0f" % r["cpu_s"], "%.0f" % r["cpu_max_s"])
+             for r in rows]
+    t = campaign._rst_table(("point", "CPU per strain (s)", "option's CPU factor", "steady strain", "mu* error",
+                             "tolerance reached", "CPU s", "CPU s at max_strain"), lines)
+    return t + "\nTotal: %.1f CPU hours on one core (%.1f if every point runs to its max_strain).\n" % (
+        sum(r["cpu_s"] for r in rows) / 3600.0, sum(r["cpu_max_s"] for r in rows) / 3600.0)
+
+
+def clue_records(curves, fits, clue1=CLUE1, clue2=CLUE2, clue4=CLUE4):
+    """{1, 2, 4: records with their rises}: clue 1 the viscosity study's main points (variant visc)."""
+    out = {}
+    for n, (g, d) in ((1, clue1), (2, clue2), (4, clue4)):
+        recs = clue_points(g, d)
+        if n == 1:
+            recs = [r for r in recs if r["variant"] == "visc"]
+        out[n] = clue_rises(recs, curves, fits)
+    return out
+
+
+def report(csv_path=CSV, grid=CELL_GRID, points=CELL_POINTS, doc=DOC, stream=sys.stdout, clue1=CLUE1, clue2=CLUE2,
+           clue4=CLUE4, check=CHECK, base=CAMPAIGN):
+    curves = le_curves(csv_path)
+    fits = fitted(curves)
     ann = annular_rows(fits)
     flowcurve.atomic_write_text(os.path.join(doc, "hypotheses_annular.inc"), annular_inc(ann, fits))
     recs = cell_points(grid, points)
     flowcurve.atomic_write_text(os.path.join(doc, "hypotheses_cell.inc"), cell_inc(recs, fits))
-    figure_excess(ann, recs, fits, os.path.join(doc, "hypotheses.png"))
+    clues = clue_records(curves, fits, clue1, clue2, clue4)
+    base_rows = campaign.load(*base)[0] if os.path.exists(base[0]) else []
+    main_rows = [r for r in base_rows if not r.get("variant") and r.get("model", "ours") == "ours" and r.get("N") == 1000]
+    flowcurve.atomic_write_text(os.path.join(doc, "hypotheses_clue2.inc"), clue2_inc(clues[2], main_rows))
+    c4 = clue4_rows(clues[4], curves, fits)
+    flowcurve.atomic_write_text(os.path.join(doc, "hypotheses_clue4.inc"), clue4_inc(c4))
+    model = campaign.cost_model(base_rows) if base_rows else None
+    if model is not None:
+        factors = check_factors(*check)
+        cost = ""
+        for name, g in (("Clue 2", clue2[0]), ("Clue 4", clue4[0])):
+            if os.path.exists(g):
+                cost += "%s (``%s``):\n\n%s\n" % (name, os.path.relpath(g, ROOT), cost_inc(cost_rows(g, model, factors)))
+        flowcurve.atomic_write_text(os.path.join(doc, "hypotheses_cost.inc"), cost)
+    figure_excess(ann, recs, fits, os.path.join(doc, "hypotheses.png"), clues)
     if any(r.get("profile") for r in recs):
         figure_profiles(recs, os.path.join(doc, "hypotheses_profiles.png"))
     rows = []
@@ -245,7 +532,8 @@ def report(csv_path=CSV, grid=CELL_GRID, points=CELL_POINTS, doc=DOC, stream=sys
                              "bands": len(pr.get("bands", []))})
     if rows:
         campaign.write_rows(os.path.join(points, "shear_cell.csv"), list(rows[0].keys()), rows)
-    stream.write(annular_inc(ann, fits) + "\n" + cell_inc(recs, fits))
+    stream.write(annular_inc(ann, fits) + "\n" + cell_inc(recs, fits) + "\n" + clue2_inc(clues[2], main_rows) + "\n" +
+                 clue4_inc(c4))
     return ann, recs
 
 
