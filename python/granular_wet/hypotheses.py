@@ -284,6 +284,7 @@ def clue_points(grid, out):
                 rec[name + "_lower"] = bool(e.get("slow_short", False))
         if "film" in opts["columns"]:
             rec["drift"] = film_drift(os.path.join(d, "series.txt"), opts["columns"])
+            rec["across"] = film_across_y(os.path.join(d, "film.chunk"), int(st.header.get("steady_from_step", 0)))
         res.append(rec)
     return res
 
@@ -303,6 +304,26 @@ def film_drift(series_path, columns):
         return None
     q = y.size // 4
     return float(np.mean(y[-q:]) - np.mean(y[:q]))
+
+
+def film_across_y(chunk_path, first_step):
+    """Where the liquid sits across the gap (film.chunk of a migration point, blocks from first_step on):
+    (the bins' steady mean film, max - min over the mean, and its correlation with the bins' number
+    density: > 0, the films are thicker where the packing is denser), or None without such blocks."""
+    try:
+        f = logs.read_ave_file(chunk_path)
+    except (OSError, logs.InputError):
+        return None
+    if not f.is_blocks or "c_filmv" not in f.columns or not isinstance(f.data["c_filmv"], np.ndarray):
+        return None
+    keep = f.blocks[f.block_columns[0]] >= first_step
+    if not keep.any():
+        return None
+    cnt = f.data["Ncount"][keep]
+    film = (f.data["c_filmv"][keep] * cnt).sum(axis=0) / np.maximum(cnt.sum(axis=0), 1e-300)
+    dens = f.data["density/number"][keep].mean(axis=0)
+    corr = float(np.corrcoef(film, dens)[0, 1]) if np.ptp(film) > 0 and np.ptp(dens) > 0 else 0.0
+    return float(np.ptp(film) / np.mean(film)), corr
 
 
 def _le_at(curves, fits, pstar, I):
@@ -362,7 +383,7 @@ def clue2_inc(recs, campaign_rows):
     lines = []
     for r in recs:
         if "mu" not in r:
-            lines.append((r["tag"] + " (unfinished)",) + ("--",) * 11 + ("%.0f" % r["cpu_s"] if r.get("cpu_s") else "--",))
+            lines.append((r["tag"] + " (unfinished)",) + ("--",) * 12 + ("%.0f" % r["cpu_s"] if r.get("cpu_s") else "--",))
             continue
         c = fixed.get((r["Pstar"], r["I"]), {})
         v = float(r["point"].get("film", math.nan)) / (float(c["nb"]) / 2) if c.get("nb") else 1.0e-3
@@ -375,9 +396,11 @@ def clue2_inc(recs, campaign_rows):
             "%.2f" % (r["vbridge"] / v) if "vbridge" in r else "--",
             "%.2f / %.2f" % (r["film_sd"] / v, r["film_max"] / v) if "film_sd" in r else "--",
             "%+.3f" % (r["drift"] / v) if r.get("drift") is not None else "--",
+            "%.2f / %+.2f" % r["across"] if r.get("across") else "--",
             _pct(r, "rise"), "%.0f" % r["cpu_s"] if r.get("cpu_s") else "--"))
     head = ("point", "strain", "mu*", "Phi", "mu* - fixed V", "Phi - fixed V", "bridges per grain (fixed V)",
-            "film share", "mean bridge / V", "film sd / max (V)", "film sd drift (V)", "rise over 3e-3", "CPU s")
+            "film share", "mean bridge / V", "film sd / max (V)", "film sd drift (V)",
+            "film across y: spread / corr. density", "rise over 3e-3", "CPU s")
     return campaign._rst_table(head, lines)
 
 

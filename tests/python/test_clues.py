@@ -245,3 +245,20 @@ def test_cost_estimates_from_the_campaigns_model():
     assert s["cpu_max_s"] == pytest.approx(s["cps"] * 3.5)
     assert s["mu_err"] <= 0.005 + 1e-12 or not s["reached"]
     assert "Total:" in hypotheses.cost_inc(list(est.values()))
+
+
+def test_films_across_y_from_the_steady_blocks(tmp_path):
+    head = ("# Chunk-averaged data for fix filmp and group all\n# Timestep Number-of-chunks Total-count\n"
+            "# Chunk Coord1 Ncount density/number c_filmv\n")
+    # a block before the steady window (ignored), then two steady ones: films 1, 2, 3 (x 1e-4) over the
+    # bins, thicker where denser
+    early = "100 3 30\n  1 0.17 10 1.0 9e-4\n  2 0.5 10 1.0 1e-4\n  3 0.83 10 1.0 1e-4\n"
+    late = "".join("%d 3 30\n  1 0.17 10 1.0 1e-4\n  2 0.5 10 1.1 2e-4\n  3 0.83 10 1.2 3e-4\n" % s for s in (200, 300))
+    (tmp_path / "film.chunk").write_text(head + early + late)
+    spread, corr = hypotheses.film_across_y(str(tmp_path / "film.chunk"), 200)
+    assert spread == pytest.approx(1.0) and corr == pytest.approx(1.0)
+    spread0, _ = hypotheses.film_across_y(str(tmp_path / "film.chunk"), 0)
+    means = np.array([11e-4, 5e-4, 7e-4]) / 3  # the three blocks' films per bin, averaged
+    assert spread0 == pytest.approx(np.ptp(means) / np.mean(means))
+    assert hypotheses.film_across_y(str(tmp_path / "film.chunk"), 400) is None
+    assert hypotheses.film_across_y(str(tmp_path / "missing.chunk"), 0) is None
