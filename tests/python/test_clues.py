@@ -122,6 +122,7 @@ def test_the_options_refuse_what_they_cannot_do(tmp_path):
         (["-var", "Pstar", "dry", "-var", "law", "soulie"], "are for wet points of model ours"),
         (["-var", "Pstar", "dry", "-var", "migration", "yes", "-var", "film", "1e-3"], "are for wet points of model ours"),
         (["-var", "vspread", "1"], "vspread must be in [0, 1)"),
+        (["-var", "vspread", "0.5", "-var", "from", "packing.restart"], "from must be none"),
         (["-var", "migration", "maybe"], "migration must be yes or no"),
         (["-var", "migration", "yes"], "migration needs film > 0"),
         (["-var", "migration", "yes", "-var", "film", "1e-3", "-var", "vspread", "0.5"], "exclude each other"),
