@@ -32,14 +32,14 @@ I0.1_P3_soulie        24                  1.87 (soulie)        3.00           0.
 I0.1_P2_soulie        23                  1.87 (soulie)        3.00           0.0034     yes                93     257
 I0.003_P3_soulie      808                 1.87 (soulie)        1.55           0.0050     yes                1658   2830
 I0.003_P2_soulie      774                 1.87 (soulie)        1.23           0.0050     yes                1336   2709
-I0.1_P3_rupwillett    13                  1 (not measured)     3.00           0.0038     yes                52     143
-I0.1_P2_rupwillett    12                  1 (not measured)     3.00           0.0034     yes                50     137
-I0.003_P3_rupwillett  432                 1 (not measured)     1.55           0.0050     yes                885    1511
-I0.003_P2_rupwillett  413                 1 (not measured)     1.23           0.0050     yes                713    1446
-I0.1_P3_spread        13                  1 (not measured)     3.00           0.0038     yes                52     143
-I0.1_P2_spread        12                  1 (not measured)     3.00           0.0034     yes                50     137
-I0.003_P3_spread      432                 1 (not measured)     1.55           0.0050     yes                885    1511
-I0.003_P2_spread      413                 1 (not measured)     1.23           0.0050     yes                713    1446
+I0.1_P3_rupwillett    23                  1.81 (rupwillett)    3.00           0.0038     yes                94     258
+I0.1_P2_rupwillett    22                  1.81 (rupwillett)    3.00           0.0034     yes                90     247
+I0.003_P3_rupwillett  779                 1.81 (rupwillett)    1.55           0.0050     yes                1598   2727
+I0.003_P2_rupwillett  746                 1.81 (rupwillett)    1.23           0.0050     yes                1288   2611
+I0.1_P3_spread        14                  1.09 (spread)        3.00           0.0038     yes                57     156
+I0.1_P2_spread        14                  1.09 (spread)        3.00           0.0034     yes                54     149
+I0.003_P3_spread      471                 1.09 (spread)        1.55           0.0050     yes                965    1647
+I0.003_P2_spread      451                 1.09 (spread)        1.23           0.0050     yes                778    1577
 I0.1_P3_V1e-4         13                  1 (not measured)     3.00           0.0038     yes                52     143
 I0.1_P2_V1e-4         12                  1 (not measured)     3.00           0.0034     yes                50     137
 I0.003_P3_V1e-4       432                 1 (not measured)     1.55           0.0050     yes                885    1511
@@ -50,5 +50,5 @@ I0.003_P3_V1e-2       432                 1 (not measured)     1.55           0.
 I0.003_P2_V1e-2       413                 1 (not measured)     1.23           0.0050     yes                713    1446
 ====================  ==================  ===================  =============  =========  =================  =====  ===================
 
-Total: 4.8 CPU hours on one core (9.2 if every point runs to its max_strain).
+Total: 5.3 CPU hours on one core (10.0 if every point runs to its max_strain).
 
