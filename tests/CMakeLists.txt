@@ -70,6 +70,7 @@ endforeach()
 # ---------------- MPI tests: whole executables on 4 ranks (they compare 1, 2, 4 ranks inside)
 set(MPI_SOURCES
   mpi/test_fix_sigma22_ly_mpi.cpp
+  mpi/test_migration_mpi.cpp
   mpi/test_pair_mpi.cpp
   mpi/test_workflows_mpi.cpp
   mpi/test_write_restart_mpi.cpp)

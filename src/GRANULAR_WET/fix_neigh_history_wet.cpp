@@ -25,6 +25,7 @@
 #include "error.h"
 #include "memory.h"
 #include "my_page.h"
+#include "pair_wet_hertz_mindlin.h"
 
 using namespace LAMMPS_NS;
 
@@ -90,8 +91,31 @@ void FixNeighHistoryWet::pre_exchange()
 
 void FixNeighHistoryWet::post_neighbor()
 {
+  give_back_lost_bridges();
   FixNeighHistory::post_neighbor();
   is_packed = false;
+}
+
+/* ----------------------------------------------------------------------
+   with liquid migration: the bridges (history value NHIST > 0) whose partner
+   is no longer among this rank's atoms and ghosts, now that the ghosts are
+   rebuilt, were left by a deleted or lost atom (a bridge holds only within
+   the pair's cutoff, inside the ghost shell): the base post_neighbor() would
+   drop them, their liquid with them; it goes to the surviving grain's film
+------------------------------------------------------------------------- */
+
+void FixNeighHistoryWet::give_back_lost_bridges()
+{
+  auto *wet = dynamic_cast<PairWetHertzMindlin *>(pair);
+  if (!wet || !wet->migrating() || npartner == nullptr) return;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = 0; m < npartner[i]; m++) {
+      const double vq = valuepartner[i][dnum * m + PairWetHertzMindlin::NHIST];
+      if (vq > 0.0 && atom->map(partner[i][m]) < 0) {
+        wet->partner_lost(i, vq);
+        valuepartner[i][dnum * m + PairWetHertzMindlin::NHIST] = 0.0;
+      }
+    }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -52,6 +52,7 @@ class FixNeighHistoryWet : public FixNeighHistory {
 
   void pack();
   void check_ids();
+  void give_back_lost_bridges();
 };
 
 }    // namespace LAMMPS_NS

@@ -73,6 +73,8 @@ PairWetHertzMindlin::PairWetHertzMindlin(LAMMPS *lmp) : Pair(lmp)
   nhist = NHIST;
   mig_comm = 0;
   mig_moved = 0.0;
+  mig_total = -1;
+  mig_outside = 0.0;
   restart_nhist = 0;
   for (double &l : liquid) l = 0.0;
   dt = 0.0;

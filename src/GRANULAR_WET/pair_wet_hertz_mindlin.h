@@ -63,6 +63,12 @@ class PairWetHertzMindlin : public Pair {
 
   // local sums over the pair's own neighbour list (see the .cpp); valid after a force computation
   void count_bridges(double &contacts, double &bridges, double &open) const;
+  // liquid migration: a bridge of owned atom i (vq quanta) whose partner is gone goes to i's film
+  void partner_lost(int i, double vq);
+  bool migrating() const
+  {
+    return migration && film_index >= 0;
+  }
 
   // per-contact history: tangential displacement (3), contact radius of the last step; with liquid
   // migration one more: the bridge's volume in quanta (slot NHIST)
@@ -122,7 +128,11 @@ class PairWetHertzMindlin : public Pair {
   int mig_comm;               // what the next forward/reverse communication carries
   std::vector<double> mig;    // per atom (local + ghost): MIG_* fields
   double mig_moved;           // the liquid this rank moved (formations, ruptures, spread)
-  double liquid[6];     // extract("liquid"): total, film, bridge liquid, film mean, variance, moved
+  bigint mig_total;           // film + bridge quanta at the last set-up of a run (-1: none yet)
+  double mig_outside;    // liquid come in (> 0) or gone (< 0) other than by migration since the
+                         // first set-up: films set, atoms deleted or lost (migration_outside)
+  double liquid[7];    // extract("liquid"): total, film, bridge liquid, film mean, variance, moved,
+                       // liquid come in or gone other than by migration (mig_outside)
   int restart_nhist;    // history values per pair of the restart file read (0: none)
   double dt;
   int dissipation;         // tally the energy dissipated, every step (pair_style dissipation)
@@ -211,6 +221,8 @@ class PairWetHertzMindlin : public Pair {
   void migration_offers();
   double migration_formations();
   void migration_totals();
+  void liquid_quanta(bigint *);
+  void migration_outside();
   void allocate();
   template <class Double, class Integer> void each_coeff_array(Double &&, Integer &&);
   void set_param(int, int);

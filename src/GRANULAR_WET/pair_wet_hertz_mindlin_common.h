@@ -43,6 +43,9 @@ namespace PairWetHertzMindlinCommon {
   constexpr int LAW_TYPEPAIR = 0;
   // with liquid migration (every bridge its own volume, history slot NHIST): 1 + law + LAW_MIGRATION
   constexpr int LAW_MIGRATION = 4;
+  // with liquid migration, the flag of a wet pair whose contact began in this step (set by migrate(),
+  // which keeps the flags of the wet pairs; the kernel books the bridge's formation and sets it to 1)
+  constexpr int TOUCH_FORMED = 2;
 
   inline int kernel_law(int law, int rupture)
   {

@@ -216,11 +216,18 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
                                                  &allhist[hstride * jj], touch[jj]);
   }
 
-  // in contact (a bridge forms, or stays, at contact): into the batch
+  // in contact (a bridge forms, or stays, at contact): into the batch. With migration migrate() has
+  // set the flags of the wet pairs (TOUCH_FORMED: the contact began in this step), from the distance that both
+  // copies of a pair share with newton off: kept as they are
   for (int m = 0; m < nc; m++) {
     const int jj = in_contact[m];
-    if (WET && EVFLAG) s.bnew[s.nb] = touch[jj] == 0;
-    touch[jj] = 1;
+    if (LAW > LAW_MIGRATION && a.prow[s.type[jlist[jj] & NEIGHMASK]].fcap > 0.0) {
+      if (WET && EVFLAG) s.bnew[s.nb] = touch[jj] == TOUCH_FORMED;
+      touch[jj] = touch[jj] != 0;
+    } else {
+      if (WET && EVFLAG) s.bnew[s.nb] = touch[jj] == 0;
+      touch[jj] = 1;
+    }
     gather_contact<WET, FRICTION, DAMP, EVFLAG, FROZEN, LAW>(s, a, jlist[jj] & NEIGHMASK,
                                                              &allhist[hstride * jj]);
     if (++s.nb == BATCH) flush_batch<WET, FRICTION, EVFLAG, NEWTON>(s);
@@ -295,8 +302,11 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::separate(KernelState &s, const Kernel
     dissip[DISS_TANGENTIAL] += w * mindlin_energy(a.prow[s.type[j]].kt * hist[3], hist);
   }
   hist[0] = hist[1] = hist[2] = hist[3] = 0.0;
-  if (!WET || !bridge_apart<WET, EVFLAG, NEWTON, LAW>(s, a, j, hist))
-    touch = 0;    // bridge ruptured (or dry pair separated)
+  // bridge ruptured (or dry pair separated); with migration migrate() has cleared the flags of the
+  // wet pairs
+  if ((!WET || !bridge_apart<WET, EVFLAG, NEWTON, LAW>(s, a, j, hist)) &&
+      !(LAW > LAW_MIGRATION && a.prow[s.type[j]].fcap > 0.0))
+    touch = 0;
 }
 
 // the torques of the tangential lubrication l of a bridge apart at gap d (rij = del); returns the

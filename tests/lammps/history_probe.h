@@ -11,6 +11,7 @@
 #include "domain.h"
 #include "fix_neigh_history.h"
 #include "force.h"
+#include "group.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "pair.h"
@@ -20,6 +21,8 @@
 #include <cmath>
 #include <gmock/gmock.h>
 #include <map>
+#include <set>
+#include <stdexcept>
 #include <unistd.h>
 #include <vector>
 
@@ -89,6 +92,67 @@ inline std::vector<PairHistory> history_of(Session &s, const char *fix_id = "NEI
         {all[k], all[k + 1], std::vector<double>(all.begin() + k + 2, all.begin() + k + 2 + dnum)});
   std::sort(h.begin(), h.end());
   return h;
+}
+
+// liquid migration: the films (per-atom vector d_film of a fix property/atom) of every atom by ID in
+// quanta of q, on every rank
+inline std::map<long, long long> films_of(Session &s, double q, const char *name = "film")
+{
+  auto *a = s.lmp->atom;
+  int flag, cols;
+  const int index = a->find_custom(name, flag, cols);
+  if (index < 0) throw std::runtime_error("no film vector");
+  std::vector<double> mine;
+  for (int i = 0; i < a->nlocal; i++)
+    mine.insert(mine.end(), {(double) a->tag[i], std::round(a->dvector[index][i] / q)});
+  const auto all = gather_rows(mine, s.lmp->world);
+  std::map<long, long long> m;
+  for (size_t k = 0; k < all.size(); k += 2) m[(long) all[k]] = (long long) all[k + 1];
+  return m;
+}
+
+// what deleting the atoms of a group should do with liquid migration (history value `slot` the
+// bridge's volume in quanta of q): the films of the atoms that stay, each with the bridges it had to
+// atoms of the group added; the liquid that leaves (the group's films and the bridges within it); the
+// number of bridges between the group and the rest
+struct DeletionForecast {
+  std::map<long, long long> films;
+  long long gone = 0;
+  int crossing = 0;
+};
+inline DeletionForecast forecast_deletion(Session &s, const std::string &group, int slot, double q)
+{
+  auto h = history_of(s);    // (its run 0 first: the films below are those of this history)
+  // newton off: a pair with a ghost twice, one volume (its tangential values may differ in the last bit)
+  h.erase(std::unique(h.begin(), h.end(),
+                      [slot](const PairHistory &x, const PairHistory &y) {
+                        return x.a == y.a && x.b == y.b && x.v[slot] == y.v[slot];
+                      }),
+          h.end());
+  auto *a = s.lmp->atom;
+  std::vector<double> mine;
+  const int bit = 1 << s.lmp->group->find(group);
+  for (int i = 0; i < a->nlocal; i++)
+    if (a->mask[i] & bit) mine.push_back((double) a->tag[i]);
+  const auto ids = gather_rows(mine, s.lmp->world);
+  const std::set<long> in(ids.begin(), ids.end());
+  DeletionForecast f;
+  f.films = films_of(s, q);
+  for (const auto &p : h) {
+    const auto v = (long long) p.v[slot];
+    const bool ga = in.count((long) p.a), gb = in.count((long) p.b);
+    if (v <= 0) continue;
+    if (ga && gb) f.gone += v;
+    if (ga != gb) {
+      f.films[(long) (ga ? p.b : p.a)] += v;
+      f.crossing++;
+    }
+  }
+  for (long t : in) {
+    f.gone += f.films.at(t);
+    f.films.erase(t);
+  }
+  return f;
 }
 
 // unwrapped position, force and torque of every atom by ID, on every rank

@@ -1,6 +1,7 @@
 // Liquid migration of pair wet/hertz/mindlin (pair_style ... migration d_film): bridges draw their
 // liquid from the two grains' films at formation and return it at rupture (liquid_migration.h's
 // rules), each bridge with its own volume; film + bridge liquid is conserved exactly.
+#include "history_probe.h"
 #include "lmp_session.h"
 #include "scenes.h"
 
@@ -56,12 +57,13 @@ quanta_t film(Session &s, int tag)
   return to_quanta(s.lmp->atom->dvector[index][s.lmp->atom->map(tag)], Q);
 }
 
-// total, film, bridge liquid (in quanta), film mean and variance, liquid moved
-std::array<double, 6> liquid(Session &s)
+// total, film, bridge liquid (in quanta), film mean and variance, liquid moved, liquid come in or
+// gone other than by migration
+std::array<double, 7> liquid(Session &s)
 {
   int dim = 0;
   const auto *l = (const double *) s.lmp->force->pair->extract("liquid", dim);
-  return {l[0], l[1], l[2], l[3], l[4], l[5]};
+  return {l[0], l[1], l[2], l[3], l[4], l[5], l[6]};
 }
 
 void place(Session &s, int tag, double x)
@@ -190,20 +192,24 @@ std::map<int, quanta_t> films(Session &s)
   return m;
 }
 
-const char *SHEAR =
+const char *SHEARED =
     "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 1.0 remap v flip yes\nthermo 1000000\n";
 
 }    // namespace
 
-// a sheared, shaken wet packing (newton on): neighbour list rebuilds, a flip of the box at strain 0.5,
-// bridges forming and breaking; film + bridge liquid the same to the quantum at every check, films
-// never negative, and a restart in the middle continues with the same films
-TEST(Migration, ConservedInAShearedPackingWithFlipAndRestart)
+// a sheared, shaken wet packing (newton on and off: with newton off the pairs across the periodic
+// boundaries are computed twice, once from each grain): neighbour list rebuilds, a flip of the box at
+// strain 0.5, bridges forming and breaking; film + bridge liquid the same to the quantum at every
+// check, films never negative, and a restart in the middle continues with the same films
+class MigrationNewton : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(MigrationNewton, ConservedInAShearedPackingWithFlipAndRestart)
 {
   const std::string file = fmt::format("/tmp/gw_migration_{}.restart", getpid());
   const double q = liquid_quantum(1e-3);
   Session a;
-  a.cmds(dense_box(4, 4, 4) + migration_coeffs() + SHEAR);
+  a.cmds(std::string("newton ") + GetParam() + "\n" + dense_box(4, 4, 4) + migration_coeffs() +
+         SHEARED);
   a.cmd("run 0 post no");
   const auto l0 = liquid(a);
   ASSERT_GT(l0[2], 0.0) << "no bridge formed";
@@ -224,12 +230,12 @@ TEST(Migration, ConservedInAShearedPackingWithFlipAndRestart)
   EXPECT_GT(a.eval("xy/lx"), -0.5);    // the box flipped (strain 0.6 of a tilt limited to 0.5)
   EXPECT_LT(a.eval("xy/lx"), 0.2);
 
-  // the restart at step 3000, continued for the last 3000 steps, gives the same films
+  // the restart at step 3000, continued for the last 3000 steps (newton on), gives the same films
   Session b;
   b.cmd("read_restart " + file);
   b.cmds("pair_style wet/hertz/mindlin migration d_film draw 0.5 spread 0.5\n"
          "fix liquid all property/atom d_film\n" +
-         std::string(SHEAR));
+         std::string(SHEARED));
   b.cmd("run 3000 post no");
   EXPECT_EQ(to_quanta(liquid(b)[0], q), total);
   const auto fa = films(a), fb = films(b);
@@ -238,6 +244,75 @@ TEST(Migration, ConservedInAShearedPackingWithFlipAndRestart)
   for (const auto &[tag, f] : fa) differ += fb.at(tag) != f;
   EXPECT_EQ(differ, 0);
   std::remove(file.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Newton, MigrationNewton, ::testing::Values("on", "off"));
+
+// newton off gives the films, atom by atom, and the bridge liquid of newton on: a pair across the
+// periodic boundary, computed from both of its grains, forms and breaks once, each copy booking its
+// own grain's share. 6000 steps of the sheared, shaken packing (rebuilds, the box flipped)
+TEST(Migration, NewtonOffTheSameFilmsAsNewtonOn)
+{
+  const double q = liquid_quantum(1e-3);
+  Session on, off;
+  for (Session *s : {&on, &off}) {
+    s->cmds(std::string("newton ") + (s == &on ? "on" : "off") + "\n" + dense_box(4, 4, 4) +
+            migration_coeffs() + SHEARED);
+    s->cmd("run 0 post no");
+    s->cmd("velocity all scale 3.0");
+  }
+  const quanta_t total = to_quanta(liquid(on)[0], q);
+  for (int chunk = 0; chunk < 6; chunk++) {
+    on.cmd("run 1000 post no");
+    off.cmd("run 1000 post no");
+    const auto lon = liquid(on), loff = liquid(off);
+    EXPECT_EQ(to_quanta(loff[0], q), total) << "after " << 1000 * (chunk + 1) << " steps";
+    EXPECT_EQ(loff[2], lon[2]) << "bridge liquid after " << 1000 * (chunk + 1) << " steps";
+    const auto fon = films(on), foff = films(off);
+    ASSERT_EQ(fon.size(), foff.size());
+    int differ = 0;
+    for (const auto &[tag, f] : fon) differ += foff.at(tag) != f;
+    EXPECT_EQ(differ, 0) << "films after " << 1000 * (chunk + 1) << " steps";
+  }
+  EXPECT_GT(liquid(off)[5], 2.0 * liquid(off)[2]) << "too little liquid moved to test";
+  EXPECT_LT(on.eval("xy/lx"), 0.2) << "the box did not flip";
+}
+
+// delete_atoms of grains with bridges (newton on and off): each bridge's liquid goes to the film of
+// its surviving grain, the deleted grains' films (and the bridges between two of them) leave with them,
+// and the pair reports that liquid as gone (extract("liquid")[6]); the rest is conserved to the
+// quantum, in the next run too
+TEST_P(MigrationNewton, DeletedGrainsGiveTheirBridgesToTheirPartners)
+{
+  const double q = liquid_quantum(1e-3);
+  Session s;
+  s.cmds(std::string("newton ") + GetParam() + "\n" + dense_box(4, 4, 4) + migration_coeffs() +
+         SHEARED);
+  s.cmd("run 0 post no");
+  s.cmd("velocity all scale 3.0");
+  s.cmd("run 300 post no");
+  const auto l0 = liquid(s);
+  ASSERT_GT(l0[2], 0.0);
+  EXPECT_EQ(l0[6], 0.0);
+  // the grains near one corner of the box (some across its periodic boundaries from the others)
+  s.cmds("region corner sphere 0 0 0 1.6\ngroup gone region corner\n");
+  const DeletionForecast f = forecast_deletion(s, "gone", 4, q);
+  ASSERT_GE(f.crossing, 3) << "too few bridges to the deleted grains to test";
+  const quanta_t total = to_quanta(l0[0], q);
+  s.cmd("delete_atoms group gone compress no");
+  s.cmd("run 0 post no");
+  const auto l1 = liquid(s);
+  EXPECT_EQ(to_quanta(l1[0], q), total - f.gone) << "the bridges of the deleted grains lost";
+  EXPECT_EQ(to_quanta(l1[6], q), -f.gone);
+  EXPECT_EQ(to_quanta(l1[1], q) + to_quanta(l1[2], q), total - f.gone);
+  const auto after = films_of(s, q);
+  ASSERT_EQ(after.size(), f.films.size());
+  int differ = 0;
+  for (const auto &[tag, n] : f.films) differ += after.at(tag) != n;
+  EXPECT_EQ(differ, 0) << "films of the grains that stay";
+  s.cmd("run 500 post no");
+  EXPECT_EQ(to_quanta(liquid(s)[0], q), total - f.gone);
+  EXPECT_EQ(to_quanta(liquid(s)[6], q), -f.gone);
 }
 
 TEST(Migration, BadInput)
@@ -274,8 +349,6 @@ TEST(Migration, BadInput)
   EXPECT_THAT(error_with("migration d_film", "pair_coeff * * 1e5 0.3 0.0 0.0 gamma 1 vratio 1e-3"),
               ::testing::ContainsRegex("gives vratio; with migration the pair_coeff volume is the "
                                        "largest bridge"));
-  EXPECT_THAT(error_with("migration d_film", wet, "newton off\n"),
-              ::testing::ContainsRegex("migration needs newton on"));
   // its bridge volume and the rolling springs would share one history slot
   EXPECT_THAT(error_with("migration d_film",
                          "pair_coeff * * 1e5 0.3 0.3 0.0 gamma 1.0 volume 2e-3 "

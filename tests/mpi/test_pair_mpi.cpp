@@ -290,13 +290,17 @@ TEST(PairMPI, InRunTimestepCheckAndOutputCheckOnFourRanks)
   EXPECT_LMP_ERROR(s, "run 10", "cannot write /tmp/gw_no_such_dir_mpi/est.txt.tmp");
 }
 
-// liquid migration on 1, 2 and 4 ranks (newton on): a sheared, shaken wet packing whose bridges form
-// and break, grains migrating between ranks; film + bridge liquid the same to the quantum at every
-// check on every rank count, and the films, atom by atom, the same on all rank counts (a checksum of
-// the integer counts: the rules do not depend on the order of the pairs or on the ranks). The scene
-// is read from a data file so that its atom IDs (films are set by ID, and an odd quantum goes to the
-// smaller ID) do not depend on the number of ranks, as create_atoms's do
-TEST(PairMPI, LiquidMigrationConservedAndTheSameOn1_2_4Ranks)
+// liquid migration on 1, 2 and 4 ranks, newton on and off: a sheared, shaken wet packing whose
+// bridges form and break, grains migrating between ranks, the box flipped; film + bridge liquid the
+// same to the quantum at every check on every rank count, and the films, atom by atom, the same on
+// all rank counts and with either newton (a checksum of the integer counts: the rules do not depend
+// on the order of the pairs or on the ranks, and with newton off the two copies of a pair across
+// ranks decide alike). Each run writes a restart file in its middle (restart every 200 steps): the
+// files of 4 ranks (newton on and off), read on 1 and 2 ranks with the other newton setting too and
+// continued, give the same films. The scene is read from a data file so that its atom IDs (films are
+// set by ID, and an odd quantum goes to the smaller ID) do not depend on the number of ranks, as
+// create_atoms's do
+TEST(PairMPI, LiquidMigrationConservedAndTheSameOn1_2_4RanksNewtonOnAndOff)
 {
   const double q = GranularWet::liquid_quantum(1e-3);
   int pid = getpid();    // rank 0's: the one file name on every rank
@@ -314,30 +318,52 @@ TEST(PairMPI, LiquidMigrationConservedAndTheSameOn1_2_4Ranks)
     if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
     MPI_Barrier(MPI_COMM_WORLD);
   }
-  auto run = [&](int nranks, std::vector<double> &totals) {
+  const std::string shear = "fix 1 all nve/sphere\n"
+                            "fix 2 all deform 1 xy erate 1.0 remap v flip yes\nthermo 1000000\n";
+  auto restart_of = [&](int nranks, const std::string &newton) {
+    return fmt::format("/tmp/gw_migration_mpi_{}_{}_{}.restart", pid, nranks, newton);
+  };
+  // the run on nranks (from the data file, or continued from the restart file `from`): totals at
+  // each check; returns the checksum of the films, the moved liquid, the bridge liquid
+  auto run = [&](int nranks, const std::string &newton, std::vector<double> &totals,
+                 const std::string &from = "") {
     MPI_Comm comm = first_ranks(nranks);
-    double out[3] = {0.0, 0.0, 0.0};    // checksum of the films, moved liquid, bridge liquid
+    double out[3] = {0.0, 0.0, 0.0};
     {
       Session s(comm);
       if (s.lmp) {
-        s.cmds("units lj\natom_style sphere\natom_modify map array sort 0 0\ncomm_modify vel yes\n"
-               "read_data " +
-               data + "\ntimestep 1e-4\n" + migration_coeffs() +
-               "fix 1 all nve/sphere\nfix 2 all deform 1 xy erate 1.0 remap v flip yes\n"
-               "thermo 1000000\n");
-        s.cmd("run 0 post no");
-        s.cmd("velocity all scale 3.0");
-        for (int chunk = 0; chunk < 4; chunk++) {
+        auto check = [&]() {
           int dim;
           const auto *l = (const double *) s.lmp->force->pair->extract("liquid", dim);
           totals.push_back(l[0]);
-          s.cmd("run 100 post no");
+          out[1] = l[5];
+          out[2] = l[2];
+        };
+        if (from.empty()) {
+          s.cmds("newton " + newton +
+                 "\nunits lj\natom_style sphere\natom_modify map array sort 0 0\n"
+                 "comm_modify vel yes\nread_data " +
+                 data + "\ntimestep 1e-4\n" + migration_coeffs() + shear);
+          s.cmd("run 0 post no");
+          s.cmd("velocity all scale 3.0");
+          s.cmd("restart 200 " + restart_of(nranks, newton));
+          for (int chunk = 0; chunk < 4; chunk++) {
+            check();
+            s.cmd("run 100 post no");
+          }
+        } else {
+          s.cmds("newton " + newton + "\nread_restart " + from +
+                 "\npair_style wet/hertz/mindlin migration d_film draw 0.5 spread 0.5\n"
+                 "fix liquid all property/atom d_film\n" +
+                 shear);
+          s.cmd("run 0 post no");    // the pair's list and history set up
+          for (int chunk = 0; chunk < 2; chunk++) {
+            check();
+            s.cmd("run 100 post no");
+          }
         }
-        int dim, flag, cols;
-        const auto *l = (const double *) s.lmp->force->pair->extract("liquid", dim);
-        totals.push_back(l[0]);
-        out[1] = l[5];
-        out[2] = l[2];
+        check();
+        int flag, cols;
         const int index = s.lmp->atom->find_custom("film", flag, cols);
         // sum of n (2 tag + 1) modulo 2^64: independent of the order of the atoms
         std::uint64_t sum = 0, all = 0;
@@ -352,17 +378,42 @@ TEST(PairMPI, LiquidMigrationConservedAndTheSameOn1_2_4Ranks)
     MPI_Bcast(out, 3, MPI_DOUBLE, 0, MPI_COMM_WORLD);
     return std::array<double, 3>{out[0], out[1], out[2]};
   };
-  std::vector<double> t1, t2, t4;
-  const auto r1 = run(1, t1), r2 = run(2, t2), r4 = run(4, t4);
+  std::vector<double> t1;
+  const auto r1 = run(1, "on", t1);
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me != 0) return;    // the totals were read on world rank 0, which takes part in each run
-  for (const auto *t : {&t1, &t2, &t4})
-    for (double v : *t) EXPECT_EQ(v, t1.front());
-  EXPECT_GT(r1[1], r1[2]) << "less liquid moved than the bridges hold: too few ruptures to test";
-  EXPECT_EQ(r2[0], r1[0]) << "films on 2 ranks";
-  EXPECT_EQ(r4[0], r1[0]) << "films on 4 ranks";
-  EXPECT_EQ(r2[2], r1[2]);
-  EXPECT_EQ(r4[2], r1[2]);
-  if (me == 0) std::remove(data.c_str());
+  auto expect_same = [&](const std::array<double, 3> &r, const std::vector<double> &t,
+                         const std::string &what) {
+    if (me != 0) return;    // the totals were read on world rank 0, which takes part in each run
+    for (double v : t) EXPECT_EQ(v, t1.front()) << what;
+    EXPECT_EQ(r[0], r1[0]) << "films on " << what;
+    EXPECT_EQ(r[2], r1[2]) << "bridge liquid on " << what;
+  };
+  if (me == 0) {
+    for (double v : t1) EXPECT_EQ(v, t1.front());
+    EXPECT_GT(r1[1], r1[2]) << "less liquid moved than the bridges hold: too few ruptures to test";
+  }
+  for (int n : {1, 2, 4})
+    for (const char *newton : {"on", "off"}) {
+      if (n == 1 && std::string(newton) == "on") continue;
+      std::vector<double> t;
+      expect_same(run(n, newton, t), t, fmt::format("{} ranks, newton {}", n, newton));
+    }
+  for (const char *written : {"on", "off"})
+    for (int n : {1, 2})
+      for (const char *newton : {"on", "off"}) {
+        std::vector<double> t;
+        const auto r = run(n, newton, t, restart_of(4, written) + ".200");
+        expect_same(r, t,
+                    fmt::format("{} ranks, newton {}, from the restart of 4 ranks, newton {}", n,
+                                newton, written));
+      }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) {
+    std::remove(data.c_str());
+    for (int n : {1, 2, 4})
+      for (const char *newton : {"on", "off"})
+        for (const char *step : {".200", ".400"})
+          std::remove((restart_of(n, newton) + step).c_str());
+  }
 }
