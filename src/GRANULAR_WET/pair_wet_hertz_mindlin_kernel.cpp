@@ -217,8 +217,8 @@ GW_ALWAYS_INLINE void PairWetHertzMindlin::scan_atom(KernelState &s, int i)
   }
 
   // in contact (a bridge forms, or stays, at contact): into the batch. With migration migrate() has
-  // set the flags of the wet pairs (TOUCH_FORMED: the contact began in this step), from the distance that both
-  // copies of a pair share with newton off: kept as they are
+  // set the flags of the wet pairs (TOUCH_FORMED: the contact began in this step) from the distance
+  // that both copies of a pair share with newton off: kept as they are
   for (int m = 0; m < nc; m++) {
     const int jj = in_contact[m];
     if (LAW > LAW_MIGRATION && a.prow[s.type[jlist[jj] & NEIGHMASK]].fcap > 0.0) {

@@ -146,11 +146,11 @@ void PairWetHertzMindlin::init_migration()
 
 namespace {
 
-// the square distance of a pair from its grains' fields mi, mj (MIG_X on): the owners' positions and
-// the integer periodic images, the grain of the smaller ID first. With newton off the two copies of a
-// pair with a ghost (on the ranks of i and of j) get the same bits, which the ghosts' positions would
-// not give them (each has its periodic shift rounded in); for a pair without a periodic image it is
-// the kernel's rsq, bit for bit
+// the square distance of a pair from its grains' fields mi, mj (from MIG_X): the owners' positions
+// and the integer periodic images, the grain of the smaller ID first. With newton off the two copies
+// of a pair with a ghost (on the ranks of i and of j) get the same bits, which the ghosts' positions
+// would not give them (each has its periodic shift rounded in); for a pair without a periodic image
+// it is the kernel's rsq, bit for bit
 double pair_rsq(const double *mi, const double *mj, bool i_first, const Domain *domain)
 {
   const double *a = i_first ? mi : mj, *b = i_first ? mj : mi;
