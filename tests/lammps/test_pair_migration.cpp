@@ -315,6 +315,25 @@ TEST_P(MigrationNewton, DeletedGrainsGiveTheirBridgesToTheirPartners)
   EXPECT_EQ(to_quanta(liquid(s)[6], q), -f.gone);
 }
 
+// a grain lost through a non-periodic boundary (thermo_modify lost ignore) with a bridge: the bridge's
+// liquid goes to its partner's film, the lost grain's film leaves with it, and extract("liquid")[6]
+// says so
+TEST(Migration, LostGrainGivesItsBridgeToItsPartner)
+{
+  const quanta_t f2 = (quanta_t(1) << 40) + 3, f3 = (quanta_t(1) << 39) + 1;
+  Session s;
+  s.cmds(grains(1.05, 2.1, 0, f2, f3, "draw 0.5") + "thermo_modify lost ignore\n");
+  place(s, 3, 2.05 - 1e-6);    // grains 2 and 3 touch: their bridge forms
+  const quanta_t bridge = f2 / 2 + f3 / 2;
+  ASSERT_EQ(liquid(s)[2], to_volume(bridge, Q));
+  place(s, 3, 20.0);    // grain 3 out of the box (boundary f): lost at the set-up of the run
+  ASSERT_EQ(s.lmp->atom->natoms, 2);
+  EXPECT_EQ(film(s, 2), f2 - f2 / 2 + bridge) << "the bridge's liquid lost with grain 3";
+  EXPECT_EQ(liquid(s)[2], 0.0);
+  EXPECT_EQ(liquid(s)[0], to_volume(f2 + f3 - (f3 - f3 / 2), Q));
+  EXPECT_EQ(liquid(s)[6], -to_volume(f3 - f3 / 2, Q)) << "grain 3's film is gone";
+}
+
 TEST(Migration, BadInput)
 {
   const std::string two = grains(1.05, 0.0, 1000, 1000, 0);
