@@ -73,6 +73,7 @@ endforeach()
 set(MPI_SOURCES
   mpi/test_compute_wet_liquid_mpi.cpp
   mpi/test_fix_sigma22_ly_mpi.cpp
+  mpi/test_migration_mpi.cpp
   mpi/test_pair_mpi.cpp
   mpi/test_workflows_mpi.cpp
   mpi/test_write_restart_mpi.cpp)
