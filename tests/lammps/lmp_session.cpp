@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <dlfcn.h>
 #include <gmock/gmock.h>
+#include <unistd.h>
 
 namespace gwtest {
 
@@ -104,6 +105,24 @@ std::string error_of(Session &s, const std::string &block)
     return e.what();
   }
   return "";
+}
+
+std::string data_file_of(const std::string &stem, const std::string &scene)
+{
+  int pid = getpid();    // rank 0's: the one file name on every rank
+  MPI_Bcast(&pid, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  const std::string data = "/tmp/gw_" + stem + "_" + std::to_string(pid) + ".data";
+  MPI_Comm comm = first_ranks(1);
+  {
+    Session s(comm);
+    if (s.lmp) {
+      s.cmds(scene);
+      s.cmd("write_data " + data + " nocoeff");
+    }
+  }
+  if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+  MPI_Barrier(MPI_COMM_WORLD);
+  return data;
 }
 
 }    // namespace gwtest

@@ -46,6 +46,11 @@ inline MPI_Comm first_ranks(int n)
   return c;
 }
 
+// the scene written on rank 0 as the data file /tmp/gw_<stem>_<rank 0's pid>.data (its path, on every
+// rank): read back on any number of ranks, its atoms keep their IDs, which create_atoms would number
+// by rank
+std::string data_file_of(const std::string &stem, const std::string &scene);
+
 }    // namespace gwtest
 
 // EXPECT the LAMMPS commands to fail with a message matching regex

@@ -24,22 +24,8 @@ constexpr int NV = 8;
 
 TEST(ComputeWetLiquidMPI, SameValuesOn1_2_4Ranks)
 {
-  int pid = getpid();    // rank 0's: the one file name on every rank
-  MPI_Bcast(&pid, 1, MPI_INT, 0, MPI_COMM_WORLD);
   // the scene from a data file, so that the atom IDs (films by ID) do not depend on the ranks
-  const std::string data = fmt::format("/tmp/gw_wet_liquid_mpi_{}.data", pid);
-  {
-    MPI_Comm comm = first_ranks(1);
-    {
-      Session s(comm);
-      if (s.lmp) {
-        s.cmds(dense_box(6, 6, 6) + dry_coeffs());
-        s.cmd("write_data " + data + " nocoeff");
-      }
-    }
-    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
-    MPI_Barrier(MPI_COMM_WORLD);
-  }
+  const std::string data = data_file_of("wet_liquid_mpi", dense_box(6, 6, 6) + dry_coeffs());
   auto run = [&](int nranks) {
     MPI_Comm comm = first_ranks(nranks);
     std::array<double, NV> v{};

@@ -303,21 +303,9 @@ TEST(PairMPI, InRunTimestepCheckAndOutputCheckOnFourRanks)
 TEST(PairMPI, LiquidMigrationConservedAndTheSameOn1_2_4RanksNewtonOnAndOff)
 {
   const double q = GranularWet::liquid_quantum(1e-3);
-  int pid = getpid();    // rank 0's: the one file name on every rank
+  const std::string data = data_file_of("migration_mpi", dense_box(6, 6, 6) + dry_coeffs());
+  int pid = getpid();    // rank 0's: the restart files' names on every rank
   MPI_Bcast(&pid, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  const std::string data = fmt::format("/tmp/gw_migration_mpi_{}.data", pid);
-  {
-    MPI_Comm comm = first_ranks(1);
-    {
-      Session s(comm);
-      if (s.lmp) {
-        s.cmds(dense_box(6, 6, 6) + dry_coeffs());
-        s.cmd("write_data " + data + " nocoeff");
-      }
-    }
-    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
-    MPI_Barrier(MPI_COMM_WORLD);
-  }
   const std::string shear = "fix 1 all nve/sphere\n"
                             "fix 2 all deform 1 xy erate 1.0 remap v flip yes\nthermo 1000000\n";
   auto restart_of = [&](int nranks, const std::string &newton) {
