@@ -944,17 +944,12 @@ void *PairWetHertzMindlin::extract(const char *str, int &dim)
   // liquid migration, over all ranks (collective): the bridges holding liquid (a wet contact below
   // vmin holds none), each pair once (newton off: half from each of two ranks)
   if (strcmp(str, "liquid_bridges") == 0) {
-    double local = 0.0;
-    if (migration && list && fix_history) {
-      const int nlocal = atom->nlocal;
-      const int newton = force->newton_pair;
-      for_each_listed_pair(list, atom->x, force->special_lj,
-                           [&](int i, int j, int jj, double, double, double, double) {
-                             if (fix_history->firstvalue[i][nhist * jj + NHIST] > 0.0)
-                               local += (newton || j < nlocal) ? 1.0 : 0.5;
-                           });
+    liquid_bridges = 0.0;
+    if (migration && film_index >= 0 && list && fix_history) {
+      bigint all[3];
+      liquid_quanta(all);
+      liquid_bridges = (double) all[2];
     }
-    MPI_Allreduce(&local, &liquid_bridges, 1, MPI_DOUBLE, MPI_SUM, world);
     dim = 0;
     return (void *) &liquid_bridges;
   }

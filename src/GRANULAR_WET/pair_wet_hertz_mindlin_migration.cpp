@@ -365,7 +365,7 @@ void PairWetHertzMindlin::migration_totals()
   MPI_Allreduce(&mig_moved, &liquid[5], 1, MPI_DOUBLE, MPI_SUM, world);
   if (!migration || film_index < 0 || !fix_history || !list) return;
   const double *film = atom->dvector[film_index];
-  bigint all[2] = {0, 0};    // film and bridge quanta
+  bigint all[3] = {0, 0, 0};    // film and bridge quanta, bridges
   double mom[2] = {0.0, 0.0}, momall[2] = {0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     mom[0] += film[i];
@@ -382,23 +382,26 @@ void PairWetHertzMindlin::migration_totals()
   liquid[6] = mig_outside;
 }
 
-// the film and bridge liquid of all ranks, in quanta (collective; the pair's list is current). With
-// newton off a pair with a ghost is listed on two ranks, with the same volume: counted half on each
-// (in doubled counts, exact)
+// the film and bridge liquid of all ranks, in quanta, and the bridges holding liquid (collective;
+// the pair's list is current): all[0..2]. With newton off a pair with a ghost is listed on two
+// ranks, with the same volume: counted half on each (in doubled counts, exact)
 void PairWetHertzMindlin::liquid_quanta(bigint *all)
 {
   const double *film = atom->dvector[film_index];
   const int nlocal = atom->nlocal;
   const bool newton = force->newton_pair;
-  bigint local[2] = {0, 0};
+  bigint local[3] = {0, 0, 0};
   for (int i = 0; i < nlocal; i++) local[0] += to_quanta(film[i], quantum);
   for_each_listed_pair(list, atom->x, force->special_lj,
                        [&](int i, int j, int jj, double, double, double, double) {
                          const auto v = (bigint) fix_history->firstvalue[i][nhist * jj + NHIST];
-                         local[1] += newton || j < nlocal ? 2 * v : v;
+                         const bigint twice = newton || j < nlocal ? 2 : 1;
+                         local[1] += twice * v;
+                         if (v > 0) local[2] += twice;
                        });
-  MPI_Allreduce(local, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(local, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
   all[1] /= 2;
+  all[2] /= 2;
 }
 
 /* ----------------------------------------------------------------------
@@ -410,7 +413,7 @@ void PairWetHertzMindlin::liquid_quanta(bigint *all)
 
 void PairWetHertzMindlin::migration_outside()
 {
-  bigint all[2];
+  bigint all[3];
   liquid_quanta(all);
   const bigint total = all[0] + all[1];
   if (mig_total >= 0) mig_outside += to_volume(total - mig_total, quantum);
