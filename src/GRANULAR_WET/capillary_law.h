@@ -21,6 +21,7 @@
 #include "contact_law.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace GranularWet {
 
@@ -287,22 +288,31 @@ template <> struct CapillaryLawOf<LAW_SOULIE> {
 };
 template <int KIND> using CapillaryLaw = typename CapillaryLawOf<KIND>::type;
 
+// The one runtime choice among the laws: f called with std::integral_constant<int, kind> of the kind
+// (a CapillaryLawKind; Maugis for any other value), so that the caller instantiates its code per law
+template <class F> inline decltype(auto) with_capillary_law(int kind, F &&f)
+{
+  switch (kind) {
+    case LAW_WILLETT:
+      return f(std::integral_constant<int, LAW_WILLETT>{});
+    case LAW_RABINOVICH:
+      return f(std::integral_constant<int, LAW_RABINOVICH>{});
+    case LAW_SOULIE:
+      return f(std::integral_constant<int, LAW_SOULIE>{});
+    default:
+      return f(std::integral_constant<int, LAW_MAUGIS>{});
+  }
+}
+
 // The force at contact (gap 0) of a bridge of volume V > 0 by the law kind (a CapillaryLawKind): the F0
 // of a reduced pressure sigma a^2/F0. Maugis's is 2 pi gamma R_h cos(theta) whatever V; the others
 // depend on V (and Willett's and Soulie's on theta through their fits)
 inline double capillary_force_at_contact(int kind, double gamma, double volume, double theta,
                                          double ri, double rj)
 {
-  switch (kind) {
-    case LAW_WILLETT:
-      return WillettLaw::make(gamma, volume, theta, ri, rj).force(0.0);
-    case LAW_RABINOVICH:
-      return RabinovichLaw::make(gamma, volume, theta, ri, rj).force(0.0);
-    case LAW_SOULIE:
-      return SoulieLaw::make(gamma, volume, theta, ri, rj).force(0.0);
-    default:
-      return MaugisLaw::make(gamma, volume, theta, ri, rj).force(0.0);
-  }
+  return with_capillary_law(kind, [&](auto k) {
+    return CapillaryLaw<decltype(k)::value>::make(gamma, volume, theta, ri, rj).force(0.0);
+  });
 }
 
 // the volume of a bridge: V as given, or with a ratio r (pair_coeff vratio) V = r a_h^3, a_h = 2 R_h

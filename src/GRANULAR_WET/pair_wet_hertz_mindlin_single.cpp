@@ -168,16 +168,9 @@ double PairWetHertzMindlin::law_force_energy(const Param &p, double radi, double
     energy = bridge_energy(law, d, drupt, p.overlap);
     return bridge_force(law, d, p.overlap);
   };
-  switch ((law_kernel - 1) % LAW_MIGRATION) {
-    case LAW_WILLETT:
-      return eval(contact_capillary_law<1 + LAW_WILLETT>(p, v, radi, radj));
-    case LAW_RABINOVICH:
-      return eval(contact_capillary_law<1 + LAW_RABINOVICH>(p, v, radi, radj));
-    case LAW_SOULIE:
-      return eval(contact_capillary_law<1 + LAW_SOULIE>(p, v, radi, radj));
-    default:
-      return eval(contact_capillary_law<1 + LAW_MAUGIS>(p, v, radi, radj));
-  }
+  return with_capillary_law((law_kernel - 1) % LAW_MIGRATION, [&](auto k) {
+    return eval(contact_capillary_law<1 + decltype(k)::value>(p, v, radi, radj));
+  });
 }
 
 // a contact: the kernel's own contact law (contact_lane), with the history as stored (rescaled and
