@@ -102,6 +102,7 @@ void ComputeWetLiquid::compute_vector()
   vector[V_VARIANCE] = std::max(0.0, l[4]);
   vector[V_NBRIDGE] = *nb;
   vector[V_MOVED] = l[5];
+  vector[V_OUTSIDE] = l[6];
   if (strain_ivar < 0) return;
 
   const double strain = input->variable->compute_equal(strain_ivar);

@@ -32,7 +32,18 @@ class ComputeWetLiquid : public Compute {
   void compute_vector() override;
 
   // vector entries, 0-based (V_PER_STRAIN with the strain keyword only)
-  enum { V_TOTAL, V_FILM, V_BRIDGE, V_MEAN, V_VARIANCE, V_NBRIDGE, V_MOVED, V_PER_STRAIN, NVEC };
+  enum {
+    V_TOTAL,
+    V_FILM,
+    V_BRIDGE,
+    V_MEAN,
+    V_VARIANCE,
+    V_NBRIDGE,
+    V_MOVED,
+    V_OUTSIDE,
+    V_PER_STRAIN,
+    NVEC
+  };
 
  private:
   class Pair *pair;

@@ -1,6 +1,6 @@
 // compute wet/liquid: the liquid of pair wet/hertz/mindlin with liquid migration as a global vector
-// (total, film, bridge liquid, films' mean and variance, bridges holding liquid, liquid moved, moved
-// per unit strain); films set from a total liquid content (doc/compute_wet_liquid.rst).
+// (total, film, bridge liquid, films' mean and variance, bridges holding liquid, liquid moved, liquid
+// come in or gone, moved per unit strain); films set from a total liquid content (doc/compute_wet_liquid.rst).
 #include "lmp_session.h"
 #include "scenes.h"
 
@@ -64,7 +64,7 @@ fix m2 two move linear 1 0 0
 timestep 1e-4
 variable strain equal step*dt/0.9
 {}
-thermo_style custom step c_liq[1] c_liq[3] c_liq[6] c_liq[7] c_liq[8]
+thermo_style custom step c_liq[1] c_liq[3] c_liq[6] c_liq[7] c_liq[9]
 thermo 2000
 )",
                      VMAX, compute);
@@ -89,6 +89,7 @@ TEST(ComputeWetLiquid, ValuesAreThePairsAndTheFilms)
   const double n = s.lmp->atom->natoms;
   for (int k = 0; k < 5; k++) EXPECT_EQ(c(s, k + 1), l[k]) << "value " << k + 1;
   EXPECT_EQ(c(s, 7), l[5]);
+  EXPECT_EQ(c(s, 8), l[6]);
   EXPECT_GT(c(s, 7), 0.0) << "no liquid moved: the test would not mean anything";
   EXPECT_NEAR(c(s, 1), total0, 1e-12 * total0);
   EXPECT_NEAR(c(s, 1), c(s, 2) + c(s, 3), 1e-12 * total0);
@@ -103,6 +104,14 @@ TEST(ComputeWetLiquid, ValuesAreThePairsAndTheFilms)
   EXPECT_GT(nb, 0.0);
   EXPECT_EQ(nb, std::floor(nb));
   EXPECT_LE(c(s, 3), 1e-3 * nb);
+  // liquid put in between runs (the films doubled) is value 8, not migration's
+  EXPECT_EQ(c(s, 8), 0.0) << "no liquid came in or went yet";
+  const double films = c(s, 2), moved = c(s, 7);
+  s.cmds("variable twice atom 2.0*d_film\nset group all d_film v_twice\n");
+  s.cmd("run 0 post no");
+  EXPECT_NEAR(c(s, 8), films, 1e-12 * films);
+  EXPECT_NEAR(c(s, 1), total0 + films, 1e-12 * total0);
+  EXPECT_EQ(c(s, 7), moved);
 }
 
 // one bridge forms and breaks as grain 2 slides past grain 1: the liquid moved is, by hand, the
@@ -119,7 +128,7 @@ TEST(ComputeWetLiquid, MovedPerStrainOfASlidingPair)
   const quanta_t f2 = to_quanta(s.lmp->atom->dvector[index][s.lmp->atom->map(2)], Q);
   const double bridge = to_volume(f1 / 2 + f2 / 2, Q);    // draw 0.5 of each film
   EXPECT_EQ(c(s, 6), 0.0);
-  EXPECT_EQ(c(s, 8), 0.0) << "no interval before the first invocation";
+  EXPECT_EQ(c(s, 9), 0.0) << "no interval before the first invocation";
   const double dstrain = 2000 * 1e-4 / 0.9;
   double moved = 0.0, by_strain = 0.0, prev = c(s, 7);
   int nonzero = 0, bridged = 0;
@@ -127,10 +136,10 @@ TEST(ComputeWetLiquid, MovedPerStrainOfASlidingPair)
     s.cmd("run 2000 post no");
     const double dm = c(s, 7) - prev;
     prev = c(s, 7);
-    EXPECT_NEAR(c(s, 8), dm / dstrain, 1e-9 * bridge / dstrain) << "interval " << k;
-    by_strain += c(s, 8) * dstrain;
+    EXPECT_NEAR(c(s, 9), dm / dstrain, 1e-9 * bridge / dstrain) << "interval " << k;
+    by_strain += c(s, 9) * dstrain;
     moved += dm;
-    nonzero += c(s, 8) != 0.0;
+    nonzero += c(s, 9) != 0.0;
     bridged += c(s, 6) == 1.0;
     if (c(s, 6) == 1.0) EXPECT_EQ(c(s, 3), bridge);
     EXPECT_EQ(c(s, 1), to_volume(f1 + f2, Q));
@@ -151,7 +160,7 @@ TEST(ComputeWetLiquid, MovedPerStrainOfASlidingPair)
                      VMAX));
   s.cmd("run 2000 post no");
   EXPECT_EQ(c(s, 7), 0.0);
-  EXPECT_EQ(c(s, 8), 0.0);
+  EXPECT_EQ(c(s, 9), 0.0);
 }
 
 // films from a total liquid content, set before the first run (a bridge draws only when it forms):

@@ -18,7 +18,7 @@ using namespace gwtest;
 
 namespace {
 
-constexpr int NV = 8;
+constexpr int NV = 9;
 
 }    // namespace
 
@@ -54,11 +54,11 @@ TEST(ComputeWetLiquidMPI, SameValuesOn1_2_4Ranks)
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (me != 0) return;
   EXPECT_GT(v1[5], 0.0) << "no bridges";
-  EXPECT_GT(v1[7], 0.0) << "no liquid moved in the last interval: the test would not mean anything";
+  EXPECT_GT(v1[8], 0.0) << "no liquid moved in the last interval: the test would not mean anything";
   for (const auto *v : {&v2, &v4})
     for (int k = 0; k < NV; k++) {
       // double sums in another order: over the grains (mean, variance), over the ranks' steps (moved)
-      if (k == 3 || k == 4 || k == 6 || k == 7)
+      if (k == 3 || k == 4 || k == 6 || k == 8)
         EXPECT_NEAR((*v)[k], v1[k], 1e-12 * std::fabs(v1[k])) << "value " << k + 1;
       else
         EXPECT_EQ((*v)[k], v1[k]) << "value " << k + 1;
