@@ -1,6 +1,7 @@
 # GRANULAR_WET (GPL-2.0): the virtual rheometer (examples/shear_cell/in.shear_cell) with the real LAMMPS and
 # plugin, a small cell run briefly: the top wall carries the set normal force (its momentum balance),
-# moves at the set velocity as one body, no grain escapes; the profiles' reader and the band analysis.
+# moves at the set velocity as one body, no grain escapes (the backing plates of a holed wall hold them);
+# the profiles' reader and the band analysis.
 import json
 import os
 import subprocess
@@ -88,6 +89,28 @@ def test_cell_walls_load_velocity_and_containment(tmp_path, pstar):
     ref = float(fits["dry" if pstar == "dry" else 2.0][0](rec["Iapp"]))
     assert ex == pytest.approx(rec["mu"] / ref - 1.0) and exe == pytest.approx(rec["mu_err"] / ref)
     assert "cell (unfinished)" in hypotheses.cell_inc([rec], fits)
+
+
+@needs_lammps
+def test_backing_plates_keep_the_grains_in_a_holed_cell(tmp_path):
+    # walls of 0.4 grains per a^2 have holes the grains pass through: the plates behind them stop them,
+    # and the top plate's reaction loads the top wall (its momentum changes by the grains' force plus the
+    # plate's minus the set load), so that a grain caught between the layer and its plate pushes on
+    # nothing (without the reaction this cell reads mu* near 1.3)
+    rc, out = run_small(tmp_path, "-var", "Pstar", "dry", "-var", "trace", "1", "-var", "wall_density", "0.4")
+    assert rc == 0 and "DONE" in out, out[-3000:]
+    t = logs.read_ave_file(str(tmp_path / "trace.txt"))
+    plates = np.loadtxt(str(tmp_path / "plates.txt"), ndmin=2)
+    assert np.all(plates[:, 2] > 0.01), "no grain reached the top plate: the test would not mean anything"
+    assert np.all(t["c_fmin[1]"] > t["c_ybot"] - 1.0) and np.all(t["c_fmax[1]"] < t["c_ytop"] + 1.0)
+    vy, F, P = t["c_tvy"], t["f_af[2]"], t["f_ptop[2]"]
+    area, dt, mass = 36.0, 0.03 * 0.6 / 100.0, round(0.4 * 36) * np.pi / 6.0
+    dp = mass * np.diff(vy)
+    impulse = 0.5 * dt * (F[1:] + F[:-1] + P[1:] + P[:-1] - 2.0 * area)
+    assert np.max(np.abs(P)) > 0.1 * area
+    assert np.max(np.abs(dp - impulse)) < 1e-9 * max(np.max(np.abs(dp)), 1e-3)
+    d = sweep.read_done_file(str(tmp_path / "done.txt"))
+    assert 0.1 < d["mu"][0] < 1.0
 
 
 @needs_lammps
