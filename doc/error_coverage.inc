@@ -8,16 +8,16 @@ points    quantity  model     configurations  n / tau_int  plateau found  covere
 campaign  mu*       ar1       32              59-738       0.78           0.66                        0.67                0.65 / 0.65
 campaign  mu*       two mode  32              59-738       0.88           0.62                        0.63                0.61 / 0.62
 campaign  Phi       ar1       32              9-115        0.03           0.57                        0.66                0.61 / 0.61
-campaign  Phi       two mode  32              9-115        0.09           0.52                        0.58                0.49 / 0.50
+campaign  Phi       two mode  32              9-115        0.08           0.52                        0.58                0.49 / 0.50
 main job  mu*       ar1       6               17-37        0.00           0.51                        0.68                -
 main job  mu*       two mode  6               17-37        0.00           0.48                        0.57                0.50 / 0.50
 main job  Phi       ar1       6               2-5          0.00           0.23                        0.64                -
 main job  Phi       two mode  6               2-5          0.00           0.25                        0.59                -
 ========  ========  ========  ==============  ===========  =============  ==========================  ==================  ==========================
 
-Levels with 4-9 blocks, AR(1): at the 21 campaign points whose mu* had a plateau, their largest error is 0.71-1.98 times the reported one; the fraction of synthetic replicas (with a plateau) whose own excess is as large is 0.47 on average (0.5 if the excess is noise) and below 0.05 at 1 point: I0.03_P2 (1.98, p = 0.017) (1.1 expected).
+Levels with 4-9 blocks, AR(1): at the 22 campaign points whose mu* had a plateau, their largest error is 0.71-1.98 times the reported one; the fraction of synthetic replicas (with a plateau) whose own excess is as large is 0.49 on average (0.5 if the excess is noise) and below 0.05 at 1 point: I0.03_P2 (1.98, p = 0.017) (1.1 expected).
 
-Levels with 4-9 blocks, two mode: at the 21 campaign points whose mu* had a plateau, their largest error is 0.71-1.98 times the reported one; the fraction of synthetic replicas (with a plateau) whose own excess is as large is 0.52 on average (0.5 if the excess is noise) and below 0.05 at 1 point: I0.03_P2 (1.98, p = 0.037) (1.1 expected).
+Levels with 4-9 blocks, two mode: at the 22 campaign points whose mu* had a plateau, their largest error is 0.71-1.98 times the reported one; the fraction of synthetic replicas (with a plateau) whose own excess is as large is 0.54 on average (0.5 if the excess is noise) and below 0.05 at 1 point: I0.03_P2 (1.98, p = 0.037) (1.1 expected).
 
 Replicas (independent runs; each mean against the mean of the others, whose own error is added; *long run*: against the campaign's point at the same I and P*, 10 to 20 times longer, its error added; before / now: the uncorrected and the corrected error; a pooled row averages over all the quantities of the series; *lower bound*: the share of runs whose error the point script prints as a lower bound, shorter than 3 slow times; *covered, printed*: the coverage of the others):
 

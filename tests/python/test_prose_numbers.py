@@ -316,7 +316,7 @@ def test_flow_curves_reruns_table_is_compare_txt():
             w = line.split()
             cmp[w[0], w[2]] = (float(w[-2]), float(w[-1]))
     for label, tag in (("P* = 0.5, 0.003", "I0.003_P0.5"), ("P* = 2, 0.003", "I0.003_P2"), ("P* = 3, 0.003", "I0.003_P3"),
-                       ("P* = 3, 0.01", "I0.01_P3")):
+                       ("P* = 3, 0.01", "I0.01_P3"), ("P* = 2, 0.01", "I0.01_P2_N4000")):
         assert os.path.isdir(os.path.join(fixed, "before", tag)), tag
         want = [v for q in ("nb", "open", "mu", "phi", "Z") for v in cmp[tag, q]]
         check(FC, label.replace("*", r"\*").replace(".", r"\.") + " " + " ".join([r"NUM \(NUM\)"] * 5), *want)
