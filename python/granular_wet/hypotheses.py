@@ -122,6 +122,7 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
                 rec[name], rec[name + "_err"], rec[name + "_plateau"] = e["mean"], e["error"], e["plateau"]
         if os.path.exists(os.path.join(d, "cell.txt")):
             rec["ybot"] = sweep.read_done_file(os.path.join(d, "cell.txt"))["ybot"]
+        rec["plates"] = plates_share(os.path.join(d, "plates.txt"), st.header.get("steady_from_step"))
         segs = campaign._segments(d)
         rec["cpu_s"] = sum(s.get("cpu_s", 0.0) or 0.0 for s in segs) if segs else None
         prof_path = os.path.join(d, "profile.chunk")
@@ -133,6 +134,15 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
                 rec["profile_error"] = str(e)
         res.append(rec)
     return res
+
+
+def plates_share(path, first_step):
+    """The backing plates' mean y force (both) over the set normal force in the steady blocks of
+    plates.txt; None for a point run before the plates (no file) or without steady blocks yet."""
+    if not os.path.exists(path) or first_step is None:
+        return None
+    rows = [r for r in np.loadtxt(path, ndmin=2) if r[0] > float(first_step)]
+    return float(np.mean([r[1] + r[2] for r in rows])) if rows else None
 
 
 def cell_excess(rec, fits):
@@ -160,13 +170,14 @@ def cell_inc(recs, fits):
             campaign._pm(r["mu"], r["mu_err"], 3) + ("" if r.get("mu_plateau") else " (x)"),
             "%+.1f +- %.1f %%" % (100 * ex, 100 * exe) if ex is not None else "--",
             campaign._pm(r.get("mub"), r.get("mub_err"), 3), "%.3f" % r.get("side", math.nan),
+            "--" if r.get("plates") is None else "%.4f" % r["plates"],
             "%.3f" % r.get("sigw", math.nan),
             "%.2f" % pr.get("w80", math.nan), "%.2f" % pr.get("core", math.nan),
             "%.2f / %.2f" % (pr.get("slip_bot", math.nan), pr.get("slip_top", math.nan)), band,
             "%.4f" % pr.get("phi_core", math.nan),
             "%.0f" % r["cpu_s"] if r.get("cpu_s") else "--"))
     t = campaign._rst_table(("point", "I app", "H", "strain", "mu* (top wall)", "excess over LE", "mu* (bottom)",
-                             "side share", "sigma22 top", "w80", "core rate", "slip bot / top", "bands (y - y_bot)",
+                             "side share", "plates", "sigma22 top", "w80", "core rate", "slip bot / top", "bands (y - y_bot)",
                              "Phi core", "CPU s"), lines) if lines else "No point has statistics yet.\n"
     if preparing:
         t += "\nIn preparation (no production statistics yet): %s.\n" % ", ".join(preparing)
@@ -548,7 +559,7 @@ def report(csv_path=CSV, grid=CELL_GRID, points=CELL_POINTS, doc=DOC, stream=sys
             pr = r.get("profile", {})
             rows.append({k: r.get(k) for k in ("tag", "Pstar", "I_target", "Iapp", "Iapp_err", "H", "mu", "mu_err",
                                                 "mu_plateau", "mub", "mub_err", "side", "side_err", "sigw", "sigw_err",
-                                                "phiapp", "strain", "cpu_s", "done")})
+                                                "phiapp", "plates", "strain", "cpu_s", "done")})
             rows[-1].update({"excess": ex, "excess_err": exe, "w80": pr.get("w80"), "core": pr.get("core"),
                              "slip_bot": pr.get("slip_bot"), "slip_top": pr.get("slip_top"),
                              "phi_core": pr.get("phi_core"), "mu_core": pr.get("mu_core"),

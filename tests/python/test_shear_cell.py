@@ -156,3 +156,12 @@ def test_analysis_finds_a_band_at_the_top_wall():
     # the rate exceeds 2 V/H where exp(-(19.5-y)/w0)/w0 > 2/19: within w0 ln(19/(2 w0)) of the wall
     assert lo == pytest.approx(19.5 - w0 * np.log(19.0 / (2.0 * w0)), abs=0.6) and hi == pytest.approx(19.0, abs=0.3)
     assert peak > 5.0
+
+
+def test_plates_share_reads_the_steady_blocks(tmp_path):
+    f = tmp_path / "plates.txt"
+    f.write_text("# Time-averaged data for fix plates\n# TimeStep v_fpbot v_fptop\n100 0.5 0.5\n200 0.01 0.02\n"
+                 "300 0.03 0.0\n")
+    assert hypotheses.plates_share(str(f), 150) == pytest.approx(0.03)
+    assert hypotheses.plates_share(str(f), 300) is None  # no steady block yet
+    assert hypotheses.plates_share(str(tmp_path / "none.txt"), 0) is None  # a point run before the plates
