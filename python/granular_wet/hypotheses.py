@@ -141,7 +141,9 @@ def plates_share(path, first_step):
     plates.txt; None for a point run before the plates (no file) or without steady blocks yet."""
     if not os.path.exists(path) or first_step is None:
         return None
-    rows = [r for r in np.loadtxt(path, ndmin=2) if r[0] > float(first_step)]
+    with open(path) as f:
+        rows = [[float(x) for x in line.split()] for line in f if line.strip() and not line.startswith("#")]
+    rows = [r for r in rows if r[0] > float(first_step)]
     return float(np.mean([r[1] + r[2] for r in rows])) if rows else None
 
 

@@ -390,3 +390,35 @@ def test_error_vs_cost_windows_of_phi():
                    r"the corrected error is NUM-NUM times the real deviation and covers NUM-NUM")
     # the ratios are printed to one or two decimals, the coverages as measured
     assert all(printed_as(g, v) for g, v in zip(got, vals)), (got, [round(v, 4) for v in vals])
+
+
+# ---------------------------------------------------------------- doc/hypotheses.rst, the virtual rheometer
+HY = _text("doc/hypotheses.rst")
+
+
+def _cell(tag):
+    with open(os.path.join(ROOT, "examples", "shear_cell", "results", "shear_cell.csv")) as f:
+        got = [r for r in csv.DictReader(f) if r["tag"] == tag]
+    assert len(got) == 1, tag
+    return {k: float(v) for k, v in got[0].items() if re.match(r"^[-+]?[\d.]+(e[-+]?\d+)?$", v)}
+
+
+def test_hypotheses_cell_at_the_experiments_width():
+    wide = [_cell("I0.1_P%s_Lz48" % p) for p in ("dry", "2", "3")]
+    narrow = [_cell("I0.1_P%s" % p) for p in ("dry", "2", "3")]
+    check(HY, r"read at I = 0\.1 a side share of NUM, a third of NUM-NUM, and an excess over the Lees-Edwards curve "
+              r"of NUM \+- NUM % dry, NUM \+- NUM % at P\* = 2 and NUM \+- NUM % at P\* = 3, against NUM \+- NUM %, "
+              r"NUM \+- NUM % and NUM \+- NUM % at :math:`L_z` = 16",
+          max(r["side"] for r in wide) if max(r["side"] for r in wide) - min(r["side"] for r in wide) < 1e-3 else None,
+          min(r["side"] for r in narrow), max(r["side"] for r in narrow),
+          *[v for r in wide + narrow for v in (100 * r["excess"], 100 * r["excess_err"])])
+    mub = [r["mub"] for r in wide]
+    check(HY, r"\(NUM, NUM, NUM\)\. The plates carry NUM-NUM of the normal force", *mub,
+          min(r["plates"] for r in wide), max(r["plates"] for r in wide))
+    gap = [r["mu"] - r["mub"] - r["side"] for r in wide + narrow]
+    sig = [g / (r["mu_err"] ** 2 + r["mub_err"] ** 2) ** 0.5 for g, r in zip(gap, wide + narrow)]
+    check(HY, r"fall NUM-NUM of the normal force short of the top wall's \(NUM-NUM combined error bars", min(gap),
+          max(gap), min(sig), max(sig))
+    slow = [_cell("I0.%s_P%s" % (i, p)) for i in ("03", "01") for p in ("dry", "2", "3")]
+    bal = max(abs(r["mu"] - r["mub"] - r["side"]) for r in slow)
+    assert float(find(HY, r"while at I = 0\.03 and 0\.01 they balance within NUM")[0]) >= bal

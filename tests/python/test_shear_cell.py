@@ -165,3 +165,5 @@ def test_plates_share_reads_the_steady_blocks(tmp_path):
     assert hypotheses.plates_share(str(f), 150) == pytest.approx(0.03)
     assert hypotheses.plates_share(str(f), 300) is None  # no steady block yet
     assert hypotheses.plates_share(str(tmp_path / "none.txt"), 0) is None  # a point run before the plates
+    f.write_text("# Time-averaged data for fix plates\n# TimeStep v_fpbot v_fptop\n")
+    assert hypotheses.plates_share(str(f), 0) is None  # a point resumed with the plates, no block yet
