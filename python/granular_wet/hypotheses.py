@@ -429,6 +429,12 @@ def clue4_rows(recs, curves, fits):
         lo = [r for r in recs if r["variant"] == v and r["Pstar"] == p and abs(r["I"] / I_FROM - 1) < 1e-9]
         hi = [r for r in recs if r["variant"] == v and r["Pstar"] == p and r["I"] > I_FROM]
         row = {"variant": v, "Pstar": p, "lo": lo[0] if lo else None, "hi": hi[0] if hi else None}
+        if row["hi"] and "mu" in row["hi"] and p in curves and p in paperdata.INERTIAL_EXCESS:
+            # the mu*(3e-3) that would give the paper's excess rise with this change's mu*(0.1)
+            b = row["hi"]
+            le0, _ = _le_at(curves, fits, p, I_FROM)
+            le1, _ = _le_at(curves, fits, p, b["I"])
+            row["need_lo"] = b["mu"] * le0 / (le1 * (1.0 + paperdata.INERTIAL_EXCESS[p]))
         if row["lo"] and row["hi"] and "mu" in row["lo"] and "mu" in row["hi"] and p in curves:
             a, b = row["lo"], row["hi"]
             le0, le0e = _le_at(curves, fits, p, a["I"])
@@ -451,9 +457,10 @@ def clue4_inc(rows):
         cpu = sum((w[k] or {}).get("cpu_s") or 0.0 for k in ("lo", "hi"))
         lines.append((w["variant"], _label(w["Pstar"]), cells[0], cells[1],
                       campaign._pm(w.get("dmu"), w.get("dmu_err"), 3), campaign._pm(w.get("dmu_le"), w.get("dmu_le_err"), 3),
-                      _pct(w, "rise"), "%.0f" % cpu if cpu else "--"))
+                      _pct(w, "rise"), "%.3f" % w["need_lo"] if "need_lo" in w else "--",
+                      "%.0f" % cpu if cpu else "--"))
     head = ("change", "P*", "mu* at I = 3e-3", "mu* at I = 0.1", "rise of mu*", "campaign's rise", "excess rise",
-            "CPU s")
+            "paper's rise needs", "CPU s")
     return campaign._rst_table(head, lines)
 
 
