@@ -422,3 +422,52 @@ def test_hypotheses_cell_at_the_experiments_width():
     slow = [_cell("I0.%s_P%s" % (i, p)) for i in ("03", "01") for p in ("dry", "2", "3")]
     bal = max(abs(r["mu"] - r["mub"] - r["side"]) for r in slow)
     assert float(find(HY, r"while at I = 0\.03 and 0\.01 they balance within NUM")[0]) >= bal
+
+
+def _clue(n):
+    with open(os.path.join(RESULTS, "clue%d" % n, "flowcurve.csv")) as f:
+        return {r["tag"]: {k: float(v) for k, v in r.items() if re.match(r"^[-+]?[\d.]+(e[-+]?\d+)?$", v)}
+                for r in csv.DictReader(f)}
+
+
+def test_hypotheses_clue2_so_far():
+    c2 = _clue(2)
+    mig = {(P, I): c2["I%s_P%s_mig" % (I, P)] for P in ("3", "2") for I in ("0.1", "0.03")}
+    fix = {(P, I): point(P, I) for P, I in mig}
+    pct = {k: 100 * (mig[k]["mu"] / fix[k]["mu"] - 1) for k in mig}
+    check(HY, r"Migration lowers mu\* by NUM and NUM % at I = 0\.1 \(P\* = 3 and 2\) and by NUM and NUM % at I = 0\.03 "
+              r"\(NUM-NUM combined error bars\), with NUM-NUM % fewer bridges per grain than the fixed-volume points "
+              r"\(NUM-NUM against NUM-NUM\)",
+          -pct["3", "0.1"], -pct["2", "0.1"], -pct["3", "0.03"], -pct["2", "0.03"],
+          min(abs(_shift(mig[k], fix[k])[0]) / _shift(mig[k], fix[k])[1] for k in mig),
+          max(abs(_shift(mig[k], fix[k])[0]) / _shift(mig[k], fix[k])[1] for k in mig),
+          min(100 * (1 - mig[k]["nb"] / fix[k]["nb"]) for k in mig), max(100 * (1 - mig[k]["nb"] / fix[k]["nb"]) for k in mig),
+          min(m["nb"] for m in mig.values()), max(m["nb"] for m in mig.values()),
+          min(f["nb"] for f in fix.values()), max(f["nb"] for f in fix.values()))
+    slower = {P: 100 * (1 - (mig[P, "0.1"]["mu"] / mig[P, "0.03"]["mu"]) / (fix[P, "0.1"]["mu"] / fix[P, "0.03"]["mu"]))
+              for P in ("3", "2")}
+    check(HY, r"0\.1 mu\* rises NUM and NUM % slower than with fixed volumes", slower["3"], slower["2"])
+
+
+def test_hypotheses_clue4_so_far():
+    c4 = _clue(4)
+    d = {P: [c4["I0.1_P%s_%s" % (P, v)]["mu"] - point(P, "0.1")["mu"] for v in ("willett", "rabinovich", "soulie",
+                                                                            "rupwillett")] for P in ("3", "2")}
+    check(HY, r"move mu\* by NUM to NUM from Maugis's at P\* = 3 and by NUM to NUM at P\* = 2 \(NUM to NUM % and NUM to NUM %\)",
+          min(d["3"]), max(d["3"]), min(d["2"]), max(d["2"]),
+          100 * min(d["3"]) / point("3", "0.1")["mu"], 100 * max(d["3"]) / point("3", "0.1")["mu"],
+          100 * min(d["2"]) / point("2", "0.1")["mu"], 100 * max(d["2"]) / point("2", "0.1")["mu"])
+    # the mu*(3e-3) that the paper's rise needs (the report's column) against the campaign's there
+    from granular_wet import hypotheses
+    curves = hypotheses.le_curves()
+    rows = hypotheses.clue4_rows(hypotheses.clue_rises(hypotheses.clue_points(
+        os.path.join(ROOT, "examples", "flow_curves", "clue4.json"), os.path.join(RESULTS, "clue4")), curves,
+        hypotheses.fitted(curves)), curves, hypotheses.fitted(curves))
+    need = {P: [w["need_lo"] for w in rows if w["Pstar"] == float(P) and w["variant"] in
+                ("willett", "rabinovich", "soulie", "rupwillett")] for P in ("3", "2")}
+    assert all(len(v) == 4 for v in need.values())
+    lo = {P: point(P, "0.003")["mu"] for P in ("3", "2")}
+    check(HY, r"to NUM-NUM \(P\* = 3\) and NUM-NUM \(P\* = 2\), NUM-NUM % and NUM-NUM % below the campaign's Maugis "
+              r"values there \(NUM and NUM\)", min(need["3"]), max(need["3"]), min(need["2"]), max(need["2"]),
+          100 * (1 - max(need["3"]) / lo["3"]), 100 * (1 - min(need["3"]) / lo["3"]),
+          100 * (1 - max(need["2"]) / lo["2"]), 100 * (1 - min(need["2"]) / lo["2"]), lo["3"], lo["2"])
