@@ -412,6 +412,8 @@ def test_hypotheses_cell_at_the_experiments_width():
           max(r["side"] for r in wide) if max(r["side"] for r in wide) - min(r["side"] for r in wide) < 1e-3 else None,
           min(r["side"] for r in narrow), max(r["side"] for r in narrow),
           *[v for r in wide + narrow for v in (100 * r["excess"], 100 * r["excess_err"])])
+    check(README, r"an excess over the Lees-Edwards mu\* of NUM % dry and NUM / NUM % at P\* = 2 / 3 at I = 0\.1",
+          *[100 * r["excess"] for r in wide])
     mub = [r["mub"] for r in wide]
     check(HY, r"\(NUM, NUM, NUM\)\. The plates carry NUM-NUM of the normal force", *mub,
           min(r["plates"] for r in wide), max(r["plates"] for r in wide))
