@@ -138,13 +138,14 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
 
 def plates_share(path, first_step):
     """The backing plates' mean y force (both) over the set normal force in the steady blocks of
-    plates.txt; None for a point run before the plates (no file) or without steady blocks yet."""
+    plates.txt (from the step statistics start at); None for a point run before the plates (no file) or without steady blocks yet."""
     if not os.path.exists(path) or first_step is None:
         return None
     with open(path) as f:
         rows = [[float(x) for x in line.split()] for line in f if line.strip() and not line.startswith("#")]
-    rows = [r for r in rows if r[0] > float(first_step)]
-    return float(np.mean([r[1] + r[2] for r in rows])) if rows else None
+    # a block written again after a kill (the file is appended to) counts once, its last copy
+    last = {r[0]: r for r in rows if r[0] >= float(first_step)}
+    return float(np.mean([r[1] + r[2] for r in last.values()])) if last else None
 
 
 def cell_excess(rec, fits):
@@ -429,7 +430,7 @@ def clue4_rows(recs, curves, fits):
         lo = [r for r in recs if r["variant"] == v and r["Pstar"] == p and abs(r["I"] / I_FROM - 1) < 1e-9]
         hi = [r for r in recs if r["variant"] == v and r["Pstar"] == p and r["I"] > I_FROM]
         row = {"variant": v, "Pstar": p, "lo": lo[0] if lo else None, "hi": hi[0] if hi else None}
-        if row["hi"] and "mu" in row["hi"] and p in curves and p in paperdata.INERTIAL_EXCESS:
+        if row["hi"] and row["hi"]["done"] and "mu" in row["hi"] and p in curves and p in paperdata.INERTIAL_EXCESS:
             # the mu*(3e-3) that would give the paper's excess rise with this change's mu*(0.1)
             b = row["hi"]
             le0, _ = _le_at(curves, fits, p, I_FROM)

@@ -204,9 +204,12 @@ def test_clue_rise_over_3e3_against_the_campaigns_and_unfinished_rows(tmp_path):
     assert rows[0]["rise"] == pytest.approx(0.2, rel=1e-9)
     assert rows[0]["dmu"] == pytest.approx(1.32 * le[0.1] - 1.10 * le[0.003])
     assert "rise" not in rows[1]
-    # the mu*(3e-3) that the paper's +17 % would need with this mu*(0.1): 1.32/1.17 times the campaign's
-    assert rows[0]["need_lo"] == pytest.approx(1.32 / 1.17 * le[0.003], rel=1e-9)
-    assert "need_lo" not in rows[1]
+    # the mu*(3e-3) that the paper's +17 % would need with this mu*(0.1): 1.32/1.17 times the campaign's,
+    # once the point at 0.1 is finished
+    assert "need_lo" not in rows[0] and "need_lo" not in rows[1]
+    r["I0.1_P2_x"]["done"] = True
+    assert hypotheses.clue4_rows(recs, curves, fits)[0]["need_lo"] == pytest.approx(1.32 / 1.17 * le[0.003], rel=1e-9)
+    r["I0.1_P2_x"]["done"] = False
     t = hypotheses.clue4_inc(rows)
     assert "+20.0 +-" in t and "(unfinished)" in t and "P* = 3" in t
     t2 = hypotheses.clue2_inc(recs, [])

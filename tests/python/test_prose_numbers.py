@@ -409,18 +409,24 @@ def test_hypotheses_cell_at_the_experiments_width():
     check(HY, r"read at I = 0\.1 a side share of NUM, a third of NUM-NUM, and an excess over the Lees-Edwards curve "
               r"of NUM \+- NUM % dry, NUM \+- NUM % at P\* = 2 and NUM \+- NUM % at P\* = 3, against NUM \+- NUM %, "
               r"NUM \+- NUM % and NUM \+- NUM % at :math:`L_z` = 16",
-          max(r["side"] for r in wide) if max(r["side"] for r in wide) - min(r["side"] for r in wide) < 1e-3 else None,
+          wide[0]["side"],
           min(r["side"] for r in narrow), max(r["side"] for r in narrow),
           *[v for r in wide + narrow for v in (100 * r["excess"], 100 * r["excess_err"])])
     check(README, r"an excess over the Lees-Edwards mu\* of NUM % dry and NUM / NUM % at P\* = 2 / 3 at I = 0\.1",
           *[100 * r["excess"] for r in wide])
+    assert max(r["side"] for r in wide) - min(r["side"] for r in wide) < 5e-4  # printed as one value
     mub = [r["mub"] for r in wide]
+    below = [100 * (1 - r["mub"] / point(p, "0.1")["mu"]) for r, p in zip(wide, ("dry", "2", "3"))]
+    check(HY, r"The bottom wall reads NUM-NUM % below the Lees-Edwards mu\*", min(below), max(below))
     check(HY, r"\(NUM, NUM, NUM\)\. The plates carry NUM-NUM of the normal force", *mub,
           min(r["plates"] for r in wide), max(r["plates"] for r in wide))
     gap = [r["mu"] - r["mub"] - r["side"] for r in wide + narrow]
     sig = [g / (r["mu_err"] ** 2 + r["mub_err"] ** 2) ** 0.5 for g, r in zip(gap, wide + narrow)]
     check(HY, r"fall NUM-NUM of the normal force short of the top wall's \(NUM-NUM combined error bars", min(gap),
           max(gap), min(sig), max(sig))
+    share = [(r["mu"] - r["mub"] - r["side"]) / (r["mu"] - point(p, "0.1")["mu"]) for r, p in
+             zip(wide, ("dry", "2", "3"))]
+    check(HY, r"NUM-NUM of its excesses in mu\* at :math:`L_z` = 48", min(share), max(share))
     slow = [_cell("I0.%s_P%s" % (i, p)) for i in ("03", "01") for p in ("dry", "2", "3")]
     bal = max(abs(r["mu"] - r["mub"] - r["side"]) for r in slow)
     assert float(find(HY, r"while at I = 0\.03 and 0\.01 they balance within NUM")[0]) >= bal

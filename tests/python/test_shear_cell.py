@@ -163,7 +163,10 @@ def test_plates_share_reads_the_steady_blocks(tmp_path):
     f.write_text("# Time-averaged data for fix plates\n# TimeStep v_fpbot v_fptop\n100 0.5 0.5\n200 0.01 0.02\n"
                  "300 0.03 0.0\n")
     assert hypotheses.plates_share(str(f), 150) == pytest.approx(0.03)
-    assert hypotheses.plates_share(str(f), 300) is None  # no steady block yet
+    assert hypotheses.plates_share(str(f), 301) is None  # no steady block yet
+    # a block written again after a kill: its last copy, once
+    f.write_text(f.read_text() + "300 0.05 0.0\n")
+    assert hypotheses.plates_share(str(f), 150) == pytest.approx(0.04)
     assert hypotheses.plates_share(str(tmp_path / "none.txt"), 0) is None  # a point run before the plates
     f.write_text("# Time-averaged data for fix plates\n# TimeStep v_fpbot v_fptop\n")
     assert hypotheses.plates_share(str(f), 0) is None  # a point resumed with the plates, no block yet
