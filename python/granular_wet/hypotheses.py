@@ -291,6 +291,9 @@ def clue_points(grid, out):
             continue
         discard = float(p.get("discard", opts["vars"].get("discard", 1.0)))
         rec["strain"] = max(float(st.header.get("strain", 0.0)) - discard, 0.0)
+        if not st.header.get("steady"):
+            res.append(rec)  # still in its transient: no estimates yet (their zeros are not values)
+            continue
         for name, key in opts["columns"].items():
             e = st.estimates.get(key)
             if e:

@@ -269,3 +269,16 @@ def test_films_across_y_from_the_steady_blocks(tmp_path):
     assert spread0 == pytest.approx(np.ptp(means) / np.mean(means))
     assert hypotheses.film_across_y(str(tmp_path / "film.chunk"), 400) is None
     assert hypotheses.film_across_y(str(tmp_path / "missing.chunk"), 0) is None
+
+
+def test_a_point_still_in_its_transient_has_no_values(tmp_path):
+    # fix flow/stats writes zeros until its first steady sample: the tables must show "--", not mu* = 0
+    grid = {"mode": "checkpoint", "columns": {"mu": "v_mu", "phi": "v_Phi", "nb": "v_nb"},
+            "points": [{"I": 0.01, "Pstar": 2.0, "tag": "I0.01_P2_x"}]}
+    (tmp_path / "grid.json").write_text(json.dumps(grid))
+    write_point(tmp_path / "I0.01_P2_x", 0.0, 0.0, 0.3, done=False)
+    st = tmp_path / "I0.01_P2_x" / "stats.txt"
+    st.write_text(st.read_text().replace("steady 80", "steady 0"))
+    rec, = hypotheses.clue_points(str(tmp_path / "grid.json"), str(tmp_path))
+    assert "mu" not in rec and "phi" not in rec
+    assert "I0.01_P2_x (unfinished)" in hypotheses.clue2_inc([rec], [])
