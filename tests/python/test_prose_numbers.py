@@ -474,7 +474,15 @@ def test_hypotheses_clue4_so_far():
     need = {P: [w["need_lo"] for w in rows if w["Pstar"] == float(P) and w["variant"] in
                 ("willett", "rabinovich", "soulie", "rupwillett")] for P in ("3", "2")}
     assert all(len(v) == 4 for v in need.values())
+    pct = {(v, P): 100 * (c4["I0.1_P%s_%s" % (P, v)]["mu"] / point(P, "0.1")["mu"] - 1) for v in ("spread", "V1e-4", "V1e-2")
+           for P in ("3", "2")}
+    check(HY, r"The spread of volumes moves mu\* at I = 0\.1 by NUM and NUM %", pct["spread", "3"], pct["spread", "2"])
+    check(HY, r"lowers it by NUM and NUM %, V = :math:`10\^\{-2\}a\^3` raises it by NUM and NUM %", -pct["V1e-4", "3"],
+          -pct["V1e-4", "2"], pct["V1e-2", "3"], pct["V1e-2", "2"])
+    big = {w["Pstar"]: w["need_lo"] for w in rows if w["variant"] == "V1e-2"}
     lo = {P: point(P, "0.003")["mu"] for P in ("3", "2")}
+    check(HY, r"the paper's rise needs :math:`\\mu\^\*\(3\\cdot10\^\{-3\}\)` = NUM at P\* = 3 and NUM at P\* = 2, the latter the "
+              r"campaign's value at V = :math:`10\^\{-3\}a\^3` \(NUM\)", big[3.0], big[2.0], lo["2"])
     check(HY, r"to NUM-NUM \(P\* = 3\) and NUM-NUM \(P\* = 2\), NUM-NUM % and NUM-NUM % below the campaign's Maugis "
               r"values there \(NUM and NUM\)", min(need["3"]), max(need["3"]), min(need["2"]), max(need["2"]),
           100 * (1 - max(need["3"]) / lo["3"]), 100 * (1 - min(need["3"]) / lo["3"]),
