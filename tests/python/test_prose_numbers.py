@@ -455,6 +455,9 @@ def test_hypotheses_clue2_so_far():
     slower = {P: 100 * (1 - (mig[P, "0.1"]["mu"] / mig[P, "0.03"]["mu"]) / (fix[P, "0.1"]["mu"] / fix[P, "0.03"]["mu"]))
               for P in ("3", "2")}
     check(HY, r"0\.1 mu\* rises NUM and NUM % slower than with fixed volumes", slower["3"], slower["2"])
+    m, f = c2["I0.01_P3_mig"], point("3", "0.01")
+    check(HY, r"At I = 0\.01, P\* = 3 \(finished\) it is lower by NUM % \(NUM combined error bars\), with NUM bridges per "
+              r"grain against NUM", 100 * (1 - m["mu"] / f["mu"]), -_shift(m, f)[0] / _shift(m, f)[1], m["nb"], f["nb"])
 
 
 def test_hypotheses_clue4_so_far():
