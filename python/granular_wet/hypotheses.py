@@ -239,8 +239,8 @@ def figure_excess(ann_rows, recs, fits, path, clues=None):
         for n, rs in sorted((clues or {}).items()):
             lab, mk, col = CLUE_STYLE[n]
             for r in rs:
-                if "rise" not in r or p == "dry" or r["Pstar"] != p:
-                    continue
+                if "rise" not in r or not r.get("rise_done", True) or p == "dry" or r["Pstar"] != p:
+                    continue  # the figure shows finished rises only (the tables mark the others)
                 shift = 1.0 + 0.04 * (variants.index(r["variant"]) - len(variants) / 2.0) if n == 4 else 1.0
                 name = "%s (%s)" % (lab, r["variant"]) if n == 4 else lab
                 ax.errorbar([r["I"] * shift], [100 * r["rise"]], [100 * r["rise_err"]], fmt=mk, ms=5,
@@ -363,7 +363,7 @@ def rise(mu, err, mu0, err0, le, le_err, le0, le_err0):
 def clue_rises(recs, curves, fits):
     """Per point with mu* at I > I_FROM whose variant has mu* at I_FROM too (same P*): its rise over
     I_FROM against the campaign's, and the excess mu*/mu*_LE - 1 at its own I. Adds 'rise', 'rise_err',
-    'excess', 'excess_err' to the records; returns them."""
+    'excess', 'excess_err' to the records ('rise_done': both points finished); returns them."""
     base = {(r["variant"], r["Pstar"]): r for r in recs if "mu" in r and abs(r["I"] / I_FROM - 1) < 1e-9}
     for r in recs:
         if "mu" not in r or r["Pstar"] not in curves:
@@ -375,6 +375,7 @@ def clue_rises(recs, curves, fits):
         if b is not None and b is not r:
             le0, le0_e = _le_at(curves, fits, r["Pstar"], I_FROM)
             r["rise"], r["rise_err"] = rise(r["mu"], r["mu_err"], b["mu"], b["mu_err"], le, le_e, le0, le0_e)
+            r["rise_done"] = bool(r.get("done", True) and b.get("done", True))
     return recs
 
 

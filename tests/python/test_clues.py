@@ -192,6 +192,7 @@ def test_clue_rise_over_3e3_against_the_campaigns_and_unfinished_rows(tmp_path):
     recs = hypotheses.clue_rises(hypotheses.clue_points(str(tmp_path / "grid.json"), str(tmp_path)), curves, fits)
     r = {x["tag"]: x for x in recs}
     assert r["I0.1_P2_x"]["rise"] == pytest.approx(0.2, rel=1e-9)
+    assert not r["I0.1_P2_x"]["rise_done"]  # the point at 0.1 is unfinished: not in the figure
     e = [0.003 / (1.32 * le[0.1]), 0.004 / (1.10 * le[0.003]), curves[2.0]["mu_err"][at[0.1]] / le[0.1],
          curves[2.0]["mu_err"][at[0.003]] / le[0.003]]
     assert r["I0.1_P2_x"]["rise_err"] == pytest.approx(1.2 * math.sqrt(sum(x * x for x in e)), rel=1e-9)
