@@ -427,6 +427,11 @@ def test_hypotheses_cell_at_the_experiments_width():
     share = [(r["mu"] - r["mub"] - r["side"]) / (r["mu"] - point(p, "0.1")["mu"]) for r, p in
              zip(wide, ("dry", "2", "3"))]
     check(HY, r"NUM-NUM of its excesses in mu\* at :math:`L_z` = 48", min(share), max(share))
+    lo, hi = _cell("I0.003_Pdry"), _cell("I0.1_Pdry")
+    check(HY, r"are the dry one, finished: NUM \+- NUM % \(the error a lower bound, no plateau\), so that the dry "
+              r"cell's excess rises by NUM % from I = 3e-3 to 0\.1", 100 * lo["excess"], 100 * lo["excess_err"],
+          100 * ((1 + hi["excess"]) / (1 + lo["excess"]) - 1))
+    assert not lo["mu_plateau"]
     slow = [_cell("I0.%s_P%s" % (i, p)) for i in ("03", "01") for p in ("dry", "2", "3")]
     bal = max(abs(r["mu"] - r["mub"] - r["side"]) for r in slow)
     assert float(find(HY, r"while at I = 0\.03 and 0\.01 they balance within NUM")[0]) >= bal
