@@ -117,8 +117,8 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
         rec["strain"] = st.header.get("steady", 0) * float(p.get("sample", 1.0e-3))
         for key, name in (("v_muw", "mu"), ("v_Iapp", "Iapp"), ("v_Hc", "H"), ("v_sigw", "sigw"), ("v_mub", "mub"),
                           ("v_side", "side"), ("v_Phiapp", "phiapp")):
-            if key in st.estimates:
-                e = st.estimates[key]
+            e = st.estimate(key)
+            if e:
                 rec[name], rec[name + "_err"], rec[name + "_plateau"] = e["mean"], e["error"], e["plateau"]
         if os.path.exists(os.path.join(d, "cell.txt")):
             rec["ybot"] = sweep.read_done_file(os.path.join(d, "cell.txt"))["ybot"]
@@ -141,11 +141,10 @@ def plates_share(path, first_step):
     plates.txt (from the step statistics start at); None for a point run before the plates (no file) or without steady blocks yet."""
     if not os.path.exists(path) or first_step is None:
         return None
-    with open(path) as f:
-        rows = [[float(x) for x in line.split()] for line in f if line.strip() and not line.startswith("#")]
+    t = logs.read_ave_file(path)
     # a block written again after a kill (the file is appended to) counts once, its last copy
-    last = {r[0]: r for r in rows if r[0] >= float(first_step)}
-    return float(np.mean([r[1] + r[2] for r in last.values()])) if last else None
+    last = {s: b + u for s, b, u in zip(t["TimeStep"], t["v_fpbot"], t["v_fptop"]) if s >= float(first_step)}
+    return float(np.mean(list(last.values()))) if last else None
 
 
 def cell_excess(rec, fits):
@@ -291,11 +290,8 @@ def clue_points(grid, out):
             continue
         discard = float(p.get("discard", opts["vars"].get("discard", 1.0)))
         rec["strain"] = max(float(st.header.get("strain", 0.0)) - discard, 0.0)
-        if not st.header.get("steady"):
-            res.append(rec)  # still in its transient: no estimates yet (their zeros are not values)
-            continue
         for name, key in opts["columns"].items():
-            e = st.estimates.get(key)
+            e = st.estimate(key)  # None in the transient (the file's zeros are not values)
             if e:
                 rec[name], rec[name + "_err"], rec[name + "_plateau"] = e["mean"], e["error"], bool(e["plateau"])
                 rec[name + "_lower"] = bool(e.get("slow_short", False))
