@@ -38,11 +38,16 @@ FLOW = _rows("flow_curves.csv")
 SENS = _rows("sensitivity.csv")
 
 
+def _numbers(row):
+    """A CSV row with its numeric fields as floats (the others as they are)."""
+    return {k: (float(v) if re.match(r"^[-+]?[\d.]+(e[-+]?\d+)?$", v) else v) for k, v in row.items()}
+
+
 def point(pstar, I, model="ours", variant=""):
     got = [r for r in FLOW if r["Pstar_target"] == pstar and r["I_target"] == I and r["model"] == model
            and r["variant"] == variant]
     assert len(got) == 1, (pstar, I, model, variant, len(got))
-    return {k: (float(v) if re.match(r"^[-+]?[\d.]+(e[-+]?\d+)?$", v) else v) for k, v in got[0].items()}
+    return _numbers(got[0])
 
 
 def sens(pstar, variant):
@@ -400,7 +405,7 @@ def _cell(tag):
     with open(os.path.join(ROOT, "examples", "shear_cell", "results", "shear_cell.csv")) as f:
         got = [r for r in csv.DictReader(f) if r["tag"] == tag]
     assert len(got) == 1, tag
-    return {k: float(v) for k, v in got[0].items() if re.match(r"^[-+]?[\d.]+(e[-+]?\d+)?$", v)}
+    return _numbers(got[0])
 
 
 def test_hypotheses_cell_at_the_experiments_width():
@@ -439,8 +444,7 @@ def test_hypotheses_cell_at_the_experiments_width():
 
 def _clue(n):
     with open(os.path.join(RESULTS, "clue%d" % n, "flowcurve.csv")) as f:
-        return {r["tag"]: {k: float(v) for k, v in r.items() if re.match(r"^[-+]?[\d.]+(e[-+]?\d+)?$", v)}
-                for r in csv.DictReader(f)}
+        return {r["tag"]: _numbers(r) for r in csv.DictReader(f)}
 
 
 def test_hypotheses_clue2_so_far():
