@@ -122,6 +122,9 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
                 rec[name], rec[name + "_err"], rec[name + "_plateau"] = e["mean"], e["error"], e["plateau"]
         if os.path.exists(os.path.join(d, "cell.txt")):
             rec["ybot"] = sweep.read_done_file(os.path.join(d, "cell.txt"))["ybot"]
+        imb = cell_imbalance(os.path.join(d, "series.txt"))
+        if imb:
+            rec["imbalance"], rec["imbalance_err"], rec["imbalance_plateau"] = imb
         rec["plates"] = plates_share(os.path.join(d, "plates.txt"), st.header.get("steady_from_step"))
         segs = campaign._segments(d)
         rec["cpu_s"] = sum(s.get("cpu_s", 0.0) or 0.0 for s in segs) if segs else None
@@ -156,6 +159,24 @@ def cell_excess(rec, fits):
     return rec["mu"] / ref - 1.0, rec["mu_err"] / ref
 
 
+def cell_imbalance(series_path):
+    """From a cell point's series (fix flow/stats *series*): mu* (top) - mu* (bottom) - side share over
+    its steady samples, the flowing grains' mean x acceleration (their momentum's rate of change) over
+    the set normal force, zero in steady shear: (mean, block-transform error, plateau), or None."""
+    if not os.path.exists(series_path):
+        return None
+    ser = logs.read_flow_series(series_path)
+    # a sample written again after a kill counts once, its last copy
+    last = {}
+    for i, step in enumerate(ser["step"]):
+        if ser["steady"][i]:
+            last[step] = ser["v_muw"][i] - ser["v_mub"][i] - ser["v_side"][i]
+    if len(last) < 2:
+        return None
+    b = stats.block_transform(np.array([last[k] for k in sorted(last)]))
+    return b.mean, b.error, b.plateau
+
+
 def cell_inc(recs, fits):
     lines, pending, preparing = [], [], []
     for r in recs:
@@ -172,6 +193,7 @@ def cell_inc(recs, fits):
             campaign._pm(r["mu"], r["mu_err"], 3) + ("" if r.get("mu_plateau") else " (x)"),
             "%+.1f +- %.1f %%" % (100 * ex, 100 * exe) if ex is not None else "--",
             campaign._pm(r.get("mub"), r.get("mub_err"), 3), "%.3f" % r.get("side", math.nan),
+            campaign._pm(r.get("imbalance"), r.get("imbalance_err"), 3) + ("" if r.get("imbalance_plateau", 1) else " (x)"),
             "--" if r.get("plates") is None else "%.4f" % r["plates"],
             "%.3f" % r.get("sigw", math.nan),
             "%.2f" % pr.get("w80", math.nan), "%.2f" % pr.get("core", math.nan),
@@ -179,7 +201,7 @@ def cell_inc(recs, fits):
             "%.4f" % pr.get("phi_core", math.nan),
             "%.0f" % r["cpu_s"] if r.get("cpu_s") else "--"))
     t = campaign._rst_table(("point", "I app", "H", "strain", "mu* (top wall)", "excess over LE", "mu* (bottom)",
-                             "side share", "plates", "sigma22 top", "w80", "core rate", "slip bot / top", "bands (y - y_bot)",
+                             "side share", "top - bottom - side", "plates", "sigma22 top", "w80", "core rate", "slip bot / top", "bands (y - y_bot)",
                              "Phi core", "CPU s"), lines) if lines else "No point has statistics yet.\n"
     if preparing:
         t += "\nIn preparation (no production statistics yet): %s.\n" % ", ".join(preparing)
@@ -570,7 +592,8 @@ def report(csv_path=CSV, grid=CELL_GRID, points=CELL_POINTS, doc=DOC, stream=sys
             rows.append({k: r.get(k) for k in ("tag", "Pstar", "I_target", "Iapp", "Iapp_err", "H", "mu", "mu_err",
                                                 "mu_plateau", "mub", "mub_err", "side", "side_err", "sigw", "sigw_err",
                                                 "phiapp", "plates", "strain", "cpu_s", "done")})
-            rows[-1].update({"excess": ex, "excess_err": exe, "w80": pr.get("w80"), "core": pr.get("core"),
+            rows[-1].update({"excess": ex, "excess_err": exe, "imbalance": r.get("imbalance"),
+                             "imbalance_err": r.get("imbalance_err"), "w80": pr.get("w80"), "core": pr.get("core"),
                              "slip_bot": pr.get("slip_bot"), "slip_top": pr.get("slip_top"),
                              "phi_core": pr.get("phi_core"), "mu_core": pr.get("mu_core"),
                              "bands": len(pr.get("bands", []))})

@@ -61,6 +61,13 @@ def test_cell_walls_load_velocity_and_containment(tmp_path, pstar):
     assert np.max(np.abs(dp - impulse)) < 1e-9 * max(np.max(np.abs(dp)), 1e-3)
     # and over the run the grains carry that load on average (the wall's momentum is bounded)
     assert np.mean(F) / area == pytest.approx(1.0, abs=0.1)
+    # the readings' x forces are all the x force on the flowing grains: their x momentum changes by the
+    # top wall's pull minus the bottom and side walls' drag, step by step, so that the readings' imbalance
+    # (mu* top - bottom - side) is the flowing grains' acceleration
+    fx = -t["f_sfx[1]"] - t["f_frz[1]"] + t["c_zwf"]
+    dpx = np.diff(t["c_tpx"])
+    assert np.max(np.abs(dpx - 0.5 * dt * (fx[1:] + fx[:-1]))) < 1e-9 * np.max(np.abs(dpx))
+    assert np.max(np.abs(dpx)) > 1e-6  # the grains' momentum does change
     # no grain escapes: every flowing grain between the walls (in the roughness at most) and the side walls
     assert np.all(t["c_fmin[1]"] > t["c_ybot"] - 0.25) and np.all(t["c_fmax[1]"] < t["c_ytop"] + 0.75)
     assert np.all(t["c_fmin[2]"] > 0.4) and np.all(t["c_fmax[2]"] < 6.0 - 0.4)
@@ -170,3 +177,20 @@ def test_plates_share_reads_the_steady_blocks(tmp_path):
     assert hypotheses.plates_share(str(tmp_path / "none.txt"), 0) is None  # a point run before the plates
     f.write_text("# Time-averaged data for fix plates\n# TimeStep v_fpbot v_fptop\n")
     assert hypotheses.plates_share(str(f), 0) is None  # a point resumed with the plates, no block yet
+
+
+def test_imbalance_reads_the_steady_samples_once(tmp_path):
+    f = tmp_path / "series.txt"
+    head = ("# fix flow/stats st: raw series (steady = 0: discarded transient)\n"
+            "# step strain steady v_muw v_Iapp v_Hc v_sigw v_mub v_side v_Phiapp\n")
+    rng = np.random.default_rng(3)
+    rows = ["%d 0 0 0.9 0.1 12 1 0.1 0.05 0.58" % s for s in range(0, 50)]  # transient: left out
+    mub = 0.30 + 0.01 * rng.standard_normal(4096)
+    rows += ["%d 0 1 %.17g 0.1 12 1 %.17g 0.05 0.58" % (50 + i, m + 0.06, m) for i, m in enumerate(mub)]
+    f.write_text(head + "\n".join(rows) + "\n")
+    mean, err, plateau = hypotheses.cell_imbalance(str(f))
+    assert mean == pytest.approx(0.01, abs=1e-12) and err < 1e-12  # top - bottom - side, exactly
+    # a sample written again after a kill counts once (its last copy)
+    f.write_text(f.read_text() + "%d 0 1 10.0 0.1 12 1 0.3 0.05 0.58\n" % (50 + 4095))
+    assert hypotheses.cell_imbalance(str(f))[0] == pytest.approx(0.01 + (9.65 - 0.01) / 4096, rel=1e-9)
+    assert hypotheses.cell_imbalance(str(tmp_path / "none.txt")) is None
