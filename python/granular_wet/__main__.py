@@ -192,6 +192,11 @@ def cmd_rheometer(a):
 
 def cmd_portable(a):
     from . import sweep
+    busy = sorted({d for top in a.paths for d in sweep.running_sweeps(top)})
+    if busy:
+        sys.stderr.write("portable: a sweep is running in %s; run it again when the sweep has stopped (its running "
+                         "points' logs are open)\n" % ", ".join(busy))
+        return 2
     changed = 0
     for top in a.paths:
         files = [top] if os.path.isfile(top) else [os.path.join(d, f) for d, _, fs in os.walk(top) for f in fs]

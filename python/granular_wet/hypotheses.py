@@ -250,12 +250,18 @@ def figure_excess(ann_rows, recs, fits, path, clues=None):
                             key=lambda r: r["I"])
                 ax.plot([r["I"] for r in rs], [100 * r["rel"] for r in rs], ls, marker=mk, ms=4,
                         label="annular %s, eq. 7c %s" % (cell, "as printed" if d == "paper" else "torque-weighted"))
-        pts = [(r["Iapp"],) + cell_excess(r, fits) for r in recs
-               if "mu" in r and (flowcurve.is_dry(r["Pstar"]) if p == "dry" else
-                                 not flowcurve.is_dry(r["Pstar"]) and abs(float(r["Pstar"]) - p) < 1e-9)]
-        if pts:
-            ax.errorbar([q[0] for q in pts], [100 * q[1] for q in pts], [100 * q[2] for q in pts], fmt="D", color="k",
-                        label="virtual rheometer (top wall)")
+        # finished points only, one series per cell shape (H, Lz: the grid's own when a point sets none)
+        shapes = {}
+        for r in recs:
+            if r.get("done") and "mu" in r and (flowcurve.is_dry(r["Pstar"]) if p == "dry" else
+                                                not flowcurve.is_dry(r["Pstar"]) and abs(float(r["Pstar"]) - p) < 1e-9):
+                shape = (r["point"].get("H"), r["point"].get("Lz"))
+                shapes.setdefault(shape, []).append((r["Iapp"],) + cell_excess(r, fits))
+        for k, (shape, pts) in enumerate(sorted(shapes.items(), key=lambda kv: (kv[0][0] or 0, kv[0][1] or 0))):
+            what = ", ".join("%s = %g" % (n, v) for n, v in zip(("H", "Lz"), shape) if v is not None)
+            ax.errorbar([q[0] for q in pts], [100 * q[1] for q in pts], [100 * q[2] for q in pts],
+                        fmt="DsP^"[k % 4], color="k", mfc="k" if k == 0 else "none",
+                        label="virtual rheometer (top wall)" + (", " + what if what else ""))
         variants = sorted({r["variant"] for c in (clues or {}).values() for r in c})
         for n, rs in sorted((clues or {}).items()):
             lab, mk, col = CLUE_STYLE[n]
@@ -560,7 +566,9 @@ def clue_records(curves, fits, clue1=CLUE1, clue2=CLUE2, clue4=CLUE4):
 
 
 def report(csv_path=CSV, grid=CELL_GRID, points=CELL_POINTS, doc=DOC, stream=sys.stdout, clue1=CLUE1, clue2=CLUE2,
-           clue4=CLUE4, check=CHECK, base=CAMPAIGN):
+           clue4=CLUE4, check=CHECK, base=CAMPAIGN, cell_csv=None):
+    """The page's tables (doc/*.inc) and figures, and the cell's summary (cell_csv, by default
+    shear_cell.csv in the cell's points folder), from the committed results."""
     curves = le_curves(csv_path)
     fits = fitted(curves)
     ann = annular_rows(fits)
@@ -598,7 +606,7 @@ def report(csv_path=CSV, grid=CELL_GRID, points=CELL_POINTS, doc=DOC, stream=sys
                              "phi_core": pr.get("phi_core"), "mu_core": pr.get("mu_core"),
                              "bands": len(pr.get("bands", []))})
     if rows:
-        campaign.write_rows(os.path.join(points, "shear_cell.csv"), list(rows[0].keys()), rows)
+        campaign.write_rows(cell_csv or os.path.join(points, "shear_cell.csv"), list(rows[0].keys()), rows)
     stream.write(annular_inc(ann, fits) + "\n" + cell_inc(recs, fits) + "\n" + clue2_inc(clues[2], main_rows) + "\n" +
                  clue4_inc(c4))
     return ann, recs

@@ -669,6 +669,36 @@ def portable_paths(text, cwd, root, old_roots=(), home=None):
     return _ABS_PATH.sub(sub, text)
 
 
+LOCK = ".sweep.lock"
+
+
+def running_sweeps(top):
+    """The sweep folders at, above or below top whose sweep is running (its lock held): a running
+    point's log is open in LAMMPS, and a file rewritten under it would lose what LAMMPS writes next."""
+    top = os.path.abspath(top)
+    found, d = [], top if os.path.isdir(top) else os.path.dirname(top)
+    while True:  # the folder and its parents
+        found.append(d)
+        up = os.path.dirname(d)
+        if up == d:
+            break
+        d = up
+    if os.path.isdir(top):
+        found += [w for w, _, fs in os.walk(top) if LOCK in fs and w != top]
+    held = []
+    for d in found:
+        path = os.path.join(d, LOCK)
+        if not os.path.isfile(path):
+            continue
+        with open(path, "a") as f:
+            try:
+                fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
+                fcntl.flock(f, fcntl.LOCK_UN)
+            except OSError:
+                held.append(d)
+    return held
+
+
 def portable_file(path, cwd=None, root=None, old_roots=(), home=None):
     """Rewrite a text file with portable_paths (cwd: the folder its commands ran in, by default its
     own); True when it changed. Binary files (restart files) are left alone."""
@@ -771,7 +801,7 @@ def main(argv=None):
             if not sw.is_done(p) and sw.selected(p):
                 print(" ".join(shlex.quote(c) for c in build_command(p, opts, sw.input, a.lmp, a.mpirun, a.np)))
         return 0
-    lock = open(os.path.join(a.out, ".sweep.lock"), "w")
+    lock = open(os.path.join(a.out, LOCK), "w")
     try:
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:

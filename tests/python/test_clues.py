@@ -283,3 +283,20 @@ def test_a_point_still_in_its_transient_has_no_values(tmp_path):
     rec, = hypotheses.clue_points(str(tmp_path / "grid.json"), str(tmp_path))
     assert "mu" not in rec and "phi" not in rec
     assert "I0.01_P2_x (unfinished)" in hypotheses.clue2_inc([rec], [])
+
+
+def test_report_regenerates_the_committed_tables(tmp_path):
+    """The tables of doc/hypotheses.rst and shear_cell.csv are those of the committed results (the page's
+    one command, run again, changes none of them)."""
+    doc = os.path.join(ROOT, "doc")
+    cell_csv = os.path.join(ROOT, "examples", "shear_cell", "results", "shear_cell.csv")
+    with open(os.devnull, "w") as quiet:
+        hypotheses.report(doc=str(tmp_path), stream=quiet, cell_csv=str(tmp_path / "shear_cell.csv"))
+    names = sorted(f for f in os.listdir(tmp_path) if f.endswith(".inc"))
+    assert names == ["hypotheses_annular.inc", "hypotheses_cell.inc", "hypotheses_clue2.inc", "hypotheses_clue4.inc",
+                     "hypotheses_cost.inc"]
+    for name in names + ["shear_cell.csv"]:
+        committed = os.path.join(doc, name) if name.endswith(".inc") else cell_csv
+        with open(committed) as a, open(tmp_path / name) as b:
+            assert b.read() == a.read(), "%s differs from a fresh report: run python3 -m granular_wet.hypotheses report" % name
+    assert os.path.getsize(tmp_path / "hypotheses.png") > 10000

@@ -107,3 +107,24 @@ def test_portable_command_rewrites_a_copied_record(tmp_path):
                                "  1000   0.37959062   0.60242362\n")
     assert (d / "restart.bin").read_bytes() == b"\x00\xff/scratch/u/gw\x00"  # binary files untouched
     assert "1 files rewritten" in r.stdout
+
+
+def test_portable_refuses_a_folder_whose_sweep_is_running(tmp_path):
+    # a running point's log is open in LAMMPS: rewritten (a new file), it would lose what LAMMPS writes next
+    import fcntl
+    repo = tmp_path / "repo"
+    (repo / ".git").mkdir(parents=True)
+    d = repo / "results" / "I0.1_P2"
+    d.mkdir(parents=True)
+    log = d / "log.1.lammps"
+    log.write_text("Loaded 1 plugins from /scratch/u/gw/build\n")
+    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
+    cmd = [PYTHON, "-m", "granular_wet", "portable", "--old-root", "/scratch/u/gw"]
+    with open(repo / "results" / ".sweep.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)  # as the sweep holds it while it runs
+        for target in (d, repo / "results", repo):  # the point, its sweep's folder, a folder above it
+            r = subprocess.run(cmd + [str(target)], env=env, capture_output=True, text=True)
+            assert r.returncode == 2 and "a sweep is running in %s" % (repo / "results") in r.stderr, r.stderr
+            assert log.read_text() == "Loaded 1 plugins from /scratch/u/gw/build\n"
+    r = subprocess.run(cmd + [str(repo / "results")], env=env, capture_output=True, text=True)  # the sweep stopped
+    assert r.returncode == 0 and log.read_text() == "Loaded 1 plugins from ../../build\n", r.stderr
