@@ -4,6 +4,7 @@
 # in granular_wet.paperdata) and must be what the sentence prints, to the printed precision: a
 # regenerated table cannot leave a stale sentence behind.
 import csv
+import math
 import os
 import re
 
@@ -408,38 +409,75 @@ def _cell(tag):
     return _numbers(got[0])
 
 
+def _cell_rise(hi, lo):
+    """The cell's rise of its excess from lo to hi, (1 + e_hi)/(1 + e_lo) - 1, and its error (both in %)."""
+    r = (1 + hi["excess"]) / (1 + lo["excess"])
+    return 100 * (r - 1), 100 * r * math.hypot(hi["excess_err"] / (1 + hi["excess"]), lo["excess_err"] / (1 + lo["excess"]))
+
+
 def test_hypotheses_cell_at_the_experiments_width():
     wide = [_cell("I0.1_P%s_Lz48" % p) for p in ("dry", "2", "3")]
     narrow = [_cell("I0.1_P%s" % p) for p in ("dry", "2", "3")]
+    le = [point(p, "0.1")["mu"] for p in ("dry", "2", "3")]
     check(HY, r"read at I = 0\.1 a side share of NUM, a third of NUM-NUM, and an excess over the Lees-Edwards curve "
               r"of NUM \+- NUM % dry, NUM \+- NUM % at P\* = 2 and NUM \+- NUM % at P\* = 3, against NUM \+- NUM %, "
               r"NUM \+- NUM % and NUM \+- NUM % at :math:`L_z` = 16",
           wide[0]["side"],
           min(r["side"] for r in narrow), max(r["side"] for r in narrow),
           *[v for r in wide + narrow for v in (100 * r["excess"], 100 * r["excess_err"])])
+    check(HY, r"The top wall reads 3 to 9 % more mu\* than the Lees-Edwards curve at the same I: NUM \+- NUM % dry, "
+              r"NUM \+- NUM % at P\* = 2 and NUM \+- NUM % at P\* = 3 at I = 0\.1",
+          *[v for r in narrow for v in (100 * r["excess"], 100 * r["excess_err"])])
+    lz16 = [r for r in csv.DictReader(open(os.path.join(ROOT, "examples", "shear_cell", "results", "shear_cell.csv")))
+            if "_" not in r["tag"].split("_", 1)[1]]
+    assert len(lz16) >= 10 and round(min(100 * float(r["excess"]) for r in lz16)) == 3 and \
+        round(max(100 * float(r["excess"]) for r in lz16)) == 9
+    check(HY, r"The side walls' friction is most of it: NUM-NUM of the normal force at every point",
+          min(float(r["side"]) for r in lz16), max(float(r["side"]) for r in lz16))
+    d = narrow[0]
+    check(HY, r"\(dry, I = 0\.1: NUM \+ NUM = NUM against NUM \+- NUM\)", d["mub"], d["side"], d["mub"] + d["side"],
+          d["mu"], d["mu_err"])
     check(README, r"an excess over the Lees-Edwards mu\* of NUM % dry and NUM / NUM % at P\* = 2 / 3 at I = 0\.1",
           *[100 * r["excess"] for r in wide])
     assert max(r["side"] for r in wide) - min(r["side"] for r in wide) < 5e-4  # printed as one value
-    mub = [r["mub"] for r in wide]
-    below = [100 * (1 - r["mub"] / point(p, "0.1")["mu"]) for r, p in zip(wide, ("dry", "2", "3"))]
-    check(HY, r"The bottom wall reads NUM-NUM % below the Lees-Edwards mu\*", min(below), max(below))
-    check(HY, r"\(NUM, NUM, NUM\)\. The plates carry NUM-NUM of the normal force", *mub,
+    check(HY, r"The top wall's mu\* exceeds the Lees-Edwards one by NUM, NUM and NUM, about the side walls' share",
+          *[r["mu"] - m for r, m in zip(wide, le)])
+    below = [100 * (1 - r["mub"] / m) for r, m in zip(wide, le)]
+    check(HY, r"the bottom wall reads NUM-NUM % below the Lees-Edwards mu\* \(NUM, NUM, NUM\)\. The plates carry "
+              r"NUM-NUM of the normal force", min(below), max(below), *[r["mub"] for r in wide],
           min(r["plates"] for r in wide), max(r["plates"] for r in wide))
-    gap = [r["mu"] - r["mub"] - r["side"] for r in wide + narrow]
-    sig = [g / (r["mu_err"] ** 2 + r["mub_err"] ** 2) ** 0.5 for g, r in zip(gap, wide + narrow)]
-    check(HY, r"fall NUM-NUM of the normal force short of the top wall's \(NUM-NUM combined error bars", min(gap),
-          max(gap), min(sig), max(sig))
-    share = [(r["mu"] - r["mub"] - r["side"]) / (r["mu"] - point(p, "0.1")["mu"]) for r, p in
-             zip(wide, ("dry", "2", "3"))]
-    check(HY, r"NUM-NUM of its excesses in mu\* at :math:`L_z` = 48", min(share), max(share))
+    smaller = [100 * (1 - w["excess"] / n["excess"]) for w, n in zip(wide, narrow)]
+    check(HY, r"where it is NUM-NUM % smaller than at a third of it", round(min(smaller), -1), round(max(smaller), -1))
+    check(HY, r"\+NUM % dry against \+NUM % and \+NUM % wet at the experiment's width", *[100 * r["excess"] for r in wide])
+    # the transient: the first runs' imbalance, the reruns' balance and shift
+    from granular_wet import hypotheses
+    first = [hypotheses.cell_imbalance(os.path.join(ROOT, "examples", "shear_cell", "results", "discard1", t,
+                                                    "series.txt"))[0] for t in ("I0.1_P%s%s" % (p, w) for p in
+                                                                                 ("dry", "2", "3") for w in ("", "_Lz48"))]
+    bal = [r["imbalance"] for r in wide + narrow]
+    assert all(abs(r["imbalance"]) < 2 * r["imbalance_err"] for r in wide + narrow)
+    with open(os.path.join(ROOT, "examples", "shear_cell", "results", "discard1", "compare.txt")) as f:
+        shift = [-float(l.split()[8]) for l in f.read().splitlines()[1:] if l.strip()]
+    assert len(shift) == 6 and min(shift) > 0
+    check(HY, r"read \+NUM to \+NUM of the normal force there \(their flowing grains still gaining momentum\), and a "
+              r"top wall NUM-NUM above the reruns", min(first), max(first), min(shift), max(shift))
+    check(HY, r"The reruns balance within their error bars \(NUM to \+NUM\)", min(bal), max(bal))
+    slow = [_cell("I0.%s_P%s" % (i, p)) for i in ("03", "01") for p in ("dry", "2", "3")]
+    assert float(find(HY, r"as every point at I <= 0\.03 does \(within NUM\)")[0]) >= max(abs(r["imbalance"]) for r in slow)
+    # the rises of the narrow cell's excess
+    r03 = [_cell_rise(_cell("I0.1_P%s" % p), _cell("I0.03_P%s" % p)) for p in ("dry", "2", "3")]
+    r01 = [_cell_rise(_cell("I0.1_P%s" % p), _cell("I0.01_P%s" % p)) for p in ("dry", "2", "3")]
+    check(HY, r"rises from I = 0\.03 to 0\.1 by NUM \+- NUM % dry, NUM \+- NUM % at P\* = 2 and NUM \+- NUM % at P\* = 3, "
+              r"from I = 0\.01 to 0\.1 by NUM \+- NUM %, NUM \+- NUM % and NUM \+- NUM % \(the I = 0\.01 excesses: "
+              r"\+NUM \+- NUM %, \+NUM \+- NUM %, \+NUM \+- NUM %",
+          *[v for r in r03 + r01 for v in r],
+          *[v for p in ("dry", "2", "3") for v in (100 * _cell("I0.01_P%s" % p)["excess"],
+                                                   100 * _cell("I0.01_P%s" % p)["excess_err"])])
     lo, hi = _cell("I0.003_Pdry"), _cell("I0.1_Pdry")
     check(HY, r"are the dry one, finished: NUM \+- NUM % \(the error a lower bound, no plateau\), so that the dry "
               r"cell's excess rises by NUM % from I = 3e-3 to 0\.1", 100 * lo["excess"], 100 * lo["excess_err"],
-          100 * ((1 + hi["excess"]) / (1 + lo["excess"]) - 1))
+          _cell_rise(hi, lo)[0])
     assert not lo["mu_plateau"]
-    slow = [_cell("I0.%s_P%s" % (i, p)) for i in ("03", "01") for p in ("dry", "2", "3")]
-    bal = max(abs(r["mu"] - r["mub"] - r["side"]) for r in slow)
-    assert float(find(HY, r"while at I = 0\.03 and 0\.01 they balance within NUM")[0]) >= bal
 
 
 def _clue(n):
@@ -495,6 +533,15 @@ def test_hypotheses_clue4_so_far():
     lo = {P: point(P, "0.003")["mu"] for P in ("3", "2")}
     check(HY, r"the paper's rise needs :math:`\\mu\^\*\(3\\cdot10\^\{-3\}\)` = NUM at P\* = 3 and NUM at P\* = 2, the latter the "
               r"campaign's value at V = :math:`10\^\{-3\}a\^3` \(NUM\)", big[3.0], big[2.0], lo["2"])
+    v2 = {w["Pstar"]: w for w in rows if w["variant"] == "V1e-2"}
+    assert all(v2[P]["lo"]["done"] and v2[P]["hi"]["done"] for P in (3.0, 2.0))
+    check(HY, r"read NUM and NUM, \+NUM and \+NUM % over the campaign's, as much as at I = 0\.1, so that the excess "
+              r"rise is NUM \+- NUM % at P\* = 3 and \+NUM \+- NUM % at P\* = 2",
+          v2[3.0]["lo"]["mu"], v2[2.0]["lo"]["mu"], 100 * v2[3.0]["lo"]["excess"], 100 * v2[2.0]["lo"]["excess"],
+          100 * v2[3.0]["rise"], 100 * v2[3.0]["rise_err"], 100 * v2[2.0]["rise"], 100 * v2[2.0]["rise_err"])
+    check(HY, r"raises mu\* by NUM-NUM % at I = 3e-3 as at 0\.1 \(excess rise NUM \+- NUM % and \+NUM \+- NUM %\)",
+          100 * v2[3.0]["lo"]["excess"], 100 * v2[2.0]["lo"]["excess"], 100 * v2[3.0]["rise"], 100 * v2[3.0]["rise_err"],
+          100 * v2[2.0]["rise"], 100 * v2[2.0]["rise_err"])
     check(HY, r"to NUM-NUM \(P\* = 3\) and NUM-NUM \(P\* = 2\), NUM-NUM % and NUM-NUM % below the campaign's Maugis "
               r"values there \(NUM and NUM\)", min(need["3"]), max(need["3"]), min(need["2"]), max(need["2"]),
           100 * (1 - max(need["3"]) / lo["3"]), 100 * (1 - min(need["3"]) / lo["3"]),
