@@ -89,19 +89,29 @@ def test_sweep_writes_relative_records(tmp_path):
         assert str(repo) not in (d / f).read_text(), f
 
 
-def test_portable_command_rewrites_a_copied_record(tmp_path):
-    # results copied from a machine where the repository was /scratch/u/gw and the home folder /home/u
+def _copied_point(tmp_path, log_text):
+    """A repository (repo/.git) with one point's folder, results/I0.01_P2, and its log: (repo, folder, log)."""
     repo = tmp_path / "repo"
     (repo / ".git").mkdir(parents=True)
     d = repo / "results" / "I0.01_P2"
     d.mkdir(parents=True)
     log = d / "log.1.lammps"
-    log.write_text("Loaded 1 plugins from /scratch/u/gw/build\nplugin load /home/u/.cache/granular_wet/plugins/p.so\n"
-                   "  1000   0.37959062   0.60242362\n")
-    (d / "restart.bin").write_bytes(b"\x00\xff/scratch/u/gw\x00")
+    log.write_text(log_text)
+    return repo, d, log
+
+
+def _portable(*args):
     env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
-    r = subprocess.run([PYTHON, "-m", "granular_wet", "portable", str(repo / "results"), "--old-root", "/scratch/u/gw",
-                        "--home", "/home/u"], env=env, capture_output=True, text=True)
+    return subprocess.run([PYTHON, "-m", "granular_wet", "portable", "--old-root", "/scratch/u/gw"] + [str(a) for a in args],
+                          env=env, capture_output=True, text=True)
+
+
+def test_portable_command_rewrites_a_copied_record(tmp_path):
+    # results copied from a machine where the repository was /scratch/u/gw and the home folder /home/u
+    repo, d, log = _copied_point(tmp_path, "Loaded 1 plugins from /scratch/u/gw/build\nplugin load "
+                                 "/home/u/.cache/granular_wet/plugins/p.so\n  1000   0.37959062   0.60242362\n")
+    (d / "restart.bin").write_bytes(b"\x00\xff/scratch/u/gw\x00")
+    r = _portable(repo / "results", "--home", "/home/u")
     assert r.returncode == 0, r.stderr
     assert log.read_text() == ("Loaded 1 plugins from ../../build\nplugin load ~/.cache/granular_wet/plugins/p.so\n"
                                "  1000   0.37959062   0.60242362\n")
@@ -112,19 +122,12 @@ def test_portable_command_rewrites_a_copied_record(tmp_path):
 def test_portable_refuses_a_folder_whose_sweep_is_running(tmp_path):
     # a running point's log is open in LAMMPS: rewritten (a new file), it would lose what LAMMPS writes next
     import fcntl
-    repo = tmp_path / "repo"
-    (repo / ".git").mkdir(parents=True)
-    d = repo / "results" / "I0.1_P2"
-    d.mkdir(parents=True)
-    log = d / "log.1.lammps"
-    log.write_text("Loaded 1 plugins from /scratch/u/gw/build\n")
-    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python"))
-    cmd = [PYTHON, "-m", "granular_wet", "portable", "--old-root", "/scratch/u/gw"]
+    repo, d, log = _copied_point(tmp_path, "Loaded 1 plugins from /scratch/u/gw/build\n")
     with open(repo / "results" / ".sweep.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)  # as the sweep holds it while it runs
         for target in (d, repo / "results", repo):  # the point, its sweep's folder, a folder above it
-            r = subprocess.run(cmd + [str(target)], env=env, capture_output=True, text=True)
+            r = _portable(target)
             assert r.returncode == 2 and "a sweep is running in %s" % (repo / "results") in r.stderr, r.stderr
             assert log.read_text() == "Loaded 1 plugins from /scratch/u/gw/build\n"
-    r = subprocess.run(cmd + [str(repo / "results")], env=env, capture_output=True, text=True)  # the sweep stopped
+    r = _portable(repo / "results")  # the sweep stopped
     assert r.returncode == 0 and log.read_text() == "Loaded 1 plugins from ../../build\n", r.stderr

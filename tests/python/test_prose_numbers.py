@@ -502,9 +502,22 @@ def test_hypotheses_clue2_so_far():
     slower = {P: 100 * (1 - (mig[P, "0.1"]["mu"] / mig[P, "0.03"]["mu"]) / (fix[P, "0.1"]["mu"] / fix[P, "0.03"]["mu"]))
               for P in ("3", "2")}
     check(HY, r"0\.1 mu\* rises NUM and NUM % slower than with fixed volumes", slower["3"], slower["2"])
-    m, f = c2["I0.01_P3_mig"], point("3", "0.01")
-    check(HY, r"At I = 0\.01, P\* = 3 \(finished\) it is lower by NUM % \(NUM combined error bars\), with NUM bridges per "
-              r"grain against NUM", 100 * (1 - m["mu"] / f["mu"]), -_shift(m, f)[0] / _shift(m, f)[1], m["nb"], f["nb"])
+    m3, f3, m2, f2 = c2["I0.01_P3_mig"], point("3", "0.01"), c2["I0.01_P2_mig"], point("2", "0.01")
+    check(HY, r"At I = 0\.01 \(finished\) it is lower by NUM and NUM % \(P\* = 3 and 2; NUM and NUM combined error bars, "
+              r"the latter's a lower bound: no plateau\), with NUM and NUM bridges per grain against NUM and NUM",
+          100 * (1 - m3["mu"] / f3["mu"]), 100 * (1 - m2["mu"] / f2["mu"]), -_shift(m3, f3)[0] / _shift(m3, f3)[1],
+          -_shift(m2, f2)[0] / _shift(m2, f2)[1], m3["nb"], m2["nb"], f3["nb"], f2["nb"])
+    assert m3["mu_plateau"] and not m2["mu_plateau"]
+    from granular_wet import hypotheses
+    recs = {r["tag"]: r for r in hypotheses.clue_points(os.path.join(ROOT, "examples", "flow_curves", "clue2.json"),
+                                                        os.path.join(RESULTS, "clue2"))}
+    unit = {P: float(recs["I0.01_P%s_mig" % P]["point"]["film"]) / (f["nb"] / 2) for P, f in (("3", f3), ("2", f2))}
+    drifts = [recs["I%s_P%s_mig" % (I, P)]["drift"] / unit[P] if I == "0.01" else None
+              for I in ("0.1", "0.03", "0.01") for P in ("3", "2")]
+    check(HY, r"there the films' spread drifts by \+NUM and \+NUM V, the latter a tenth of the films' standard "
+              r"deviation \(NUM V\) and the largest of the six points", drifts[4], drifts[5], m2["film_sd"] / unit["2"])
+    six = [abs(recs["I%s_P%s_mig" % (I, P)]["drift"]) for I in ("0.1", "0.03", "0.01") for P in ("3", "2")]
+    assert max(six) == abs(recs["I0.01_P2_mig"]["drift"])
 
 
 def test_hypotheses_clue4_so_far():
