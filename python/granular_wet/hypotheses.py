@@ -100,11 +100,14 @@ def cell_points(grid=CELL_GRID, out=CELL_POINTS):
     result or progress, profile analysis)."""
     if not os.path.exists(grid):
         return []
-    points, _ = sweep.load_grid(grid)
+    points, opts = sweep.load_grid(grid)
     res = []
     for p in points:
         d = os.path.join(out, p["tag"])
         rec = {"tag": p["tag"], "Pstar": p["Pstar"], "I_target": float(p["I"]), "point": p, "done": False}
+        # the cell's shape, the grid's own where the point sets none (None if neither does)
+        rec["shape"] = tuple(float(p[k]) if k in p else float(opts["vars"][k]) if k in opts.get("vars", {}) else None
+                             for k in ("H", "Lz"))
         st_path = os.path.join(d, "stats.txt")
         if not os.path.exists(st_path):
             rec["started"] = os.path.isdir(d)
@@ -165,15 +168,14 @@ def cell_imbalance(series_path):
     the set normal force, zero in steady shear: (mean, block-transform error, plateau), or None."""
     if not os.path.exists(series_path):
         return None
-    ser = logs.read_flow_series(series_path)
-    # a sample written again after a kill counts once, its last copy
-    last = {}
-    for i, step in enumerate(ser["step"]):
-        if ser["steady"][i]:
-            last[step] = ser["v_muw"][i] - ser["v_mub"][i] - ser["v_side"][i]
-    if len(last) < 2:
+    try:
+        ser = logs.read_flow_series(series_path)
+        x = (ser["v_muw"] - ser["v_mub"] - ser["v_side"])[ser["steady"]]
+    except (logs.InputError, KeyError):
+        return None  # not a cell's series: no imbalance to show
+    if x.size < 2:
         return None
-    b = stats.block_transform(np.array([last[k] for k in sorted(last)]))
+    b = stats.block_transform(x)
     return b.mean, b.error, b.plateau
 
 
@@ -250,13 +252,12 @@ def figure_excess(ann_rows, recs, fits, path, clues=None):
                             key=lambda r: r["I"])
                 ax.plot([r["I"] for r in rs], [100 * r["rel"] for r in rs], ls, marker=mk, ms=4,
                         label="annular %s, eq. 7c %s" % (cell, "as printed" if d == "paper" else "torque-weighted"))
-        # finished points only, one series per cell shape (H, Lz: the grid's own when a point sets none)
+        # finished points only, one series per cell shape (H, Lz)
         shapes = {}
         for r in recs:
             if r.get("done") and "mu" in r and (flowcurve.is_dry(r["Pstar"]) if p == "dry" else
                                                 not flowcurve.is_dry(r["Pstar"]) and abs(float(r["Pstar"]) - p) < 1e-9):
-                shape = (r["point"].get("H"), r["point"].get("Lz"))
-                shapes.setdefault(shape, []).append((r["Iapp"],) + cell_excess(r, fits))
+                shapes.setdefault(r.get("shape", (None, None)), []).append((r["Iapp"],) + cell_excess(r, fits))
         for k, (shape, pts) in enumerate(sorted(shapes.items(), key=lambda kv: (kv[0][0] or 0, kv[0][1] or 0))):
             what = ", ".join("%s = %g" % (n, v) for n, v in zip(("H", "Lz"), shape) if v is not None)
             ax.errorbar([q[0] for q in pts], [100 * q[1] for q in pts], [100 * q[2] for q in pts],

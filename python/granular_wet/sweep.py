@@ -675,7 +675,7 @@ LOCK = ".sweep.lock"
 def running_sweeps(top):
     """The sweep folders at, above or below top whose sweep is running (its lock held): a running
     point's log is open in LAMMPS, and a file rewritten under it would lose what LAMMPS writes next."""
-    top = os.path.abspath(top)
+    top = os.path.realpath(top)
     found, d = [], top if os.path.isdir(top) else os.path.dirname(top)
     while True:  # the folder and its parents
         found.append(d)
@@ -690,12 +690,17 @@ def running_sweeps(top):
         path = os.path.join(d, LOCK)
         if not os.path.isfile(path):
             continue
-        with open(path, "a") as f:
-            try:
-                fcntl.flock(f, fcntl.LOCK_SH | fcntl.LOCK_NB)
-                fcntl.flock(f, fcntl.LOCK_UN)
-            except OSError:
-                held.append(d)
+        try:
+            fd = os.open(path, os.O_RDONLY)  # flock needs no write access
+        except OSError:
+            continue  # unreadable: not a lock this user's sweep can hold
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+            fcntl.flock(fd, fcntl.LOCK_UN)
+        except OSError:
+            held.append(d)
+        finally:
+            os.close(fd)
     return held
 
 

@@ -288,6 +288,9 @@ def test_a_point_still_in_its_transient_has_no_values(tmp_path):
 def test_report_regenerates_the_committed_tables(tmp_path):
     """The tables of doc/hypotheses.rst and shear_cell.csv are those of the committed results (the page's
     one command, run again, changes none of them)."""
+    busy = sweep.running_sweeps(os.path.join(ROOT, "examples"))
+    if busy:
+        pytest.skip("sweeps running in %s: their results change under the report" % ", ".join(busy))
     doc = os.path.join(ROOT, "doc")
     cell_csv = os.path.join(ROOT, "examples", "shear_cell", "results", "shear_cell.csv")
     with open(os.devnull, "w") as quiet:

@@ -125,7 +125,9 @@ def test_portable_refuses_a_folder_whose_sweep_is_running(tmp_path):
     repo, d, log = _copied_point(tmp_path, "Loaded 1 plugins from /scratch/u/gw/build\n")
     with open(repo / "results" / ".sweep.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)  # as the sweep holds it while it runs
-        for target in (d, repo / "results", repo):  # the point, its sweep's folder, a folder above it
+        (tmp_path / "link").symlink_to(d)
+        # the point, its sweep's folder, a folder above it, the point through a link
+        for target in (d, repo / "results", repo, tmp_path / "link"):
             r = _portable(target)
             assert r.returncode == 2 and "a sweep is running in %s" % (repo / "results") in r.stderr, r.stderr
             assert log.read_text() == "Loaded 1 plugins from /scratch/u/gw/build\n"

@@ -432,7 +432,7 @@ def test_hypotheses_cell_at_the_experiments_width():
             if "_" not in r["tag"].split("_", 1)[1]]
     assert len(lz16) >= 10 and round(min(100 * float(r["excess"]) for r in lz16)) == 3 and \
         round(max(100 * float(r["excess"]) for r in lz16)) == 9
-    check(HY, r"The side walls' friction is most of it: NUM-NUM of the normal force at every point",
+    check(HY, r"The side walls' friction is the larger part: NUM-NUM of the normal force at every point",
           min(float(r["side"]) for r in lz16), max(float(r["side"]) for r in lz16))
     d = narrow[0]
     check(HY, r"\(dry, I = 0\.1: NUM \+ NUM = NUM against NUM \+- NUM\)", d["mub"], d["side"], d["mub"] + d["side"],
@@ -440,7 +440,7 @@ def test_hypotheses_cell_at_the_experiments_width():
     check(README, r"an excess over the Lees-Edwards mu\* of NUM % dry and NUM / NUM % at P\* = 2 / 3 at I = 0\.1",
           *[100 * r["excess"] for r in wide])
     assert max(r["side"] for r in wide) - min(r["side"] for r in wide) < 5e-4  # printed as one value
-    check(HY, r"The top wall's mu\* exceeds the Lees-Edwards one by NUM, NUM and NUM, about the side walls' share",
+    check(HY, r"The top wall's mu\* exceeds the Lees-Edwards one by NUM, NUM and NUM, comparable to the side walls' share",
           *[r["mu"] - m for r, m in zip(wide, le)])
     below = [100 * (1 - r["mub"] / m) for r, m in zip(wide, le)]
     check(HY, r"the bottom wall reads NUM-NUM % below the Lees-Edwards mu\* \(NUM, NUM, NUM\)\. The plates carry "
@@ -448,22 +448,27 @@ def test_hypotheses_cell_at_the_experiments_width():
           min(r["plates"] for r in wide), max(r["plates"] for r in wide))
     smaller = [100 * (1 - w["excess"] / n["excess"]) for w, n in zip(wide, narrow)]
     check(HY, r"where it is NUM-NUM % smaller than at a third of it", round(min(smaller), -1), round(max(smaller), -1))
-    check(HY, r"\+NUM % dry against \+NUM % and \+NUM % wet at the experiment's width", *[100 * r["excess"] for r in wide])
+    sig = [(d["excess"] - w["excess"]) / math.hypot(d["excess_err"], w["excess_err"]) for rows in (wide, narrow)
+           for d, w in ((rows[0], rows[1]), (rows[0], rows[2]))]
+    check(HY, r"\+NUM % dry against \+NUM % and \+NUM % wet at the experiment's width \(NUM and NUM combined error "
+              r"bars; NUM and NUM at :math:`L_z` = 16\)", *[100 * r["excess"] for r in wide], *sig)
     # the transient: the first runs' imbalance, the reruns' balance and shift
     from granular_wet import hypotheses
     first = [hypotheses.cell_imbalance(os.path.join(ROOT, "examples", "shear_cell", "results", "discard1", t,
                                                     "series.txt"))[0] for t in ("I0.1_P%s%s" % (p, w) for p in
                                                                                  ("dry", "2", "3") for w in ("", "_Lz48"))]
     bal = [r["imbalance"] for r in wide + narrow]
-    assert all(abs(r["imbalance"]) < 2 * r["imbalance_err"] for r in wide + narrow)
+    assert all(abs(r["imbalance"]) < r["imbalance_err"] for r in wide + narrow)  # "each within its error bar"
     with open(os.path.join(ROOT, "examples", "shear_cell", "results", "discard1", "compare.txt")) as f:
         shift = [-float(l.split()[8]) for l in f.read().splitlines()[1:] if l.strip()]
     assert len(shift) == 6 and min(shift) > 0
     check(HY, r"read \+NUM to \+NUM of the normal force there \(their flowing grains still gaining momentum\), and a "
               r"top wall NUM-NUM above the reruns", min(first), max(first), min(shift), max(shift))
-    check(HY, r"The reruns balance within their error bars \(NUM to \+NUM\)", min(bal), max(bal))
-    slow = [_cell("I0.%s_P%s" % (i, p)) for i in ("03", "01") for p in ("dry", "2", "3")]
-    assert float(find(HY, r"as every point at I <= 0\.03 does \(within NUM\)")[0]) >= max(abs(r["imbalance"]) for r in slow)
+    check(HY, r"The reruns read NUM to \+NUM, each within its error bar", min(bal), max(bal))
+    slow = [_cell(t) for t in ("I0.%s_P%s" % (i, p) for i in ("03", "01") for p in ("dry", "2", "3"))] + \
+        [_cell("I0.003_Pdry")]
+    within = float(find(HY, r"every point at I <= 0\.03 balances within NUM")[0])
+    assert 0.5 * within < max(abs(r["imbalance"]) for r in slow) <= within
     # the rises of the narrow cell's excess
     r03 = [_cell_rise(_cell("I0.1_P%s" % p), _cell("I0.03_P%s" % p)) for p in ("dry", "2", "3")]
     r01 = [_cell_rise(_cell("I0.1_P%s" % p), _cell("I0.01_P%s" % p)) for p in ("dry", "2", "3")]
@@ -473,10 +478,13 @@ def test_hypotheses_cell_at_the_experiments_width():
           *[v for r in r03 + r01 for v in r],
           *[v for p in ("dry", "2", "3") for v in (100 * _cell("I0.01_P%s" % p)["excess"],
                                                    100 * _cell("I0.01_P%s" % p)["excess_err"])])
+    gaps = [(w[0] - d[0], math.hypot(w[1], d[1])) for rs in (r03, r01) for w, d in ((rs[1], rs[0]), (rs[2], rs[0]))]
+    check(HY, r"the wet rises exceed the dry ones by NUM to NUM % \(at most NUM combined error bars\)",
+          min(g for g, _ in gaps), max(g for g, _ in gaps), max(g / e for g, e in gaps))
     lo, hi = _cell("I0.003_Pdry"), _cell("I0.1_Pdry")
     check(HY, r"are the dry one, finished: NUM \+- NUM % \(the error a lower bound, no plateau\), so that the dry "
-              r"cell's excess rises by NUM % from I = 3e-3 to 0\.1", 100 * lo["excess"], 100 * lo["excess_err"],
-          _cell_rise(hi, lo)[0])
+              r"cell's excess rises by NUM \+- NUM % from I = 3e-3 to 0\.1", 100 * lo["excess"], 100 * lo["excess_err"],
+          *_cell_rise(hi, lo))
     assert not lo["mu_plateau"]
 
 
@@ -508,6 +516,11 @@ def test_hypotheses_clue2_so_far():
           100 * (1 - m3["mu"] / f3["mu"]), 100 * (1 - m2["mu"] / f2["mu"]), -_shift(m3, f3)[0] / _shift(m3, f3)[1],
           -_shift(m2, f2)[0] / _shift(m2, f2)[1], m3["nb"], m2["nb"], f3["nb"], f2["nb"])
     assert m3["mu_plateau"] and not m2["mu_plateau"]
+    faster = {P: 100 * ((c2["I0.1_P%s_mig" % P]["mu"] / c2["I0.01_P%s_mig" % P]["mu"]) /
+                        (point(P, "0.1")["mu"] / point(P, "0.01")["mu"]) - 1) for P in ("3", "2")}
+    check(HY, r"From I = 0\.01 to 0\.1 mu\* rises NUM and NUM % faster with migration than with fixed volumes \(from "
+              r"0\.03, NUM and NUM % slower\)", faster["3"], faster["2"], slower["3"], slower["2"])
+    check(README, r"lowers mu\* by 1-NUM % from I = 0\.01 to 0\.1", 100 * (1 - m2["mu"] / f2["mu"]))
     from granular_wet import hypotheses
     recs = {r["tag"]: r for r in hypotheses.clue_points(os.path.join(ROOT, "examples", "flow_curves", "clue2.json"),
                                                         os.path.join(RESULTS, "clue2"))}
@@ -552,9 +565,14 @@ def test_hypotheses_clue4_so_far():
               r"rise is NUM \+- NUM % at P\* = 3 and \+NUM \+- NUM % at P\* = 2",
           v2[3.0]["lo"]["mu"], v2[2.0]["lo"]["mu"], 100 * v2[3.0]["lo"]["excess"], 100 * v2[2.0]["lo"]["excess"],
           100 * v2[3.0]["rise"], 100 * v2[3.0]["rise_err"], 100 * v2[2.0]["rise"], 100 * v2[2.0]["rise_err"])
-    check(HY, r"raises mu\* by NUM-NUM % at I = 3e-3 as at 0\.1 \(excess rise NUM \+- NUM % and \+NUM \+- NUM %\)",
-          100 * v2[3.0]["lo"]["excess"], 100 * v2[2.0]["lo"]["excess"], 100 * v2[3.0]["rise"], 100 * v2[3.0]["rise_err"],
+    check(HY, r"raises mu\* by NUM-NUM % at I = 3e-3 and NUM-NUM % at 0\.1 \(excess rise NUM \+- NUM % and \+NUM \+- NUM %\)",
+          100 * v2[3.0]["lo"]["excess"], 100 * v2[2.0]["lo"]["excess"], 100 * v2[3.0]["hi"]["excess"],
+          100 * v2[2.0]["hi"]["excess"], 100 * v2[3.0]["rise"], 100 * v2[3.0]["rise_err"],
           100 * v2[2.0]["rise"], 100 * v2[2.0]["rise_err"])
+    check(README, r"raises mu\* by NUM-NUM % at I = 0\.003 and NUM-NUM % at 0\.1", 100 * v2[3.0]["lo"]["excess"],
+          100 * v2[2.0]["lo"]["excess"], 100 * v2[3.0]["hi"]["excess"], 100 * v2[2.0]["hi"]["excess"])
+    check(HY, r"grows with the curve at P\* = 2, NUM \+- NUM against NUM \+- NUM\)", v2[2.0]["dmu"], v2[2.0]["dmu_err"],
+          v2[2.0]["dmu_le"], v2[2.0]["dmu_le_err"])
     check(HY, r"to NUM-NUM \(P\* = 3\) and NUM-NUM \(P\* = 2\), NUM-NUM % and NUM-NUM % below the campaign's Maugis "
               r"values there \(NUM and NUM\)", min(need["3"]), max(need["3"]), min(need["2"]), max(need["2"]),
           100 * (1 - max(need["3"]) / lo["3"]), 100 * (1 - min(need["3"]) / lo["3"]),

@@ -179,7 +179,7 @@ def test_plates_share_reads_the_steady_blocks(tmp_path):
     assert hypotheses.plates_share(str(f), 0) is None  # a point resumed with the plates, no block yet
 
 
-def test_imbalance_reads_the_steady_samples_once(tmp_path):
+def test_imbalance_reads_the_steady_samples(tmp_path):
     f = tmp_path / "series.txt"
     head = ("# fix flow/stats st: raw series (steady = 0: discarded transient)\n"
             "# step strain steady v_muw v_Iapp v_Hc v_sigw v_mub v_side v_Phiapp\n")
@@ -190,7 +190,10 @@ def test_imbalance_reads_the_steady_samples_once(tmp_path):
     f.write_text(head + "\n".join(rows) + "\n")
     mean, err, plateau = hypotheses.cell_imbalance(str(f))
     assert mean == pytest.approx(0.01, abs=1e-12) and err < 1e-12  # top - bottom - side, exactly
-    # a sample written again after a kill counts once (its last copy)
-    f.write_text(f.read_text() + "%d 0 1 10.0 0.1 12 1 0.3 0.05 0.58\n" % (50 + 4095))
-    assert hypotheses.cell_imbalance(str(f))[0] == pytest.approx(0.01 + (9.65 - 0.01) / 4096, rel=1e-9)
     assert hypotheses.cell_imbalance(str(tmp_path / "none.txt")) is None
+    # a series without the walls' columns (a Lees-Edwards point's) or not a series at all: nothing to show
+    f.write_text("# fix flow/stats st: raw series (steady = 0: discarded transient)\n# step strain steady v_mu v_phi\n"
+                 "0 0 1 0.3 0.6\n1 0 1 0.3 0.6\n")
+    assert hypotheses.cell_imbalance(str(f)) is None
+    f.write_text("not a series\n")
+    assert hypotheses.cell_imbalance(str(f)) is None
