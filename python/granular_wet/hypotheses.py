@@ -214,24 +214,31 @@ def cell_inc(recs, fits):
 
 def figure_profiles(recs, path):
     plt = plots._plt()
-    fig, axs = plt.subplots(1, 3, figsize=(11, 4), sharey=True)
-    for r in recs:
-        pr = r.get("profile")
-        if not pr:
-            continue
+    fig, axs = plt.subplots(1, 3, figsize=(11, 4.5), sharey=True)
+    # finished points; the most common cell shape solid, the others dashed and named
+    done = [r for r in recs if r.get("done") and r.get("profile")]
+    shapes = [r.get("shape") for r in done]
+    usual = max(set(shapes), key=shapes.count) if shapes else None
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, r in enumerate(done):
+        pr = r["profile"]
         eta = (pr["y"] - r["ybot"]) / pr["H"]
         lab = "%s, I = %.3g" % (_label(r["Pstar"] if not flowcurve.is_dry(r["Pstar"]) else "dry"), r["Iapp"])
-        axs[0].plot(pr["u"], eta, label=lab)
-        axs[1].plot(pr["phi"], eta)
-        axs[2].plot(pr["I"] / pr["I_app"], eta)
+        other = r.get("shape") != usual
+        if other:
+            lab += ", " + ", ".join("%s = %g" % (n, v) for n, v in zip(("H", "Lz"), r["shape"]) if v is not None)
+        style = dict(color=colours[k % len(colours)], ls="--" if other else "-")
+        axs[0].plot(pr["u"], eta, label=lab, **style)
+        axs[1].plot(pr["phi"], eta, **style)
+        axs[2].plot(pr["I"] / pr["I_app"], eta, **style)
     axs[0].plot([0, 1], [0, 1], "k:", lw=0.8)
     axs[0].set_xlabel("vx / V")
     axs[0].set_ylabel("(y - y_bottom) / H")
     axs[1].set_xlabel("solid fraction (bins of centres)")
     axs[2].set_xlabel("local I / apparent I")
     axs[2].axvline(1.0, color="k", ls=":", lw=0.8)
-    axs[0].legend(fontsize=7)
-    fig.tight_layout()
+    fig.legend(*axs[0].get_legend_handles_labels(), loc="lower center", ncol=4, fontsize=7)
+    fig.tight_layout(rect=(0, 0.2, 1, 1))
     return plots._save(fig, path)
 
 

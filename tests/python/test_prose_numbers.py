@@ -577,3 +577,21 @@ def test_hypotheses_clue4_so_far():
               r"values there \(NUM and NUM\)", min(need["3"]), max(need["3"]), min(need["2"]), max(need["2"]),
           100 * (1 - max(need["3"]) / lo["3"]), 100 * (1 - min(need["3"]) / lo["3"]),
           100 * (1 - max(need["2"]) / lo["2"]), 100 * (1 - min(need["2"]) / lo["2"]), lo["3"], lo["2"])
+
+
+def test_hypotheses_cell_profiles():
+    # the local I over the apparent one: its first bin above 0.1 H and its largest below 0.9 H, dry at I = 0.1
+    import numpy as np
+    from granular_wet import hypotheses
+    recs = {r["tag"]: r for r in hypotheses.cell_points()}
+    got = {}
+    for tag in ("I0.1_Pdry", "I0.1_Pdry_Lz48"):
+        r = recs[tag]
+        pr = r["profile"]
+        eta = (pr["y"] - r["ybot"]) / pr["H"]
+        inner = (eta > 0.1) & (eta < 0.9)
+        ratio = np.asarray(pr["I"])[inner] / pr["I_app"]
+        got[tag] = (ratio[0], ratio.max())
+    check(HY, r"the local I from about NUM I near the bottom wall to NUM I \(dry; dashed in the profiles' figure\), "
+              r"against NUM to NUM I at :math:`L_z` = 16", *got["I0.1_Pdry_Lz48"], *got["I0.1_Pdry"])
+    check(HY, r"the local I grows from about NUM I near the bottom wall to NUM I at 0\.6-0\.8 H", *got["I0.1_Pdry"])
