@@ -595,3 +595,23 @@ def test_hypotheses_cell_profiles():
     check(HY, r"the local I from about NUM I near the bottom wall to NUM I \(dry; dashed in the profiles' figure\), "
               r"against NUM to NUM I at :math:`L_z` = 16", *got["I0.1_Pdry_Lz48"], *got["I0.1_Pdry"])
     check(HY, r"the local I grows from about NUM I near the bottom wall to NUM I at 0\.6-0\.8 H", *got["I0.1_Pdry"])
+
+
+def test_hypotheses_cell_twice_as_high():
+    import numpy as np
+    from granular_wet import hypotheses
+    hi, lo = _cell("I0.1_Pdry_H24"), _cell("I0.1_Pdry")
+    check(HY, r"CPU\) is not steady after its 12 strains of transient: its flowing grains still gain momentum "
+              r"through the whole window \(top - bottom - side = \+NUM \+- NUM\)", hi["imbalance"], hi["imbalance_err"])
+    assert hi["imbalance"] > 2 * hi["imbalance_err"]  # "not steady"
+    check(HY, r"Its top wall reads NUM \+- NUM, NUM % above the H = 12 cell's NUM \+- NUM, and the bottom and side walls "
+              r"NUM between them", hi["mu"], hi["mu_err"], 100 * (hi["mu"] / lo["mu"] - 1), lo["mu"], lo["mu_err"],
+          hi["mub"] + hi["side"])
+    r = {x["tag"]: x for x in hypotheses.cell_points()}["I0.1_Pdry_H24"]
+    pr = r["profile"]
+    eta = (pr["y"] - r["ybot"]) / pr["H"]
+    ratio = np.asarray(pr["I"])[(eta > 0.1) & (eta < 0.9)] / pr["I_app"]
+    check(HY, r"no band either \(\*w80\* NUM, core rate NUM, the local I from about NUM to NUM I", pr["w80"], pr["core"],
+          ratio[0], ratio.max())
+    check(HY, r"dry point at H = 24 \(``I0\.1_Pdry_H24``: :math:`L_z` = 32, the side walls' share as at H = 12, NUM "
+              r"grains, NUM s of", None, hi["cpu_s"])
