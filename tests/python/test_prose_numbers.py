@@ -531,6 +531,25 @@ def test_hypotheses_clue2_so_far():
               r"deviation \(NUM V\) and the largest of the six points", drifts[4], drifts[5], m2["film_sd"] / unit["2"])
     six = [abs(recs["I%s_P%s_mig" % (I, P)]["drift"]) for I in ("0.1", "0.03", "0.01") for P in ("3", "2")]
     assert max(six) == abs(recs["I0.01_P2_mig"]["drift"])
+    # I = 3e-3 at P* = 3, and the rise from there
+    m, f = c2["I0.003_P3_mig"], point("3", "0.003")
+    u = float(recs["I0.003_P3_mig"]["point"]["film"]) / (f["nb"] / 2)
+    assert recs["I0.003_P3_mig"]["done"] and not m["mu_plateau"]
+    check(HY, r"At I = 3e-3, P\* = 3 \(finished, 3 steady strains, no plateau\) migration lowers mu\* by NUM %, with fewer "
+              r"and fuller bridges \(NUM per grain against NUM, the mean bridge NUM V\) and the films' spread growing "
+              r"through the window by \+NUM V, the largest of the points",
+          100 * (1 - m["mu"] / f["mu"]), m["nb"], f["nb"], m["vbridge"] / u, recs["I0.003_P3_mig"]["drift"] / u)
+    assert recs["I0.003_P3_mig"]["drift"] > max(six)
+    curves = hypotheses.le_curves()
+    rises = hypotheses.clue_rises(list(recs.values()), curves, hypotheses.fitted(curves))
+    hi = [r for r in rises if r["tag"] == "I0.1_P3_mig"][0]
+    assert hi["rise_done"]
+    check(HY, r"The rise of mu\* from I = 3e-3 to 0\.1 with migration is \+NUM \+- NUM % over the fixed-volume one",
+          100 * hi["rise"], 100 * hi["rise_err"])
+    check(HY, r"contradicts at P\* = 3: the rise from I = 3e-3 to 0\.1 is \+NUM \+- NUM % over the fixed-volume one",
+          100 * hi["rise"], 100 * hi["rise_err"])
+    check(README, r"at P\* = 3 its mu\* rises from I = 0\.003 to 0\.1 by \+NUM \+- NUM % more than with fixed volumes",
+          100 * hi["rise"], 100 * hi["rise_err"])
 
 
 def test_hypotheses_clue4_so_far():
