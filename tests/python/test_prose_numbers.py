@@ -588,6 +588,11 @@ def test_hypotheses_clue4_so_far():
           100 * v2[3.0]["lo"]["excess"], 100 * v2[2.0]["lo"]["excess"], 100 * v2[3.0]["hi"]["excess"],
           100 * v2[2.0]["hi"]["excess"], 100 * v2[3.0]["rise"], 100 * v2[3.0]["rise_err"],
           100 * v2[2.0]["rise"], 100 * v2[2.0]["rise_err"])
+    sp = [w for w in rows if w["variant"] == "spread" and w["Pstar"] == 3.0][0]
+    assert sp["lo"]["done"] and sp["hi"]["done"]
+    check(HY, r"at P\* = 3 its point at I = 3e-3 \(finished\) reads NUM, the campaign's value, so that its excess rise is "
+              r"NUM \+- NUM %", sp["lo"]["mu"], 100 * sp["rise"], 100 * sp["rise_err"])
+    assert round(sp["lo"]["mu"], 3) == round(point("3", "0.003")["mu"], 3)
     check(README, r"raises mu\* by NUM-NUM % at I = 0\.003 and NUM-NUM % at 0\.1", 100 * v2[3.0]["lo"]["excess"],
           100 * v2[2.0]["lo"]["excess"], 100 * v2[3.0]["hi"]["excess"], 100 * v2[2.0]["hi"]["excess"])
     check(HY, r"grows with the curve at P\* = 2, NUM \+- NUM against NUM \+- NUM\)", v2[2.0]["dmu"], v2[2.0]["dmu_err"],
