@@ -212,6 +212,11 @@ def cell_inc(recs, fits):
     return t
 
 
+def _shape_label(shape):
+    """A cell shape (H, Lz) as the figures name it, 'H = 12, Lz = 16' (the parts known)."""
+    return ", ".join("%s = %g" % (n, v) for n, v in zip(("H", "Lz"), shape) if v is not None)
+
+
 def figure_profiles(recs, path):
     plt = plots._plt()
     fig, axs = plt.subplots(1, 3, figsize=(11, 4.5), sharey=True)
@@ -226,7 +231,7 @@ def figure_profiles(recs, path):
         lab = "%s, I = %.3g" % (_label(r["Pstar"] if not flowcurve.is_dry(r["Pstar"]) else "dry"), r["Iapp"])
         other = r.get("shape") != usual
         if other:
-            lab += ", " + ", ".join("%s = %g" % (n, v) for n, v in zip(("H", "Lz"), r["shape"]) if v is not None)
+            lab += ", " + _shape_label(r["shape"])
         style = dict(color=colours[k % len(colours)], ls="--" if other else "-")
         axs[0].plot(pr["u"], eta, label=lab, **style)
         axs[1].plot(pr["phi"], eta, **style)
@@ -266,7 +271,7 @@ def figure_excess(ann_rows, recs, fits, path, clues=None):
                                                 not flowcurve.is_dry(r["Pstar"]) and abs(float(r["Pstar"]) - p) < 1e-9):
                 shapes.setdefault(r.get("shape", (None, None)), []).append((r["Iapp"],) + cell_excess(r, fits))
         for k, (shape, pts) in enumerate(sorted(shapes.items(), key=lambda kv: (kv[0][0] or 0, kv[0][1] or 0))):
-            what = ", ".join("%s = %g" % (n, v) for n, v in zip(("H", "Lz"), shape) if v is not None)
+            what = _shape_label(shape)
             ax.errorbar([q[0] for q in pts], [100 * q[1] for q in pts], [100 * q[2] for q in pts],
                         fmt="DsP^"[k % 4], color="k", mfc="k" if k == 0 else "none",
                         label="virtual rheometer (top wall)" + (", " + what if what else ""))

@@ -8,9 +8,10 @@ import math
 import os
 import re
 
+import numpy as np
 import pytest
 
-from granular_wet import paperdata
+from granular_wet import hypotheses, paperdata
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -402,11 +403,25 @@ def test_error_vs_cost_windows_of_phi():
 HY = _text("doc/hypotheses.rst")
 
 
-def _cell(tag):
+def _cells():
+    """Every row of shear_cell.csv, its numeric fields as floats."""
     with open(os.path.join(ROOT, "examples", "shear_cell", "results", "shear_cell.csv")) as f:
-        got = [r for r in csv.DictReader(f) if r["tag"] == tag]
+        return [_numbers(r) for r in csv.DictReader(f)]
+
+
+def _cell(tag):
+    got = [r for r in _cells() if r["tag"] == tag]
     assert len(got) == 1, tag
-    return _numbers(got[0])
+    return got[0]
+
+
+def _local_I(tag):
+    """A cell point's local I over its apparent one: (its first bin above 0.1 H, its largest below 0.9 H)."""
+    r = {x["tag"]: x for x in hypotheses.cell_points()}[tag]
+    pr = r["profile"]
+    eta = (pr["y"] - r["ybot"]) / pr["H"]
+    ratio = np.asarray(pr["I"])[(eta > 0.1) & (eta < 0.9)] / pr["I_app"]
+    return ratio[0], ratio.max()
 
 
 def _cell_rise(hi, lo):
@@ -428,12 +443,11 @@ def test_hypotheses_cell_at_the_experiments_width():
     check(HY, r"The top wall reads 3 to 9 % more mu\* than the Lees-Edwards curve at the same I: NUM \+- NUM % dry, "
               r"NUM \+- NUM % at P\* = 2 and NUM \+- NUM % at P\* = 3 at I = 0\.1",
           *[v for r in narrow for v in (100 * r["excess"], 100 * r["excess_err"])])
-    lz16 = [r for r in csv.DictReader(open(os.path.join(ROOT, "examples", "shear_cell", "results", "shear_cell.csv")))
-            if "_" not in r["tag"].split("_", 1)[1]]
-    assert len(lz16) >= 10 and round(min(100 * float(r["excess"]) for r in lz16)) == 3 and \
-        round(max(100 * float(r["excess"]) for r in lz16)) == 9
+    lz16 = [r for r in _cells() if "_" not in r["tag"].split("_", 1)[1]]
+    assert len(lz16) >= 10 and round(min(100 * r["excess"] for r in lz16)) == 3 and \
+        round(max(100 * r["excess"] for r in lz16)) == 9
     check(HY, r"The side walls' friction is the larger part: NUM-NUM of the normal force at every point",
-          min(float(r["side"]) for r in lz16), max(float(r["side"]) for r in lz16))
+          min(r["side"] for r in lz16), max(r["side"] for r in lz16))
     d = narrow[0]
     check(HY, r"\(dry, I = 0\.1: NUM \+ NUM = NUM against NUM \+- NUM\)", d["mub"], d["side"], d["mub"] + d["side"],
           d["mu"], d["mu_err"])
@@ -453,7 +467,6 @@ def test_hypotheses_cell_at_the_experiments_width():
     check(HY, r"\+NUM % dry against \+NUM % and \+NUM % wet at the experiment's width \(NUM and NUM combined error "
               r"bars; NUM and NUM at :math:`L_z` = 16\)", *[100 * r["excess"] for r in wide], *sig)
     # the transient: the first runs' imbalance, the reruns' balance and shift
-    from granular_wet import hypotheses
     first = [hypotheses.cell_imbalance(os.path.join(ROOT, "examples", "shear_cell", "results", "discard1", t,
                                                     "series.txt"))[0] for t in ("I0.1_P%s%s" % (p, w) for p in
                                                                                  ("dry", "2", "3") for w in ("", "_Lz48"))]
@@ -521,7 +534,6 @@ def test_hypotheses_clue2_so_far():
     check(HY, r"From I = 0\.01 to 0\.1 mu\* rises NUM and NUM % faster with migration than with fixed volumes \(from "
               r"0\.03, NUM and NUM % slower\)", faster["3"], faster["2"], slower["3"], slower["2"])
     check(README, r"lowers mu\* by 1-NUM % from I = 0\.01 to 0\.1", 100 * (1 - m2["mu"] / f2["mu"]))
-    from granular_wet import hypotheses
     recs = {r["tag"]: r for r in hypotheses.clue_points(os.path.join(ROOT, "examples", "flow_curves", "clue2.json"),
                                                         os.path.join(RESULTS, "clue2"))}
     unit = {P: float(recs["I0.01_P%s_mig" % P]["point"]["film"]) / (f["nb"] / 2) for P, f in (("3", f3), ("2", f2))}
@@ -561,7 +573,6 @@ def test_hypotheses_clue4_so_far():
           100 * min(d["3"]) / point("3", "0.1")["mu"], 100 * max(d["3"]) / point("3", "0.1")["mu"],
           100 * min(d["2"]) / point("2", "0.1")["mu"], 100 * max(d["2"]) / point("2", "0.1")["mu"])
     # the mu*(3e-3) that the paper's rise needs (the report's column) against the campaign's there
-    from granular_wet import hypotheses
     curves = hypotheses.le_curves()
     rows = hypotheses.clue4_rows(hypotheses.clue_rises(hypotheses.clue_points(
         os.path.join(ROOT, "examples", "flow_curves", "clue4.json"), os.path.join(RESULTS, "clue4")), curves,
@@ -604,26 +615,13 @@ def test_hypotheses_clue4_so_far():
 
 
 def test_hypotheses_cell_profiles():
-    # the local I over the apparent one: its first bin above 0.1 H and its largest below 0.9 H, dry at I = 0.1
-    import numpy as np
-    from granular_wet import hypotheses
-    recs = {r["tag"]: r for r in hypotheses.cell_points()}
-    got = {}
-    for tag in ("I0.1_Pdry", "I0.1_Pdry_Lz48"):
-        r = recs[tag]
-        pr = r["profile"]
-        eta = (pr["y"] - r["ybot"]) / pr["H"]
-        inner = (eta > 0.1) & (eta < 0.9)
-        ratio = np.asarray(pr["I"])[inner] / pr["I_app"]
-        got[tag] = (ratio[0], ratio.max())
+    got = {tag: _local_I(tag) for tag in ("I0.1_Pdry", "I0.1_Pdry_Lz48")}
     check(HY, r"the local I from about NUM I near the bottom wall to NUM I \(dry; dashed in the profiles' figure\), "
               r"against NUM to NUM I at :math:`L_z` = 16", *got["I0.1_Pdry_Lz48"], *got["I0.1_Pdry"])
     check(HY, r"the local I grows from about NUM I near the bottom wall to NUM I at 0\.6-0\.8 H", *got["I0.1_Pdry"])
 
 
 def test_hypotheses_cell_twice_as_high():
-    import numpy as np
-    from granular_wet import hypotheses
     hi, lo = _cell("I0.1_Pdry_H24"), _cell("I0.1_Pdry")
     check(HY, r"CPU\) is not steady after its 12 strains of transient: its flowing grains still gain momentum "
               r"through the whole window \(top - bottom - side = \+NUM \+- NUM\)", hi["imbalance"], hi["imbalance_err"])
@@ -631,11 +629,8 @@ def test_hypotheses_cell_twice_as_high():
     check(HY, r"Its top wall reads NUM \+- NUM, NUM % above the H = 12 cell's NUM \+- NUM, and the bottom and side walls "
               r"NUM between them", hi["mu"], hi["mu_err"], 100 * (hi["mu"] / lo["mu"] - 1), lo["mu"], lo["mu_err"],
           hi["mub"] + hi["side"])
-    r = {x["tag"]: x for x in hypotheses.cell_points()}["I0.1_Pdry_H24"]
-    pr = r["profile"]
-    eta = (pr["y"] - r["ybot"]) / pr["H"]
-    ratio = np.asarray(pr["I"])[(eta > 0.1) & (eta < 0.9)] / pr["I_app"]
+    pr = {x["tag"]: x for x in hypotheses.cell_points()}["I0.1_Pdry_H24"]["profile"]
     check(HY, r"no band either \(\*w80\* NUM, core rate NUM, the local I from about NUM to NUM I", pr["w80"], pr["core"],
-          ratio[0], ratio.max())
+          *_local_I("I0.1_Pdry_H24"))
     check(HY, r"dry point at H = 24 \(``I0\.1_Pdry_H24``: :math:`L_z` = 32, the side walls' share as at H = 12, NUM "
               r"grains, NUM s of", None, hi["cpu_s"])
